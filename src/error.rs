@@ -1,0 +1,72 @@
+//! Typed errors. Numerical outcomes (a step that is too large, a static solve that does not converge) and
+//! malformed input are kept apart so callers can tell a bad scenario from a hard physics case.
+use thiserror::Error;
+
+/// Bad input: a parameter or scenario field that cannot describe a physical system.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum InputError {
+    #[error("`{field}` must be a finite number, got {value}")]
+    NotFinite { field: String, value: f64 },
+    #[error("`{field}` must be > 0, got {value}")]
+    NotPositive { field: String, value: f64 },
+    #[error("`{field}` must be >= 0, got {value}")]
+    Negative { field: String, value: f64 },
+    #[error("`{field}`: {reason}")]
+    Invalid { field: String, reason: String },
+    #[error("unknown wheel `{0}`: wheels are named 1L, 1R, 2L, 2R, 3L, 3R, 4L, 4R")]
+    UnknownWheel(String),
+    #[error("unknown preset `{name}` for `{field}`; known: {known}")]
+    UnknownPreset { field: String, name: String, known: String },
+}
+
+/// Everything that can stop a railfmu computation.
+#[derive(Debug, Error)]
+pub enum Error {
+    #[error("invalid input: {0}")]
+    Input(#[from] InputError),
+    #[error(
+        "time step dt = {dt_s:.4e} s is unstable for this model: its highest modal frequency is \
+         {f_max_hz:.0} Hz (omega*dt = {omega_dt:.2} > {limit:.2}); use dt <= {dt_max_s:.3e} s or fewer modes"
+    )]
+    UnstableStep { dt_s: f64, f_max_hz: f64, omega_dt: f64, limit: f64, dt_max_s: f64 },
+    #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N)")]
+    StaticNotConverged { iterations: usize, residual_n: f64 },
+    #[error("the state became non-finite at t = {time_s:.6} s (step too large or input out of range)")]
+    NonFinite { time_s: f64 },
+    #[error("wheel {wheel} leaves the track (x = {x_m:.3} m outside [{min_m:.2}, {max_m:.2}] m): shorten the run or lengthen the track")]
+    OffTrack { wheel: String, x_m: f64, min_m: f64, max_m: f64 },
+    #[error("scenario file `{path}`: {message}")]
+    Scenario { path: String, message: String },
+    #[error("{context}: {source}")]
+    Io { context: String, #[source] source: std::io::Error },
+    #[error("plot: {0}")]
+    Plot(String),
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Checks that `value` is finite and strictly positive.
+pub fn positive(field: &str, value: f64) -> Result<f64, InputError> {
+    finite(field, value)?;
+    if value <= 0.0 {
+        return Err(InputError::NotPositive { field: field.into(), value });
+    }
+    Ok(value)
+}
+
+/// Checks that `value` is finite and not negative.
+pub fn non_negative(field: &str, value: f64) -> Result<f64, InputError> {
+    finite(field, value)?;
+    if value < 0.0 {
+        return Err(InputError::Negative { field: field.into(), value });
+    }
+    Ok(value)
+}
+
+/// Checks that `value` is finite.
+pub fn finite(field: &str, value: f64) -> Result<f64, InputError> {
+    if !value.is_finite() {
+        return Err(InputError::NotFinite { field: field.into(), value });
+    }
+    Ok(value)
+}

@@ -1,0 +1,426 @@
+//! The coupled vehicle–track model (thesis sec. 3.2–3.5): its state layout and the allocation-free
+//! right-hand side `ẏ = f(t, y)` that the integrator, the static solver, the CLI and the FMUs share.
+//!
+//! Rails (sec. 3.5, corrected): with `w = Σ sin(α_k x) q_k`, `ψ = Σ cos(α_k x) p_k`, `α_k = kπ/L`, the
+//! Galerkin projection of eq. 3.35–3.38 onto each mode gives
+//!
+//! ```text
+//! q̈_k + [(κGA + k₁) α_k² q_k − κGA α_k p_k] / ρA = 2/(ρA L) · [ Σ_j P_j sin α_k x_j − Σ_i F_i sin α_k x_i ]
+//! p̈_k + [(κGA + EI α_k²) p_k − κGA α_k q_k] / ρI = 0
+//! ```
+//!
+//! (eq. 3.57–3.58 with the modal normalisation 2/(ρAL) the printed version omits, ρI instead of ρA in the
+//! rotational inertia of eq. 3.36, and cos instead of sin for the rotation shape so the projection
+//! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
+//! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
+use crate::contact::hertz_force;
+use crate::flat::{ContactInput, Flat, WheelProfile};
+use crate::kernels::Kernels;
+use crate::track::{ForceLaw, Law, Support, TrackParams};
+use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
+use std::f64::consts::PI;
+
+/// Everything that defines one coupled model.
+#[derive(Debug, Clone)]
+pub struct ModelConfig {
+    pub vehicle: VehicleParams,
+    pub track: TrackParams,
+    pub pad: Law,
+    pub ballast: Law,
+    pub force_law: ForceLaw,
+    /// Deflection modes per rail K.
+    pub modes: usize,
+    /// Rotation modes whose uncoupled frequency exceeds this (Hz) are condensed statically.
+    pub rotary_cutoff_hz: Option<f64>,
+    /// Hertz constant C_H (N/m^1.5).
+    pub hertz_n_m15: f64,
+    /// Constant forward speed v (m/s).
+    pub speed_m_s: f64,
+    /// Static wheel load P₀ (N); gravity on the vehicle masses is scaled to produce it.
+    pub static_wheel_load_n: f64,
+    pub flats: Vec<Flat>,
+    pub contact_input: ContactInput,
+    /// Rail position (m) where the reference wheel stands at the phase-0 strike instant.
+    pub impact_position_m: f64,
+    /// Wheel whose position defines the timeline (the first flat's wheel).
+    pub reference_wheel: usize,
+    /// Distance (m) the reference wheel travels from t = 0 to the phase-0 strike.
+    pub lead_in_m: f64,
+}
+
+/// Index ranges of the state vector `y = [x, ẋ]`.
+#[derive(Debug, Clone, Copy)]
+pub struct Layout {
+    /// Deflection modes per rail.
+    pub modes: usize,
+    /// Dynamic rotation modes per rail (the first `rot` modes).
+    pub rot: usize,
+    /// Sleepers.
+    pub sleepers: usize,
+}
+
+impl Layout {
+    pub fn q(&self, rail: usize) -> usize { NDOF + rail * self.modes }
+    pub fn p(&self, rail: usize) -> usize { NDOF + 2 * self.modes + rail * self.rot }
+    pub fn zs(&self) -> usize { NDOF + 2 * self.modes + 2 * self.rot }
+    pub fn phis(&self) -> usize { self.zs() + self.sleepers }
+    /// Number of displacement coordinates (half the state).
+    pub fn npos(&self) -> usize { self.phis() + self.sleepers }
+}
+
+/// Per-mode constants of the rail (divided by ρA or ρI).
+#[derive(Debug, Clone)]
+struct RailModes {
+    alpha: Vec<f64>,
+    a_qq: Vec<f64>,
+    a_qp: Vec<f64>,
+    b_pp: Vec<f64>,
+    b_pq: Vec<f64>,
+    /// Deflection stiffness with the rotation condensed statically.
+    a_eff: Vec<f64>,
+    /// 2 / (ρ A L).
+    load_scale: f64,
+}
+
+impl RailModes {
+    fn new(t: &TrackParams, modes: usize) -> Self {
+        let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
+        let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+        let rho_i = t.rail_density_kg_m3() * t.rail_second_moment_m4;
+        let m = t.rail_mass_kg_m;
+        let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
+        let a_qq: Vec<f64> = alpha.iter().map(|a| (ka + t.foundation_shear_n) * a * a / m).collect();
+        let a_qp: Vec<f64> = alpha.iter().map(|a| ka * a / m).collect();
+        let b_pp: Vec<f64> = alpha.iter().map(|a| (ka + ei * a * a) / rho_i).collect();
+        let b_pq: Vec<f64> = alpha.iter().map(|a| ka * a / rho_i).collect();
+        let a_eff = (0..modes).map(|k| a_qq[k] - a_qp[k] * b_pq[k] / b_pp[k]).collect();
+        Self { alpha, a_qq, a_qp, b_pp, b_pq, a_eff, load_scale: 2.0 / (m * t.length_m) }
+    }
+}
+
+/// Instantaneous interface quantities the right-hand side leaves behind (for outputs and recording).
+#[derive(Debug, Clone, Default)]
+pub struct Interface {
+    /// Contact force per wheel (N).
+    pub contact_force_n: [f64; NWHEELS],
+    /// Rail deflection under each wheel (m).
+    pub rail_under_wheel_m: [f64; NWHEELS],
+    /// Wheel contact-point displacement (m), without the flat.
+    pub wheel_m: [f64; NWHEELS],
+    /// Flat irregularity at each wheel's contact (m).
+    pub irregularity_m: [f64; NWHEELS],
+    /// Rail position of each wheelset (m).
+    pub wheelset_x_m: [f64; 4],
+}
+
+/// The coupled model with its work buffers.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub cfg: ModelConfig,
+    pub layout: Layout,
+    modes_c: RailModes,
+    veh_mass: [f64; NDOF],
+    veh_k: [[f64; NDOF]; NDOF],
+    veh_c: [[f64; NDOF]; NDOF],
+    gravity: [f64; NDOF],
+    /// Wheelset positions at t = 0 (m).
+    x0: [f64; 4],
+    profiles: Vec<WheelProfile>,
+    pad: Support,
+    ballast: Support,
+    /// Sleeper mode shapes sin(α_k x_i): points × modes and modes × points, row-major.
+    s: Vec<f64>,
+    st: Vec<f64>,
+    kernels: Kernels,
+    // Work buffers.
+    z: [Vec<f64>; 2],
+    zd: [Vec<f64>; 2],
+    f: [Vec<f64>; 2],
+    g: [Vec<f64>; 2],
+    shape: [Vec<f64>; 4],
+    /// Interface values of the last right-hand-side evaluation.
+    pub iface: Interface,
+}
+
+impl Model {
+    /// Builds the model; the configuration must have been validated.
+    pub fn new(cfg: ModelConfig) -> Self {
+        let t = &cfg.track;
+        let v = &cfg.vehicle;
+        let modes_c = RailModes::new(t, cfg.modes);
+        let rot = match cfg.rotary_cutoff_hz {
+            None => cfg.modes,
+            Some(fc) => modes_c.b_pp.iter().take_while(|b| b.sqrt() / (2.0 * PI) <= fc).count(),
+        };
+        let layout = Layout { modes: cfg.modes, rot, sleepers: t.sleepers };
+        let (kd, cd) = v.stiffness_damping();
+        let mut veh_k = [[0.0; NDOF]; NDOF];
+        let mut veh_c = [[0.0; NDOF]; NDOF];
+        for i in 0..NDOF {
+            for j in 0..NDOF {
+                veh_k[i][j] = kd[(i, j)];
+                veh_c[i][j] = cd[(i, j)];
+            }
+        }
+        let g_eff = NWHEELS as f64 * cfg.static_wheel_load_n / v.total_mass_kg();
+        let ref_ws = cfg.reference_wheel / 2;
+        let car_x0 = cfg.impact_position_m - cfg.lead_in_m - v.wheelset_offset_m(ref_ws);
+        let x0 = [0, 1, 2, 3].map(|w| car_x0 + v.wheelset_offset_m(w));
+        let profiles = (0..NWHEELS)
+            .map(|i| {
+                let fl: Vec<Flat> = cfg.flats.iter().filter(|f| f.wheel == i).cloned().collect();
+                WheelProfile::new(v.wheel_radius_m, fl, cfg.contact_input)
+            })
+            .collect();
+        let n = t.sleepers;
+        let k = cfg.modes;
+        let mut s = vec![0.0; n * k];
+        let mut st = vec![0.0; k * n];
+        for i in 0..n {
+            let xi = t.sleeper_position_m(i);
+            for m in 0..k {
+                let val = (modes_c.alpha[m] * xi).sin();
+                s[i * k + m] = val;
+                st[m * n + i] = val;
+            }
+        }
+        Self {
+            layout,
+            veh_mass: v.mass_diagonal(),
+            veh_k,
+            veh_c,
+            gravity: v.gravity_load(g_eff),
+            x0,
+            profiles,
+            pad: Support::pad(t, cfg.pad, cfg.force_law),
+            ballast: Support::ballast(t, cfg.ballast, cfg.force_law),
+            s,
+            st,
+            kernels: Kernels::default(),
+            z: [vec![0.0; n], vec![0.0; n]],
+            zd: [vec![0.0; n], vec![0.0; n]],
+            f: [vec![0.0; n], vec![0.0; n]],
+            g: [vec![0.0; k], vec![0.0; k]],
+            shape: std::array::from_fn(|_| vec![0.0; k]),
+            iface: Interface::default(),
+            modes_c,
+            cfg,
+        }
+    }
+
+    /// Length of the state vector.
+    pub fn nstate(&self) -> usize {
+        2 * self.layout.npos()
+    }
+
+    /// Rail position of wheelset `w` at time `t_s` (m).
+    pub fn wheelset_x(&self, w: usize, t_s: f64) -> f64 {
+        self.x0[w] + self.cfg.speed_m_s * t_s
+    }
+
+    /// Time of the phase-0 strike (s).
+    pub fn strike_time_s(&self) -> f64 {
+        self.cfg.lead_in_m / self.cfg.speed_m_s
+    }
+
+    /// Flat irregularity seen by `wheel` at time `t_s` (m).
+    pub fn irregularity(&self, wheel: usize, t_s: f64) -> f64 {
+        self.profiles[wheel].irregularity(self.cfg.speed_m_s * t_s - self.cfg.lead_in_m)
+    }
+
+    /// Whether `wheel` carries a flat.
+    pub fn has_flat(&self, wheel: usize) -> bool {
+        self.profiles[wheel].has_flats()
+    }
+
+    /// Gravity load on the vehicle coordinates (N).
+    pub fn gravity(&self) -> &[f64; NDOF] {
+        &self.gravity
+    }
+
+    /// Vehicle suspension stiffness matrix.
+    pub fn vehicle_stiffness(&self) -> &[[f64; NDOF]; NDOF] {
+        &self.veh_k
+    }
+
+    /// Railpad and ballast laws.
+    pub fn supports(&self) -> (Support, Support) {
+        (self.pad, self.ballast)
+    }
+
+    /// Mode shapes sin(α_k x) at `x_m` into `out` (Chebyshev recurrence, no allocation).
+    pub fn fill_shape(&self, x_m: f64, out: &mut [f64]) {
+        let th = PI * x_m / self.cfg.track.length_m;
+        let (s1, c2) = (th.sin(), 2.0 * th.cos());
+        let (mut prev, mut cur) = (0.0, s1);
+        for o in out.iter_mut() {
+            *o = cur;
+            let next = c2 * cur - prev;
+            prev = cur;
+            cur = next;
+        }
+    }
+
+    /// Per-mode static deflection stiffness (rotation condensed) and the load scale 2/(ρAL).
+    pub fn static_modal_stiffness(&self) -> (&[f64], f64) {
+        (&self.modes_c.a_eff, self.modes_c.load_scale)
+    }
+
+    /// Static rotation amplitude per unit deflection amplitude of mode k.
+    pub fn static_rotation_ratio(&self, k: usize) -> f64 {
+        self.modes_c.b_pq[k] / self.modes_c.b_pp[k]
+    }
+
+    /// Highest uncoupled rail-mode angular frequency (rad/s).
+    pub fn rail_mode_omega_max(&self) -> f64 {
+        let l = self.layout;
+        let mut w2 = 0.0_f64;
+        for k in 0..l.modes {
+            if k < l.rot {
+                // Eigenvalues of the 2×2 block [[a_qq, −a_qp], [−b_pq, b_pp]].
+                let (a, b, c, d) = (self.modes_c.a_qq[k], self.modes_c.a_qp[k], self.modes_c.b_pq[k], self.modes_c.b_pp[k]);
+                let tr = a + d;
+                let det = a * d - b * c;
+                w2 = w2.max(0.5 * (tr + (tr * tr - 4.0 * det).max(0.0).sqrt()));
+            } else {
+                w2 = w2.max(self.modes_c.a_eff[k]);
+            }
+        }
+        w2.sqrt()
+    }
+
+    /// The right-hand side ẏ = f(t, y). Allocation-free.
+    pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        let l = self.layout;
+        let np = l.npos();
+        let (x, v) = y.split_at(np);
+        let (dx, dv) = dy.split_at_mut(np);
+        dx.copy_from_slice(v);
+        let (k, n) = (l.modes, l.sleepers);
+        let tp = &self.cfg.track;
+        let ls = tp.half_pad_gauge_m;
+
+        // Rail displacement and velocity at the pads.
+        {
+            let [z0, z1] = &mut self.z;
+            let [zd0, zd1] = &mut self.zd;
+            self.kernels.gather4(
+                &self.st,
+                n,
+                [&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k], &v[l.q(0)..l.q(0) + k], &v[l.q(1)..l.q(1) + k]],
+                [z0, z1, zd0, zd1],
+            );
+        }
+
+        // Pads, ballast and sleepers.
+        let (zs0, ph0) = (l.zs(), l.phis());
+        let (ms, js) = (tp.sleeper_mass_kg, tp.sleeper_roll_inertia_kg_m2);
+        for i in 0..n {
+            let (zs, ph, zsd, phd) = (x[zs0 + i], x[ph0 + i], v[zs0 + i], v[ph0 + i]);
+            let (seat_l, seat_r) = (zs - ls * ph, zs + ls * ph);
+            let (seat_ld, seat_rd) = (zsd - ls * phd, zsd + ls * phd);
+            let fl = self.pad.force(self.z[0][i] - seat_l, self.zd[0][i] - seat_ld);
+            let fr = self.pad.force(self.z[1][i] - seat_r, self.zd[1][i] - seat_rd);
+            let bl = self.ballast.force(seat_l, seat_ld);
+            let br = self.ballast.force(seat_r, seat_rd);
+            self.f[0][i] = fl;
+            self.f[1][i] = fr;
+            dv[zs0 + i] = (fl + fr - bl - br) / ms; // eq. 3.39
+            dv[ph0 + i] = ls * (fr - fl + bl - br) / js; // eq. 3.46
+        }
+        {
+            let [g0, g1] = &mut self.g;
+            self.kernels.scatter2(&self.s, k, [&self.f[0], &self.f[1]], [g0, g1]);
+        }
+
+        // Wheel–rail contact (eq. 3.61, 3.67).
+        let lp = self.cfg.vehicle.half_primary_gauge_m;
+        for w in 0..4 {
+            let xw = self.wheelset_x(w, t_s);
+            self.iface.wheelset_x_m[w] = xw;
+            let mut sh = std::mem::take(&mut self.shape[w]);
+            self.fill_shape(xw, &mut sh);
+            self.shape[w] = sh;
+        }
+        for i in 0..NWHEELS {
+            let (w, rail) = (i / 2, i % 2);
+            let zw = x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)];
+            let q = &x[l.q(rail)..l.q(rail) + k];
+            let zr: f64 = self.shape[w].iter().zip(q).map(|(a, b)| a * b).sum();
+            let irr = self.irregularity(i, t_s);
+            let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);
+            self.iface.contact_force_n[i] = p;
+            self.iface.rail_under_wheel_m[i] = zr;
+            self.iface.wheel_m[i] = zw;
+            self.iface.irregularity_m[i] = irr;
+        }
+
+        // Rail modes.
+        let mc = &self.modes_c;
+        for rail in 0..2 {
+            let (q0, p0) = (l.q(rail), l.p(rail));
+            let pw = [0, 1, 2, 3].map(|w| self.iface.contact_force_n[2 * w + rail]);
+            for m in 0..k {
+                let load = pw[0] * self.shape[0][m] + pw[1] * self.shape[1][m] + pw[2] * self.shape[2][m]
+                    + pw[3] * self.shape[3][m]
+                    - self.g[rail][m];
+                let q = x[q0 + m];
+                let elastic = if m < l.rot {
+                    let p = x[p0 + m];
+                    dv[p0 + m] = mc.b_pq[m] * q - mc.b_pp[m] * p;
+                    mc.a_qp[m] * p - mc.a_qq[m] * q
+                } else {
+                    -mc.a_eff[m] * q
+                };
+                dv[q0 + m] = elastic + mc.load_scale * load;
+            }
+        }
+
+        // Vehicle (eq. 3.1–3.34 assembled spring by spring).
+        let xv = &x[..NDOF];
+        let vv = &v[..NDOF];
+        for r in 0..NDOF {
+            let mut f = self.gravity[r];
+            for c in 0..NDOF {
+                f -= self.veh_k[r][c] * xv[c] + self.veh_c[r][c] * vv[c];
+            }
+            dv[r] = f;
+        }
+        for i in 0..NWHEELS {
+            let w = i / 2;
+            let p = self.iface.contact_force_n[i];
+            dv[dof::zw(w)] -= p;
+            dv[dof::phi_w(w)] -= vehicle::side_sign(i) * lp * p;
+        }
+        for r in 0..NDOF {
+            dv[r] /= self.veh_mass[r];
+        }
+    }
+
+    /// Pad forces (N) of the last evaluation, rail 0 = left.
+    pub fn pad_forces(&self, rail: usize) -> &[f64] {
+        &self.f[rail]
+    }
+
+    /// Ballast force (N) under the seat of sleeper `i` on `rail` for state `y`.
+    pub fn ballast_force(&self, y: &[f64], i: usize, rail: usize) -> f64 {
+        let l = self.layout;
+        let np = l.npos();
+        let s = if rail == 0 { -1.0 } else { 1.0 };
+        let ls = self.cfg.track.half_pad_gauge_m;
+        let seat = y[l.zs() + i] + s * ls * y[l.phis() + i];
+        let seat_d = y[np + l.zs() + i] + s * ls * y[np + l.phis() + i];
+        self.ballast.force(seat, seat_d)
+    }
+
+    /// Rail deflection-mode vector `q` of `rail` in state slice `x`.
+    pub fn rail_q<'a>(&self, x: &'a [f64], rail: usize) -> &'a [f64] {
+        let l = self.layout;
+        &x[l.q(rail)..l.q(rail) + l.modes]
+    }
+
+    /// Mode-shape vector under wheelset `w` from the last evaluation.
+    pub fn wheelset_shape(&self, w: usize) -> &[f64] {
+        &self.shape[w]
+    }
+}
