@@ -255,7 +255,8 @@ mod tests {
     fn chord_depth_and_bad_input() {
         let r = 0.475;
         let f = Flat::new(0, 0.1, None, 0.0, FlatShape::Chord, r).unwrap();
-        assert!((f.depth_m - 0.1 * 0.1 / (8.0 * r)).abs() < 2e-6);
+        assert!((f.depth_m - 0.1 * 0.1 / (8.0 * r)).abs() < 1e-5, "close to L²/8R");
+        assert!((f.depth_m - r * (1.0 - (1.0 - (0.05 / r).powi(2)).sqrt())).abs() < 1e-15);
         assert!(Flat::new(0, 1.2, None, 0.0, FlatShape::Haversine, r).is_err());
         assert!(Flat::new(0, f64::NAN, None, 0.0, FlatShape::Haversine, r).is_err());
         assert!(Flat::new(0, 0.1, Some(0.002), 0.0, FlatShape::Chord, r).is_err());

@@ -286,12 +286,12 @@ mod tests {
                 let eig = m.clone().symmetric_eigen().eigenvalues;
                 assert!(eig.min() >= -1e-6 * eig.max(), "min eigenvalue {}", eig.min());
             }
-            // Free vehicle (no contact): six rigid modes would need the wheelsets free; with the
-            // suspension alone the rank deficiency is the 5 rigid-body motions of the wheelset plane
-            // (bounce, pitch, roll of the whole car, plus wheelset bounce and roll being suspended) = 3.
+            // Without the contact springs the suspension alone leaves 5 mechanisms: bounce, pitch and
+            // roll of the whole car, and each bogie pitching with its two wheelsets (the secondary acts
+            // at the bogie centre).
             let eig = k.symmetric_eigen().eigenvalues;
             let zero = eig.iter().filter(|e| e.abs() < 1e-6 * eig.max()).count();
-            assert_eq!(zero, 3, "rigid-body modes of the suspended car: bounce, pitch, roll");
+            assert_eq!(zero, 5, "mechanisms of the unsupported car; eigenvalues {eig:?}");
         }
     }
 
