@@ -10,14 +10,18 @@
 //! ([`statics`]) and integrates with fixed-step RK4 ([`integrate`]).
 //!
 //! Units are SI everywhere inside; [`units`] converts at the edges.
+pub mod cases;
 pub mod contact;
 pub mod error;
 pub mod flat;
 pub mod integrate;
 pub mod kernels;
 pub mod model;
+pub mod plot;
+pub mod scenario;
 pub mod simulate;
 pub mod statics;
+pub mod sweep;
 pub mod testing;
 pub mod track;
 pub mod units;

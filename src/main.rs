@@ -1,1 +1,164 @@
-fn main(){}
+//! `railfmu`: simulate wheel-flat impacts, sweep parameters, and validate against the thesis.
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use railfmu::cases::{self, Row};
+use railfmu::error::{Error, Result};
+use railfmu::model::Model;
+use railfmu::scenario::Scenario;
+use railfmu::simulate::run;
+use railfmu::sweep::{self, Sweep};
+use railfmu::units::STANDARD_GRAVITY_M_S2;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+#[derive(Parser)]
+#[command(name = "railfmu", version, about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one scenario: timeseries.csv, summary.json and SVG plots in DIR.
+    Simulate {
+        scenario: PathBuf,
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Run a grid of scenarios in parallel, one CSV row of peaks per run.
+    Sweep {
+        sweep: PathBuf,
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Run only the I-th (0-based) of N interleaved slices, e.g. 0/4.
+        #[arg(long)]
+        shard: Option<String>,
+    },
+    /// Compare every built-in case with the thesis.
+    Validate {
+        /// Only this case (see the list printed without it).
+        #[arg(long)]
+        case: Option<String>,
+        /// JSON array instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Skip the converged-settings runs (faster).
+        #[arg(long)]
+        thesis_only: bool,
+    },
+}
+
+fn io(context: String) -> impl FnOnce(std::io::Error) -> Error {
+    move |source| Error::Io { context, source }
+}
+
+fn write(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(io(format!("writing {}", path.display())))
+}
+
+fn simulate(path: &Path, out: &Path) -> Result<()> {
+    let (cfg, opts) = Scenario::load(path)?.build()?;
+    std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
+    let mut model = Model::new(cfg);
+    eprintln!("simulating {} ({} states, {} steps)…", path.display(), model.nstate(), (opts.duration_s / opts.dt_s).round());
+    let r = run(&mut model, &opts)?;
+    write(&out.join("timeseries.csv"), &r.series.to_csv(1))?;
+    write(&out.join("summary.json"), &serde_json::to_string_pretty(&r.summary).expect("summary serialises"))?;
+    let t_ms: Vec<f64> = r.series.col("t_s").iter().map(|t| t * 1e3).collect();
+    let wheels = ["1L", "1R", "2L", "2R"];
+    let forces: Vec<(&str, Vec<f64>)> = wheels.iter().map(|w| (*w, r.series.col(&format!("contact_force_{w}_n")).iter().map(|p| p * 1e-3).collect())).collect();
+    railfmu::plot::lines(&out.join("contact_force.svg"), "Contact force", "t (ms)", "P (kN)", &t_ms, &forces)?;
+    let acc: Vec<(&str, Vec<f64>)> = wheels.iter().map(|w| (*w, r.series.col(&format!("wheel_acc_{w}_m_s2")).iter().map(|a| a / STANDARD_GRAVITY_M_S2).collect())).collect();
+    railfmu::plot::lines(&out.join("wheel_acceleration.svg"), "Wheel acceleration", "t (ms)", "a (g)", &t_ms, &acc)?;
+    println!("{}", serde_json::to_string_pretty(&r.summary).expect("summary serialises"));
+    Ok(())
+}
+
+fn progress(n: usize) -> ProgressBar {
+    let pb = ProgressBar::new(n as u64);
+    pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}").expect("valid template"));
+    pb
+}
+
+fn run_sweep(path: &Path, out: &Path, jobs: Option<usize>, shard: Option<&str>) -> Result<()> {
+    let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
+    let sw = Sweep::from_toml(&text, &path.display().to_string())?;
+    let (i, n) = shard.map(sweep::parse_shard).transpose()?.unwrap_or((0, 1));
+    let points: Vec<_> = sw.points().into_iter().filter(|p| p.index % n == i).collect();
+    std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.unwrap_or(0)).build().expect("thread pool");
+    let pb = progress(points.len());
+    let rows: Vec<String> = pool.install(|| {
+        points.par_iter().map(|p| {
+            let row = sweep::run_point(p);
+            pb.inc(1);
+            row
+        }).collect()
+    });
+    pb.finish();
+    let mut csv = if i == 0 { format!("{}\n", sweep::HEADER) } else { String::new() };
+    for r in &rows {
+        csv.push_str(r);
+        csv.push('\n');
+    }
+    let name = if n == 1 { "sweep.csv".to_string() } else { format!("sweep-{i}-of-{n}.csv") };
+    write(&out.join(&name), &csv)?;
+    let failed = rows.iter().filter(|r| !r.ends_with(',')).count();
+    eprintln!("{} runs written to {}{}", rows.len(), out.join(name).display(), if failed > 0 { format!(" ({failed} failed: see the error column)") } else { String::new() });
+    Ok(())
+}
+
+fn fmt(v: f64) -> String {
+    if v == 0.0 || (1e-2..1e5).contains(&v.abs()) { format!("{v:.4}") } else { format!("{v:.4e}") }
+}
+
+fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
+    let all = cases::registry();
+    let selected: Vec<_> = all.iter().filter(|c| case.is_none_or(|n| c.name == n)).collect();
+    if selected.is_empty() {
+        let names: Vec<_> = all.iter().map(|c| c.name).collect();
+        return Err(railfmu::InputError::Invalid { field: "--case".into(), reason: format!("unknown case; known: {}", names.join(", ")) }.into());
+    }
+    let pb = progress(selected.len());
+    let results: Vec<Result<Vec<Row>>> = selected.par_iter().map(|c| {
+        let r = cases::evaluate(c, !thesis_only);
+        pb.inc(1);
+        r
+    }).collect();
+    pb.finish_and_clear();
+    let mut rows = Vec::new();
+    for r in results {
+        rows.extend(r?);
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise"));
+        return Ok(());
+    }
+    println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | note |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let conv = r.ours_converged.map_or("–".into(), fmt);
+        println!("| {} | {} | {} | {} | {} | {} | {:+.1} | {} |", r.case, r.quantity, r.unit, fmt(r.thesis), fmt(r.ours), conv, r.delta_pct, r.note);
+    }
+    Ok(())
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Simulate { scenario, out } => simulate(scenario, out),
+        Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
+        Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

@@ -346,7 +346,7 @@ fn summarise(model: &Model, s: &Series, init: &crate::statics::InitialState, ome
         peak_wheel_accel_g,
         peak_rail_accel_g,
         loss_of_contact_ms: longest as f64 * dt_rec * 1e3,
-        dominant_period_ms: dominant_period_ms(t, force, strike, 0.03, 50.0, 3000.0),
+        dominant_period_ms: dominant_period_ms(t, force, strike, 0.03, 100.0, 3000.0),
         static_wheel_deflection_mm: static_wheel * 1e3,
         static_rail_deflection_mm: s.col(&format!("rail_disp_under_{dname}_m"))[0] * 1e3,
         static_residual_n: init.static_residual_n,

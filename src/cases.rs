@@ -1,0 +1,141 @@
+//! Built-in validation cases: every number chapter 4 reports for the coupled model, with its inputs and
+//! its source. One registry, used by `railfmu validate`, the tests and the report.
+use crate::error::Result;
+use crate::model::Model;
+use crate::scenario::{Scenario, Settings};
+use crate::simulate::{run, RunResult};
+use serde::Serialize;
+
+/// How a quantity is read from a run.
+pub type Extract = fn(&RunResult) -> f64;
+
+/// A thesis number and how to compute ours.
+pub struct Quantity {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub thesis: f64,
+    pub extract: Extract,
+    pub note: &'static str,
+}
+
+/// One built-in case.
+pub struct Case {
+    pub name: &'static str,
+    pub source: &'static str,
+    pub scenario: String,
+    pub quantities: Vec<Quantity>,
+}
+
+/// One row of the validation table.
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    pub case: String,
+    pub quantity: String,
+    pub unit: String,
+    pub thesis: f64,
+    pub ours: f64,
+    pub ours_converged: Option<f64>,
+    pub delta_pct: f64,
+    pub note: String,
+}
+
+fn sd_scenario(pad: &str, ballast: &str) -> String {
+    format!(
+        "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\npad = \"{pad}\"\nballast = \"{ballast}\"\n\
+         speed_kmh = 117\nstatic_wheel_load_kn = 82\nduration_s = 0.075\n\
+         [[flat]]\nwheel = \"1L\"\nlength_mm = 150\ndepth_mm = 2.15\n"
+    )
+}
+
+fn impact_factor(r: &RunResult) -> f64 { r.summary.impact_factor }
+fn period_ms(r: &RunResult) -> f64 { r.summary.dominant_period_ms }
+fn loss_ms(r: &RunResult) -> f64 { r.summary.loss_of_contact_ms }
+fn peak_abs(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max(b.abs())) }
+fn peak_dev(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max((b - v[0]).abs())) }
+fn mm(v: f64) -> f64 { v * 1e3 }
+
+fn sec43() -> Vec<Quantity> {
+    let q = |name, unit, thesis, extract: Extract, note| Quantity { name, unit, thesis, extract, note };
+    vec![
+        q("static wheel 1L displacement", "mm", 1.15, |r| mm(r.series.col("wheel_disp_1L_m")[0]), "Fig 4.4a steady deflection"),
+        q("max wheel 1L displacement", "mm", 1.24, |r| mm(r.series.col("wheel_disp_1L_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.4a"),
+        q("peak wheel 1L velocity", "m/s", 0.128, |r| peak_abs(r.series.col("wheel_vel_1L_m_s")), "Fig 4.5a"),
+        q("peak wheel 1R velocity", "m/s", 0.046, |r| peak_abs(r.series.col("wheel_vel_1R_m_s")), "Fig 4.5b"),
+        q("peak wheel 1L acceleration", "g", 33.32, |r| r.summary.peak_wheel_accel_g["1L"], "Fig 4.6a"),
+        q("peak wheel 1R acceleration", "g", 10.24, |r| r.summary.peak_wheel_accel_g["1R"], "Fig 4.6b"),
+        q("excitation frequency (wheel 1L accel)", "Hz", 588.2, |r| {
+            let s = &r.series;
+            1e3 / crate::simulate::dominant_period_ms(s.col("t_s"), s.col("wheel_acc_1L_m_s2"), r.summary.strike_time_s - 0.005, 0.03, 100.0, 3000.0)
+        }, "Fig 4.6: spectral peak (100–3000 Hz) of the wheel acceleration in 30 ms from 5 ms before the strike"),
+        q("peak wheelset 1 roll acceleration", "rad/s2", 250.0, |r| peak_dev(r.series.col("wheelset1_roll_acc_rad_s2")), "Fig 4.9"),
+        q("static wheelset displacement", "mm", 1.14, |r| mm(r.series.col("wheelset4_bounce_m")[0]), "Fig 4.10"),
+        q("max wheelset 1 displacement", "mm", 1.18, |r| mm(r.series.col("wheelset1_bounce_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.10"),
+        q("max wheelset 2 displacement", "mm", 1.17, |r| mm(r.series.col("wheelset2_bounce_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.10"),
+        q("peak wheelset 1 roll", "rad", 6.32e-5, |r| peak_abs(r.series.col("wheelset1_roll_rad")), "Fig 4.11"),
+        q("peak wheelset 2 roll", "rad", 3.95e-5, |r| peak_abs(r.series.col("wheelset2_roll_rad")), "Fig 4.11"),
+        q("static front bogie bounce", "mm", 1.275, |r| mm(r.series.col("bogie1_bounce_m")[0]), "Fig 4.12"),
+        q("max front bogie bounce", "mm", 1.305, |r| mm(r.series.col("bogie1_bounce_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.12"),
+        q("peak front bogie pitch", "rad", 2.61e-5, |r| peak_abs(r.series.col("bogie1_pitch_rad")), "Fig 4.13"),
+        q("peak front bogie roll", "rad", 3.56e-5, |r| peak_abs(r.series.col("bogie1_roll_rad")), "Fig 4.14"),
+        q("peak left rail acceleration at x = 30 m", "g", 219.0, |r| r.summary.peak_rail_accel_g["L"], "Fig 4.16"),
+    ]
+}
+
+/// All built-in cases.
+pub fn registry() -> Vec<Case> {
+    let sd = |name, pad, ballast, thesis_if: f64, fig| {
+        let mut quantities = vec![Quantity { name: "impact factor", unit: "-", thesis: thesis_if, extract: impact_factor, note: fig }];
+        if pad == "nonlinear" && ballast == "nonlinear" {
+            quantities.push(Quantity { name: "dominant period", unit: "ms", thesis: 4.1, extract: period_ms, note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike" });
+            quantities.push(Quantity { name: "loss of contact", unit: "ms", thesis: 2.7, extract: loss_ms, note: "Fig 4.1" });
+        }
+        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", scenario: sd_scenario(pad, ballast), quantities }
+    };
+    vec![
+        sd("sun-dhanasekar/linear", "linear", "linear", 4.5, "Fig 4.1a"),
+        sd("sun-dhanasekar/lpad-nlballast", "linear", "nonlinear", 4.18, "Fig 4.1b"),
+        sd("sun-dhanasekar/nlpad-lballast", "nonlinear", "linear", 4.12, "Fig 4.1c"),
+        sd("sun-dhanasekar/nonlinear", "nonlinear", "nonlinear", 3.9, "Fig 4.1d"),
+        Case {
+            name: "single-flat-100kmh",
+            source: "Sec. 4.3, Tables 4.2-4.3, Figs 4.4-4.16",
+            scenario: "vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\n\
+                       duration_s = 0.09\n[[flat]]\nwheel = \"1L\"\nlength_mm = 50\ndepth_mm = 0.35\n"
+                .into(),
+            quantities: sec43(),
+        },
+    ]
+}
+
+/// Runs a case's scenario with the given settings.
+pub fn run_case(case: &Case, settings: Settings) -> Result<RunResult> {
+    let mut sc = Scenario::from_toml(&case.scenario, case.name)?;
+    sc.settings = settings;
+    let (cfg, opts) = sc.build()?;
+    let mut model = Model::new(cfg);
+    run(&mut model, &opts)
+}
+
+/// Evaluates a case at thesis settings and, when asked, at converged settings.
+pub fn evaluate(case: &Case, converged: bool) -> Result<Vec<Row>> {
+    let ours = run_case(case, Settings::Thesis)?;
+    let conv = if converged { Some(run_case(case, Settings::Converged)?) } else { None };
+    Ok(case
+        .quantities
+        .iter()
+        .map(|q| {
+            let o = (q.extract)(&ours);
+            Row {
+                case: case.name.into(),
+                quantity: q.name.into(),
+                unit: q.unit.into(),
+                thesis: q.thesis,
+                ours: o,
+                ours_converged: conv.as_ref().map(|c| (q.extract)(c)),
+                delta_pct: 100.0 * (o - q.thesis) / q.thesis,
+                note: q.note.into(),
+            }
+        })
+        .collect())
+}
+
