@@ -50,6 +50,23 @@ enum Command {
         #[arg(long)]
         thesis_only: bool,
     },
+    /// Convergence study of one built-in case: impact factor and peaks vs modes, dt and rail shear modulus.
+    Convergence {
+        #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
+        case: String,
+        /// Deflection modes per rail to try.
+        #[arg(long, value_delimiter = ',', default_value = "100,200,400,800,1600")]
+        modes: Vec<usize>,
+        /// Time steps to try (s).
+        #[arg(long, value_delimiter = ',', default_value = "2e-5")]
+        dt: Vec<f64>,
+        /// Rail shear moduli to try (Pa): printed 8.1e9 and steel's 8.1e10.
+        #[arg(long, value_delimiter = ',', default_value = "8.1e9,8.1e10")]
+        shear_modulus: Vec<f64>,
+        /// Rotation modes above this frequency are condensed (Hz); 0 keeps them all.
+        #[arg(long, default_value_t = 5000.0)]
+        rotary_cutoff_hz: f64,
+    },
 }
 
 fn io(context: String) -> impl FnOnce(std::io::Error) -> Error {
@@ -147,12 +164,56 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
     Ok(())
 }
 
+fn convergence(case: &str, modes: &[usize], dts: &[f64], gs: &[f64], cutoff: f64) -> Result<()> {
+    let all = cases::registry();
+    let c = all.iter().find(|c| c.name == case).ok_or_else(|| railfmu::InputError::Invalid { field: "--case".into(), reason: format!("unknown case `{case}`") })?;
+    let base = Scenario::from_toml(&c.scenario, c.name)?;
+    let mut grid = Vec::new();
+    for &g in gs {
+        for &dt in dts {
+            for &m in modes {
+                grid.push((g, dt, m));
+            }
+        }
+    }
+    let pb = progress(grid.len());
+    let rows: Vec<String> = grid.par_iter().map(|&(g, dt, m)| -> String {
+        let row = || -> Result<String> {
+        let mut sc = base.clone();
+        sc.modes = Some(m);
+        sc.dt_s = Some(dt);
+        sc.rotary_cutoff_hz = (cutoff > 0.0).then_some(cutoff);
+        let mut t = toml::Table::new();
+        t.insert("preset".into(), toml::Value::String(match &sc.track { railfmu::scenario::PresetOr::Name(n) => n.clone(), _ => "thesis-4.1".into() }));
+        t.insert("rail_shear_modulus_pa".into(), toml::Value::Float(g));
+        sc.track = railfmu::scenario::PresetOr::Table(t);
+        let (cfg, opts) = sc.build()?;
+        let mut model = Model::new(cfg);
+        let r = run(&mut model, &opts)?;
+        pb.inc(1);
+        let s = &r.summary;
+        let w = &s.defective_wheel;
+        Ok(format!("| {g:.2e} | {dt:.3e} | {m} | {} | {:.4} | {:.2} | {:.1} | {:.3} | {:.3} | {:.2} |", s.rotation_modes, s.impact_factor, s.peak_wheel_accel_g[w], s.peak_rail_accel_g["L"], s.static_wheel_deflection_mm, s.loss_of_contact_ms, s.wall_time_s))
+        };
+        row().unwrap_or_else(|e| format!("| {g:.2e} | {dt:.3e} | {m} | – | error: {e} | | | | | |"))
+    }).collect();
+    pb.finish_and_clear();
+    println!("case {case}, rotary cut-off {cutoff} Hz\n");
+    println!("| G (Pa) | dt (s) | modes | rotation modes | impact factor | peak wheel accel (g) | peak rail accel L (g) | static wheel defl. (mm) | loss of contact (ms) | wall (s) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        println!("{r}");
+    }
+    Ok(())
+}
+
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate { scenario, out } => simulate(scenario, out),
         Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
         Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
+        Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

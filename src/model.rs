@@ -424,3 +424,35 @@ impl Model {
         &self.shape[w]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Simply supported Timoshenko beam, no foundation, midspan point load P:
+    /// w(L/2) = P L³ / (48 EI) + P L / (4 κGA). The modal series converges like 1/K (shear kink).
+    #[test]
+    fn modal_static_deflection_matches_timoshenko_closed_form() {
+        let mut t = TrackParams::thesis_4_1();
+        t.foundation_shear_n = 0.0;
+        t.length_m = 6.0;
+        let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+        let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
+        let exact = t.length_m.powi(3) / (48.0 * ei) + t.length_m / (4.0 * ka);
+        let k = 40_000;
+        let rm = RailModes::new(&t, k);
+        let w: f64 = (0..k).map(|m| (rm.alpha[m] * 0.5 * t.length_m).sin().powi(2) * rm.load_scale / rm.a_eff[m]).sum();
+        assert!((w / exact - 1.0).abs() < 1e-4, "modal {w:e} vs closed form {exact:e}");
+    }
+
+    #[test]
+    fn shape_recurrence_matches_sine() {
+        let m = crate::testing::small_model(400);
+        let mut s = vec![0.0; 400];
+        m.fill_shape(29.37, &mut s);
+        for (k, v) in s.iter().enumerate() {
+            let exact = ((k + 1) as f64 * PI * 29.37 / 60.0).sin();
+            assert!((v - exact).abs() < 1e-11, "mode {}: {v} vs {exact}", k + 1);
+        }
+    }
+}

@@ -274,9 +274,25 @@ impl Support {
     }
 
     /// Total force (N): elastic plus viscous, at compression `z_m` and compression rate `zdot_m_s`.
+    /// Evaluates the stiffness once (the hot path of the right-hand side).
     #[inline]
     pub fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
-        self.elastic_force(z_m) + self.damping(z_m) * zdot_m_s
+        match *self {
+            Support::Linear { k_n_m, c_n_s_m } => k_n_m * z_m + c_n_s_m * zdot_m_s,
+            Support::Pad { k0_n_m, b_1_m, eta, mass_kg, law } => {
+                let k = k0_n_m * (b_1_m * z_m).exp();
+                let elastic = match law {
+                    ForceLaw::Secant => k * z_m,
+                    // (K − k₀)/b = k₀ (e^{bz} − 1)/b; the cancellation costs < 1e-12 relative here.
+                    ForceLaw::Tangent if b_1_m * z_m.abs() > 1e-4 => (k - k0_n_m) / b_1_m,
+                    ForceLaw::Tangent => self.elastic_force(z_m),
+                };
+                elastic + eta * (mass_kg * k).sqrt() * zdot_m_s
+            }
+            Support::Ballast { eta, mass_kg, .. } => {
+                self.elastic_force(z_m) + eta * (mass_kg * self.stiffness(z_m)).sqrt() * zdot_m_s
+            }
+        }
     }
 }
 
@@ -292,6 +308,19 @@ mod tests {
                 let h = 1e-8;
                 let d = (s.elastic_force(z + h) - s.elastic_force(z - h)) / (2.0 * h);
                 assert!((d / s.stiffness(z) - 1.0).abs() < 1e-6, "z={z}: dF/dz={d}, K={}", s.stiffness(z));
+            }
+        }
+    }
+
+    #[test]
+    fn fused_force_equals_elastic_plus_viscous() {
+        let t = TrackParams::thesis_4_1();
+        for law in [ForceLaw::Tangent, ForceLaw::Secant] {
+            for s in [Support::pad(&t, Law::Nonlinear, law), Support::ballast(&t, Law::Nonlinear, law), Support::pad(&t, Law::Linear, law)] {
+                for z in [-3e-4, -1e-9, 0.0, 2e-9, 1e-4, 8e-4] {
+                    let want = s.elastic_force(z) + s.damping(z) * 0.37;
+                    assert!((s.force(z, 0.37) - want).abs() <= 1e-9 * want.abs().max(1.0), "z={z}");
+                }
             }
         }
     }
