@@ -19,6 +19,24 @@ pub enum InputError {
     UnknownPreset { field: String, name: String, known: String },
 }
 
+impl InputError {
+    /// The same error with the field's leading `from` replaced by `to` (e.g. `flat.` → `flat[2].`).
+    pub fn with_field_prefix(self, from: &str, to: &str) -> Self {
+        let fix = |f: String| match f.strip_prefix(from) {
+            Some(rest) => format!("{to}{rest}"),
+            None => f,
+        };
+        match self {
+            InputError::NotFinite { field, value } => InputError::NotFinite { field: fix(field), value },
+            InputError::NotPositive { field, value } => InputError::NotPositive { field: fix(field), value },
+            InputError::Negative { field, value } => InputError::Negative { field: fix(field), value },
+            InputError::Invalid { field, reason } => InputError::Invalid { field: fix(field), reason },
+            InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset { field: fix(field), name, known },
+            e @ InputError::UnknownWheel(_) => e,
+        }
+    }
+}
+
 /// Everything that can stop a railfmu computation.
 #[derive(Debug, Error)]
 pub enum Error {

@@ -185,12 +185,8 @@ impl Scenario {
         for (i, f) in self.flats.iter().enumerate() {
             let wheel = wheel_index(&f.wheel)?;
             let depth = f.depth_mm.map(|d| finite(&format!("flat[{i}].depth_mm"), d).map(mm_to_m)).transpose()?;
-            let flat = Flat::new(wheel, mm_to_m(f.length_mm), depth, deg_to_rad(f.phase_deg), f.shape, r).map_err(|e| match e {
-                InputError::Invalid { field, reason } => InputError::Invalid { field: field.replace("flat.", &format!("flat[{i}].")), reason },
-                InputError::NotPositive { field, value } => InputError::NotPositive { field: field.replace("flat.", &format!("flat[{i}].")), value },
-                InputError::NotFinite { field, value } => InputError::NotFinite { field: field.replace("flat.", &format!("flat[{i}].")), value },
-                other => other,
-            })?;
+            let flat = Flat::new(wheel, mm_to_m(f.length_mm), depth, deg_to_rad(f.phase_deg), f.shape, r)
+                .map_err(|e| e.with_field_prefix("flat.", &format!("flat[{i}].")))?;
             flats.push(flat);
         }
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);

@@ -100,13 +100,14 @@ pub const HEADER: &str = "index,speed_kmh,flat_length_mm,flat_depth_mm,load_kn,p
 /// Runs one point; a failed run becomes a row with its error, so one bad point does not stop a sweep.
 pub fn run_point(p: &Point) -> String {
     let s = &p.scenario;
-    let (len, depth) = match s.build() {
+    let built = s.build();
+    let (len, depth) = match &built {
         Ok((cfg, _)) => cfg.flats.first().map_or((0.0, 0.0), |f| (f.length_m * 1e3, f.depth_m * 1e3)),
         Err(_) => (f64::NAN, f64::NAN),
     };
     let law = |l: Law| if l == Law::Linear { "linear" } else { "nonlinear" };
     let prefix = format!("{},{},{:.4},{:.5},{},{},{}", p.index, s.speed_kmh, len, depth, s.static_wheel_load_kn, law(s.pad), law(s.ballast));
-    let result = s.build().map_err(Error::from).and_then(|(cfg, opts)| {
+    let result = built.map_err(Error::from).and_then(|(cfg, opts)| {
         let mut m = Model::new(cfg);
         run(&mut m, &opts)
     });
