@@ -15,7 +15,7 @@
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
 use crate::contact::hertz_force;
 use crate::flat::{ContactInput, Flat, WheelProfile};
-use crate::kernels::Kernels;
+use crate::kernels::PadBasis;
 use crate::track::{ForceLaw, Law, Support, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
 use std::f64::consts::PI;
@@ -128,10 +128,8 @@ pub struct Model {
     profiles: Vec<WheelProfile>,
     pad: Support,
     ballast: Support,
-    /// Sleeper mode shapes sin(α_k x_i): points × modes and modes × points, row-major.
-    s: Vec<f64>,
-    st: Vec<f64>,
-    kernels: Kernels,
+    /// Sleeper mode shapes sin(α_k x_i), folded.
+    basis: PadBasis,
     // Work buffers.
     z: [Vec<f64>; 2],
     zd: [Vec<f64>; 2],
@@ -174,16 +172,8 @@ impl Model {
             .collect();
         let n = t.sleepers;
         let k = cfg.modes;
-        let mut s = vec![0.0; n * k];
-        let mut st = vec![0.0; k * n];
-        for i in 0..n {
-            let xi = t.sleeper_position_m(i);
-            for m in 0..k {
-                let val = (modes_c.alpha[m] * xi).sin();
-                s[i * k + m] = val;
-                st[m * n + i] = val;
-            }
-        }
+        let xs: Vec<f64> = (0..n).map(|i| t.sleeper_position_m(i)).collect();
+        let basis = PadBasis::new(&modes_c.alpha, &xs, t.length_m);
         Self {
             layout,
             veh_mass: v.mass_diagonal(),
@@ -194,9 +184,7 @@ impl Model {
             profiles,
             pad: Support::pad(t, cfg.pad, cfg.force_law),
             ballast: Support::ballast(t, cfg.ballast, cfg.force_law),
-            s,
-            st,
-            kernels: Kernels::default(),
+            basis,
             z: [vec![0.0; n], vec![0.0; n]],
             zd: [vec![0.0; n], vec![0.0; n]],
             f: [vec![0.0; n], vec![0.0; n]],
@@ -289,8 +277,25 @@ impl Model {
         w2.sqrt()
     }
 
-    /// The right-hand side ẏ = f(t, y). Allocation-free.
+    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA too and chosen at run
+    /// time (the results differ only in rounding).
     pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.basis.fma() {
+            // SAFETY: the basis detected the features at construction.
+            return unsafe { self.rhs_fma(t_s, y, dy) };
+        }
+        self.rhs_inline(t_s, y, dy)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_inline(t_s, y, dy)
+    }
+
+    #[inline(always)]
+    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
         let l = self.layout;
         let np = l.npos();
         let (x, v) = y.split_at(np);
@@ -304,9 +309,7 @@ impl Model {
         {
             let [z0, z1] = &mut self.z;
             let [zd0, zd1] = &mut self.zd;
-            self.kernels.gather4(
-                &self.st,
-                n,
+            self.basis.gather4(
                 [&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k], &v[l.q(0)..l.q(0) + k], &v[l.q(1)..l.q(1) + k]],
                 [z0, z1, zd0, zd1],
             );
@@ -314,7 +317,7 @@ impl Model {
 
         // Pads, ballast and sleepers.
         let (zs0, ph0) = (l.zs(), l.phis());
-        let (ms, js) = (tp.sleeper_mass_kg, tp.sleeper_roll_inertia_kg_m2);
+        let (inv_ms, ls_inv_js) = (1.0 / tp.sleeper_mass_kg, ls / tp.sleeper_roll_inertia_kg_m2);
         for i in 0..n {
             let (zs, ph, zsd, phd) = (x[zs0 + i], x[ph0 + i], v[zs0 + i], v[ph0 + i]);
             let (seat_l, seat_r) = (zs - ls * ph, zs + ls * ph);
@@ -325,12 +328,12 @@ impl Model {
             let br = self.ballast.force(seat_r, seat_rd);
             self.f[0][i] = fl;
             self.f[1][i] = fr;
-            dv[zs0 + i] = (fl + fr - bl - br) / ms; // eq. 3.39
-            dv[ph0 + i] = ls * (fr - fl + bl - br) / js; // eq. 3.46
+            dv[zs0 + i] = (fl + fr - bl - br) * inv_ms; // eq. 3.39
+            dv[ph0 + i] = (fr - fl + bl - br) * ls_inv_js; // eq. 3.46
         }
         {
             let [g0, g1] = &mut self.g;
-            self.kernels.scatter2(&self.s, k, [&self.f[0], &self.f[1]], [g0, g1]);
+            self.basis.scatter2([&self.f[0], &self.f[1]], [g0, g1]);
         }
 
         // Wheel–rail contact (eq. 3.61, 3.67).

@@ -280,14 +280,16 @@ impl Support {
         match *self {
             Support::Linear { k_n_m, c_n_s_m } => k_n_m * z_m + c_n_s_m * zdot_m_s,
             Support::Pad { k0_n_m, b_1_m, eta, mass_kg, law } => {
-                let k = k0_n_m * (b_1_m * z_m).exp();
+                // One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
+                let e = (0.5 * b_1_m * z_m).exp();
+                let k = k0_n_m * e * e;
                 let elastic = match law {
                     ForceLaw::Secant => k * z_m,
                     // (K − k₀)/b = k₀ (e^{bz} − 1)/b; the cancellation costs < 1e-12 relative here.
                     ForceLaw::Tangent if b_1_m * z_m.abs() > 1e-4 => (k - k0_n_m) / b_1_m,
                     ForceLaw::Tangent => self.elastic_force(z_m),
                 };
-                elastic + eta * (mass_kg * k).sqrt() * zdot_m_s
+                elastic + eta * (mass_kg * k0_n_m).sqrt() * e * zdot_m_s
             }
             Support::Ballast { eta, mass_kg, .. } => {
                 self.elastic_force(z_m) + eta * (mass_kg * self.stiffness(z_m)).sqrt() * zdot_m_s
