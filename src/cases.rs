@@ -1,20 +1,39 @@
-//! Built-in validation cases: every number chapter 4 reports for the coupled model, with its inputs and
-//! its source. One registry, used by `railfmu validate`, the tests and the report.
+//! Built-in validation cases: every number the thesis reports, with its inputs and its source. One
+//! registry, used by `railfmu validate`, the tests and the report.
+use crate::contact::HERTZ_CONSTANT_N_M15;
 use crate::error::Result;
 use crate::model::Model;
 use crate::scenario::{Scenario, Settings};
 use crate::simulate::{run, RunResult};
+use crate::track::TrackParams;
+use crate::track_modes::{dsm_frequencies, SupportReading, TrackEigenModel};
+use crate::vehicle::VehicleParams;
+use crate::vehicle_modes::{vehicle_modes, MatrixSource};
 use serde::Serialize;
 
 /// How a quantity is read from a run.
 pub type Extract = fn(&RunResult) -> f64;
+
+/// How a case computes its numbers.
+pub enum Compute {
+    /// A coupled simulation of this scenario; each quantity reads the run with its [`Read::Run`].
+    Run(String),
+    /// A direct computation giving one value per quantity ([`Read::Value`] indexes it).
+    Direct(fn(Settings) -> Result<Vec<f64>>),
+}
+
+/// Where a quantity's value comes from.
+pub enum Read {
+    Run(Extract),
+    Value(usize),
+}
 
 /// A thesis number and how to compute ours.
 pub struct Quantity {
     pub name: &'static str,
     pub unit: &'static str,
     pub thesis: f64,
-    pub extract: Extract,
+    pub read: Read,
     pub note: &'static str,
 }
 
@@ -22,8 +41,18 @@ pub struct Quantity {
 pub struct Case {
     pub name: &'static str,
     pub source: &'static str,
-    pub scenario: String,
+    pub compute: Compute,
     pub quantities: Vec<Quantity>,
+}
+
+impl Case {
+    /// The scenario of a simulation case.
+    pub fn scenario(&self) -> Option<&str> {
+        match &self.compute {
+            Compute::Run(s) => Some(s),
+            Compute::Direct(_) => None,
+        }
+    }
 }
 
 /// One row of the validation table.
@@ -55,7 +84,7 @@ fn peak_dev(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max((b - v[0]).a
 fn mm(v: f64) -> f64 { v * 1e3 }
 
 fn sec43() -> Vec<Quantity> {
-    let q = |name, unit, thesis, extract: Extract, note| Quantity { name, unit, thesis, extract, note };
+    let q = |name, unit, thesis, extract: Extract, note| Quantity { name, unit, thesis, read: Read::Run(extract), note };
     vec![
         q("static wheel 1L displacement", "mm", 1.15, |r| mm(r.series.col("wheel_disp_1L_m")[0]), "Fig 4.4a steady deflection"),
         q("max wheel 1L displacement", "mm", 1.24, |r| mm(r.series.col("wheel_disp_1L_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.4a"),
@@ -84,12 +113,12 @@ fn sec43() -> Vec<Quantity> {
 /// All built-in cases.
 pub fn registry() -> Vec<Case> {
     let sd = |name, pad, ballast, thesis_if: f64, fig| {
-        let mut quantities = vec![Quantity { name: "impact factor", unit: "-", thesis: thesis_if, extract: impact_factor, note: fig }];
+        let mut quantities = vec![Quantity { name: "impact factor", unit: "-", thesis: thesis_if, read: Read::Run(impact_factor), note: fig }];
         if pad == "nonlinear" && ballast == "nonlinear" {
-            quantities.push(Quantity { name: "dominant period", unit: "ms", thesis: 4.1, extract: period_ms, note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike" });
-            quantities.push(Quantity { name: "loss of contact", unit: "ms", thesis: 2.7, extract: loss_ms, note: "Fig 4.1" });
+            quantities.push(Quantity { name: "dominant period", unit: "ms", thesis: 4.1, read: Read::Run(period_ms), note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike" });
+            quantities.push(Quantity { name: "loss of contact", unit: "ms", thesis: 2.7, read: Read::Run(loss_ms), note: "Fig 4.1" });
         }
-        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", scenario: sd_scenario(pad, ballast), quantities }
+        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", compute: Compute::Run(sd_scenario(pad, ballast)), quantities }
     };
     vec![
         sd("sun-dhanasekar/linear", "linear", "linear", 4.5, "Fig 4.1a"),
@@ -99,43 +128,114 @@ pub fn registry() -> Vec<Case> {
         Case {
             name: "single-flat-100kmh",
             source: "Sec. 4.3, Tables 4.2-4.3, Figs 4.4-4.16",
-            scenario: "vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\n\
+            compute: Compute::Run("vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\n\
                        duration_s = 0.09\n[[flat]]\nwheel = \"1L\"\nlength_mm = 50\ndepth_mm = 0.35\n"
-                .into(),
+                .into()),
             quantities: sec43(),
         },
+        Case { name: "vehicle-modes", source: "Sec. 3.6.1, Table 3.1, Table 3.2", compute: Compute::Direct(vehicle_table_3_2), quantities: table_3_2() },
+        Case { name: "track-modes", source: "Sec. 3.6.2, Table 3.3, Fig 3.6", compute: Compute::Direct(track_fig_3_6), quantities: fig_3_6() },
     ]
 }
 
-/// Runs a case's scenario with the given settings.
+/// Table 3.2: (natural Hz, damped Hz, dominant mode as printed).
+const TABLE_3_2: [(f64, f64, &str); 13] = [
+    (2.0308, 2.0301, "car body roll"),
+    (2.7544, 2.7528, "car body bounce"),
+    (4.7818, 4.7818, "car body pitch"),
+    (137.4785, 137.3983, "front bogie roll"),
+    (137.5231, 137.3984, "rear bogie roll"),
+    (156.1791, 155.7443, "front bogie bounce"),
+    (156.0906, 155.7442, "rear bogie bounce"),
+    (312.0656, 312.0656, "axle bounce (j = 1, 2)"),
+    (346.8085, 345.8302, "axle bounce (j = 3, 4)"),
+    (405.1506, 405.1506, "front bogie pitch"),
+    (405.1506, 405.1506, "rear bogie pitch"),
+    (407.6833, 407.6833, "axle roll (j = 1, 2)"),
+    (423.5512, 423.1655, "axle roll (j = 3, 4)"),
+];
+
+fn table_3_2() -> Vec<Quantity> {
+    const NOTE: &str = "Table 3.2; our mode nearest in natural frequency. Thesis settings = K_v, C_v as printed (sign-flipped); converged = consistent matrices (V9)";
+    let mut q: Vec<Quantity> = Vec::new();
+    for (i, (hz, damped, name)) in TABLE_3_2.iter().enumerate() {
+        q.push(Quantity { name, unit: "Hz", thesis: *hz, read: Read::Value(2 * i), note: NOTE });
+        q.push(Quantity { name: "  damped", unit: "Hz", thesis: *damped, read: Read::Value(2 * i + 1), note: NOTE });
+    }
+    q
+}
+
+fn vehicle_table_3_2(settings: Settings) -> Result<Vec<f64>> {
+    let source = if settings == Settings::Thesis { MatrixSource::Printed } else { MatrixSource::Consistent };
+    let modes = vehicle_modes(&VehicleParams::freight(), 103e3, HERTZ_CONSTANT_N_M15, source)?;
+    Ok(TABLE_3_2
+        .iter()
+        .flat_map(|(hz, _, _)| {
+            let m = modes.iter().min_by(|a, b| (a.hz - hz).abs().total_cmp(&(b.hz - hz).abs())).expect("17 modes");
+            [m.hz, m.damped_hz]
+        })
+        .collect())
+}
+
+/// Fig 3.6: the first 10 track frequencies (Hz).
+const FIG_3_6: [f64; 10] = [161.54, 165.68, 175.86, 179.84, 187.80, 193.53, 201.49, 206.10, 213.26, 218.52];
+
+fn fig_3_6() -> Vec<Quantity> {
+    const NAMES: [&str; 10] = ["track mode 1", "track mode 2", "track mode 3", "track mode 4", "track mode 5", "track mode 6", "track mode 7", "track mode 8", "track mode 9", "track mode 10"];
+    const NOTE: &str = "Fig 3.6; dynamic stiffness + Wittrick–Williams, pinned 60 m rail on 100 sleepers. Thesis settings = K_s of eq. 3.130 under the sleeper, converged = K_b. No reading tried reproduces it (T14)";
+    FIG_3_6.iter().zip(NAMES).enumerate().map(|(i, (hz, name))| Quantity { name, unit: "Hz", thesis: *hz, read: Read::Value(i), note: NOTE }).collect()
+}
+
+fn track_fig_3_6(settings: Settings) -> Result<Vec<f64>> {
+    let reading = if settings == Settings::Thesis { SupportReading::PrintedKs } else { SupportReading::Ballast };
+    dsm_frequencies(&TrackEigenModel::new(&TrackParams::thesis_4_3(), None, reading)?, FIG_3_6.len())
+}
+
+/// Runs a simulation case's scenario with the given settings.
 pub fn run_case(case: &Case, settings: Settings) -> Result<RunResult> {
-    let mut sc = Scenario::from_toml(&case.scenario, case.name)?;
+    let text = case.scenario().expect("run_case on a simulation case");
+    let mut sc = Scenario::from_toml(text, case.name)?;
     sc.settings = settings;
     let (cfg, opts) = sc.build()?;
     let mut model = Model::new(cfg);
     run(&mut model, &opts)
 }
 
-/// Evaluates a case at thesis settings and, when asked, at converged settings.
-pub fn evaluate(case: &Case, converged: bool) -> Result<Vec<Row>> {
-    let ours = run_case(case, Settings::Thesis)?;
-    let conv = if converged { Some(run_case(case, Settings::Converged)?) } else { None };
+/// A case's values, one per quantity, at the given settings.
+pub fn values(case: &Case, settings: Settings) -> Result<Vec<f64>> {
+    let direct = match &case.compute {
+        Compute::Run(_) => None,
+        Compute::Direct(f) => Some(f(settings)?),
+    };
+    let run = if direct.is_none() { Some(run_case(case, settings)?) } else { None };
     Ok(case
         .quantities
         .iter()
-        .map(|q| {
-            let o = (q.extract)(&ours);
-            Row {
-                case: case.name.into(),
-                quantity: q.name.into(),
-                unit: q.unit.into(),
-                thesis: q.thesis,
-                ours: o,
-                ours_converged: conv.as_ref().map(|c| (q.extract)(c)),
-                delta_pct: 100.0 * (o - q.thesis) / q.thesis,
-                note: q.note.into(),
-            }
+        .map(|q| match (&q.read, &run, &direct) {
+            (Read::Run(f), Some(r), _) => f(r),
+            (Read::Value(i), _, Some(v)) => v[*i],
+            _ => unreachable!("case `{}` mixes run and value quantities", case.name),
         })
         .collect())
 }
 
+/// Evaluates a case at thesis settings and, when asked, at converged settings.
+pub fn evaluate(case: &Case, converged: bool) -> Result<Vec<Row>> {
+    let ours = values(case, Settings::Thesis)?;
+    let conv = if converged { Some(values(case, Settings::Converged)?) } else { None };
+    Ok(case
+        .quantities
+        .iter()
+        .enumerate()
+        .map(|(i, q)| Row {
+            case: case.name.into(),
+            quantity: q.name.into(),
+            unit: q.unit.into(),
+            thesis: q.thesis,
+            ours: ours[i],
+            ours_converged: conv.as_ref().map(|c| c[i]),
+            delta_pct: 100.0 * (ours[i] - q.thesis) / q.thesis,
+            note: q.note.into(),
+        })
+        .collect())
+}

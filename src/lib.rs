@@ -10,6 +10,7 @@
 //! ([`statics`]) and integrates with fixed-step RK4 ([`integrate`]).
 //!
 //! Units are SI everywhere inside; [`units`] converts at the edges.
+pub mod banded;
 pub mod cases;
 pub mod contact;
 pub mod error;
@@ -24,7 +25,9 @@ pub mod statics;
 pub mod sweep;
 pub mod testing;
 pub mod track;
+pub mod track_modes;
 pub mod units;
 pub mod vehicle;
+pub mod vehicle_modes;
 
 pub use error::{Error, InputError, Result};

@@ -11,6 +11,8 @@ use railfmu::units::STANDARD_GRAVITY_M_S2;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
+mod commands;
+
 #[derive(Parser)]
 #[command(name = "railfmu", version, about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)")]
 struct Cli {
@@ -50,6 +52,9 @@ enum Command {
         #[arg(long)]
         thesis_only: bool,
     },
+    /// Natural frequencies of the vehicle or the track (thesis 3.6).
+    #[command(subcommand)]
+    Modes(commands::modes::Modes),
     /// Convergence study of one built-in case: impact factor and peaks vs modes, dt and rail shear modulus.
     Convergence {
         #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
@@ -167,7 +172,8 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
 fn convergence(case: &str, modes: &[usize], dts: &[f64], gs: &[f64], cutoff: f64) -> Result<()> {
     let all = cases::registry();
     let c = all.iter().find(|c| c.name == case).ok_or_else(|| railfmu::InputError::Invalid { field: "--case".into(), reason: format!("unknown case `{case}`") })?;
-    let base = Scenario::from_toml(&c.scenario, c.name)?;
+    let text = c.scenario().ok_or_else(|| railfmu::InputError::Invalid { field: "--case".into(), reason: format!("`{case}` is not a simulation case") })?;
+    let base = Scenario::from_toml(text, c.name)?;
     let mut grid = Vec::new();
     for &g in gs {
         for &dt in dts {
@@ -213,6 +219,7 @@ fn main() -> std::process::ExitCode {
         Command::Simulate { scenario, out } => simulate(scenario, out),
         Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
         Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
+        Command::Modes(m) => commands::modes::run(m),
         Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {

@@ -32,7 +32,8 @@ pub enum Settings {
     /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2).
     #[default]
     Thesis,
-    /// 800 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s.
+    /// 1600 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s: doubling the modes
+    /// again changes the impact factor by < 1 % (validation/convergence-*.md).
     Converged,
 }
 
@@ -41,7 +42,7 @@ impl Settings {
     pub fn numerics(self) -> (usize, f64, Option<f64>) {
         match self {
             Settings::Thesis => (100, 4.615e-5, None),
-            Settings::Converged => (800, 2e-5, Some(5_000.0)),
+            Settings::Converged => (1600, 2e-5, Some(5_000.0)),
         }
     }
 }

@@ -1,0 +1,2 @@
+//! Subcommands of the `railfmu` binary beyond simulate / sweep / validate.
+pub mod modes;
