@@ -11,6 +11,8 @@
 //!
 //! Units are SI everywhere inside; [`units`] converts at the edges.
 pub mod banded;
+pub mod beam;
+pub mod beam_modal;
 pub mod cases;
 pub mod contact;
 pub mod error;

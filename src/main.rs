@@ -2,7 +2,7 @@
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use railfmu::cases::{self, Row};
-use railfmu::error::{Error, Result};
+use railfmu::error::Result;
 use railfmu::model::Model;
 use railfmu::scenario::Scenario;
 use railfmu::simulate::run;
@@ -12,6 +12,7 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 mod commands;
+use commands::{io, write};
 
 #[derive(Parser)]
 #[command(name = "railfmu", version, about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)")]
@@ -52,6 +53,9 @@ enum Command {
         #[arg(long)]
         thesis_only: bool,
     },
+    /// Beam on a Winkler / Pasternak foundation under a moving load or mass (thesis ch. 2).
+    #[command(subcommand)]
+    Beam(commands::beam::Beam),
     /// Natural frequencies of the vehicle or the track (thesis 3.6).
     #[command(subcommand)]
     Modes(commands::modes::Modes),
@@ -74,13 +78,6 @@ enum Command {
     },
 }
 
-fn io(context: String) -> impl FnOnce(std::io::Error) -> Error {
-    move |source| Error::Io { context, source }
-}
-
-fn write(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).map_err(io(format!("writing {}", path.display())))
-}
 
 fn simulate(path: &Path, out: &Path) -> Result<()> {
     let (cfg, opts) = Scenario::load(path)?.build()?;
@@ -220,6 +217,7 @@ fn main() -> std::process::ExitCode {
         Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
         Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
         Command::Modes(m) => commands::modes::run(m),
+        Command::Beam(b) => commands::beam::run(b),
         Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {

@@ -7,6 +7,10 @@ pub fn kmh_to_m_s(v_kmh: f64) -> f64 {
     v_kmh / 3.6
 }
 
+pub fn m_s_to_kmh(v_m_s: f64) -> f64 {
+    v_m_s * 3.6
+}
+
 pub fn mm_to_m(x_mm: f64) -> f64 {
     x_mm * 1e-3
 }
