@@ -19,6 +19,7 @@ pub mod error;
 pub mod flat;
 pub mod integrate;
 pub mod kernels;
+pub mod mems;
 pub mod model;
 pub mod plot;
 pub mod scenario;

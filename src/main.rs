@@ -56,6 +56,9 @@ enum Command {
     /// Beam on a Winkler / Pasternak foundation under a moving load or mass (thesis ch. 2).
     #[command(subcommand)]
     Beam(commands::beam::Beam),
+    /// The MEMS accelerometer of the smart wheelset (thesis ch. 7).
+    #[command(subcommand)]
+    Mems(commands::mems::Mems),
     /// Natural frequencies of the vehicle or the track (thesis 3.6).
     #[command(subcommand)]
     Modes(commands::modes::Modes),
@@ -218,6 +221,7 @@ fn main() -> std::process::ExitCode {
         Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
         Command::Modes(m) => commands::modes::run(m),
         Command::Beam(b) => commands::beam::run(b),
+        Command::Mems(m) => commands::mems::run(m),
         Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {

@@ -7,6 +7,7 @@ use crate::simulate::{run, RunResult};
 use serde::Serialize;
 
 mod beam;
+mod mems;
 mod modes;
 
 /// How a quantity is read from a run.
@@ -134,6 +135,7 @@ pub fn registry() -> Vec<Case> {
         },
         modes::vehicle(),
         modes::track(),
+        mems::case(),
     ]);
     cases
 }

@@ -3,6 +3,7 @@ use railfmu::error::{Error, Result};
 use std::path::Path;
 
 pub mod beam;
+pub mod mems;
 pub mod modes;
 
 /// Maps an I/O error to [`Error::Io`] with a context.
