@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 export INSTA_UPDATE=no
-cargo test --release --all-targets
+cargo test --release --workspace --all-targets

@@ -23,7 +23,7 @@ fn step_bench(c: &mut Criterion, name: &str, modes: usize, cutoff: Option<f64>, 
 
 fn benches(c: &mut Criterion) {
     step_bench(c, "rk4_step_thesis_617dof", 100, None, 4.615e-5);
-    step_bench(c, "rk4_step_converged_800modes", 800, Some(5_000.0), 2e-5);
+    step_bench(c, "rk4_step_converged_1600modes", 1600, Some(5_000.0), 2e-5);
 }
 
 criterion_group!(name = coupled; config = Criterion::default().sample_size(20); targets = benches);

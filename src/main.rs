@@ -52,10 +52,16 @@ enum Command {
         /// Skip the converged-settings runs (faster).
         #[arg(long)]
         thesis_only: bool,
+        /// Write the full validation report (markdown + SVGs beside it) here instead of the table.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Beam on a Winkler / Pasternak foundation under a moving load or mass (thesis ch. 2).
     #[command(subcommand)]
     Beam(commands::beam::Beam),
+    /// The smart-wheelset flat-size indicator (thesis ch. 6).
+    #[command(subcommand)]
+    Indicator(commands::indicator::Indicator),
     /// The MEMS accelerometer of the smart wheelset (thesis ch. 7).
     #[command(subcommand)]
     Mems(commands::mems::Mems),
@@ -106,7 +112,7 @@ fn progress(n: usize) -> ProgressBar {
     pb
 }
 
-fn run_sweep(path: &Path, out: &Path, jobs: Option<usize>, shard: Option<&str>) -> Result<()> {
+pub(crate) fn run_sweep(path: &Path, out: &Path, jobs: Option<usize>, shard: Option<&str>) -> Result<()> {
     let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
     let sw = Sweep::from_toml(&text, &path.display().to_string())?;
     let (i, n) = shard.map(sweep::parse_shard).transpose()?.unwrap_or((0, 1));
@@ -134,10 +140,6 @@ fn run_sweep(path: &Path, out: &Path, jobs: Option<usize>, shard: Option<&str>) 
     Ok(())
 }
 
-fn fmt(v: f64) -> String {
-    if v == 0.0 || (1e-2..1e5).contains(&v.abs()) { format!("{v:.4}") } else { format!("{v:.4e}") }
-}
-
 fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
     let all = cases::registry();
     let selected: Vec<_> = all.iter().filter(|c| case.is_none_or(|n| c.name == n)).collect();
@@ -147,7 +149,7 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
     }
     let pb = progress(selected.len());
     let results: Vec<Result<Vec<Row>>> = selected.par_iter().map(|c| {
-        let r = cases::evaluate(c, !thesis_only);
+        let r = cases::evaluate(c, !thesis_only).map(|e| e.rows);
         pb.inc(1);
         r
     }).collect();
@@ -160,11 +162,10 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise"));
         return Ok(());
     }
-    println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | note |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for r in rows {
-        let conv = r.ours_converged.map_or("–".into(), fmt);
-        println!("| {} | {} | {} | {} | {} | {} | {:+.1} | {} |", r.case, r.quantity, r.unit, fmt(r.thesis), fmt(r.ours), conv, r.delta_pct, r.note);
+        println!("| {} {}", r.case, railfmu::report::row_line(&r));
     }
     Ok(())
 }
@@ -218,10 +219,12 @@ fn main() -> std::process::ExitCode {
     let result = match &cli.command {
         Command::Simulate { scenario, out } => simulate(scenario, out),
         Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
-        Command::Validate { case, json, thesis_only } => validate(case.as_deref(), *json, *thesis_only),
+        Command::Validate { report: Some(path), .. } => railfmu::report::write(path),
+        Command::Validate { case, json, thesis_only, report: None } => validate(case.as_deref(), *json, *thesis_only),
         Command::Modes(m) => commands::modes::run(m),
         Command::Beam(b) => commands::beam::run(b),
         Command::Mems(m) => commands::mems::run(m),
+        Command::Indicator(i) => commands::indicator::run(i),
         Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {

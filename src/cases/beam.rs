@@ -17,8 +17,8 @@ const SPEEDS_KMH: [f64; 4] = [44.12, 88.25, 132.38, 176.50];
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "beam/infinite", source: "Sec. 2.3, 2.6.1, Table 2.1, Figs 2.9-2.10", compute: Compute::Direct(infinite), quantities: infinite_q() },
-        Case { name: "beam/modal", source: "Sec. 2.4, 2.6.2, Table 2.1, Figs 2.20-2.25", compute: Compute::Direct(modal), quantities: modal_q() },
+        Case { name: "beam/infinite", source: "Sec. 2.3, 2.6.1, Table 2.1, Figs 2.9-2.10", compute: Compute::Direct(infinite), tolerance_pct: 20.0, quantities: infinite_q() },
+        Case { name: "beam/modal", source: "Sec. 2.4, 2.6.2, Table 2.1, Figs 2.20-2.25", compute: Compute::Direct(modal), tolerance_pct: 5.0, quantities: modal_q() },
     ]
 }
 
@@ -29,8 +29,8 @@ fn q(name: &'static str, unit: &'static str, thesis: f64, i: usize, note: &'stat
 fn infinite_q() -> Vec<Quantity> {
     vec![
         q("critical speed v_cr", "km/h", 44.12 / 0.025, 0, "implied by 44.12 km/h = 0.025 v_cr (sec. 2.6.2); ours √((b + c₁)/a)"),
-        q("Winkler vs Pasternak peak |M|, v/v_cr = 0.99, undamped", "%", 6.0, 1, "Fig 2.9 'around 6 %'; absolute peaks, each model at v/v_cr of its own v_cr (normalised by its own static maximum the difference is 0: B5)"),
-        q("Winkler vs Pasternak peak |w|, v/v_cr = 1, ζ = 0.3", "%", 3.0, 2, "Fig 2.10 'around 3 %'; as above (B5)"),
+        q("Winkler vs Pasternak peak moment, v/v_cr = 0.99, undamped", "%", 6.0, 1, "Fig 2.9 'around 6 %'; absolute peaks, each model at v/v_cr of its own v_cr (normalised by its own static maximum the difference is 0: B5)"),
+        q("Winkler vs Pasternak peak deflection, v/v_cr = 1, ζ = 0.3", "%", 3.0, 2, "Fig 2.10 'around 3 %'; as above (B5)"),
     ]
 }
 

@@ -10,6 +10,7 @@ pub fn case() -> Case {
         name: "mems-design",
         source: "Sec. 7.4-7.6, Table 7.3, eq. 7.4-7.17",
         compute: Compute::Direct(design),
+        tolerance_pct: 1.0,
         quantities: vec![
             q("total spring constant 2K_c", "N/m", 1.1545, 0, "eq. 7.4 with E = 120 GPa, the modulus that reproduces it (M1)"),
             q("proof mass", "kg", 2.924e-10, 1, "plate + 104 fingers from Table 7.3; the printed value is 2K_c/ω₀² at exactly 10 kHz (M2)"),

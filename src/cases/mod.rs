@@ -7,6 +7,7 @@ use crate::simulate::{run, RunResult};
 use serde::Serialize;
 
 mod beam;
+mod indicator;
 mod mems;
 mod modes;
 
@@ -42,6 +43,8 @@ pub struct Case {
     pub source: &'static str,
     pub compute: Compute,
     pub quantities: Vec<Quantity>,
+    /// Agreement with the thesis (± %) that counts as reproduced; the report states it per case.
+    pub tolerance_pct: f64,
 }
 
 impl Case {
@@ -64,10 +67,42 @@ pub struct Row {
     pub ours: f64,
     pub ours_converged: Option<f64>,
     pub delta_pct: f64,
+    pub tolerance_pct: f64,
+    pub status: Status,
+    pub source: String,
     pub note: String,
 }
 
-fn sd_scenario(pad: &str, ballast: &str) -> String {
+/// Agreement of a row with the thesis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// Within the case's tolerance at thesis settings.
+    Reproduced,
+    /// Within tolerance only at converged settings.
+    ReproducedConverged,
+    /// Outside the tolerance: the note and INTERPRETATIONS.md say why.
+    NotReproduced,
+}
+
+impl Status {
+    pub fn label(self) -> &'static str {
+        match self {
+            Status::Reproduced => "reproduced",
+            Status::ReproducedConverged => "reproduced (converged)",
+            Status::NotReproduced => "not reproduced",
+        }
+    }
+}
+
+/// Rows of a case and, for simulation cases, the runs behind them (thesis settings, then converged).
+pub struct Evaluation {
+    pub rows: Vec<Row>,
+    pub runs: Vec<(Settings, RunResult)>,
+}
+
+/// The Sun–Dhanasekar validation scenario (Table 4.1) with the given pad and ballast laws.
+pub fn sd_scenario(pad: &str, ballast: &str) -> String {
     format!(
         "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\npad = \"{pad}\"\nballast = \"{ballast}\"\n\
          speed_kmh = 117\nstatic_wheel_load_kn = 82\nduration_s = 0.075\n\
@@ -117,7 +152,7 @@ pub fn registry() -> Vec<Case> {
             quantities.push(Quantity { name: "dominant period", unit: "ms", thesis: 4.1, read: Read::Run(period_ms), note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike" });
             quantities.push(Quantity { name: "loss of contact", unit: "ms", thesis: 2.7, read: Read::Run(loss_ms), note: "Fig 4.1" });
         }
-        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", compute: Compute::Run(sd_scenario(pad, ballast)), quantities }
+        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", compute: Compute::Run(sd_scenario(pad, ballast)), quantities, tolerance_pct: 10.0 }
     };
     let mut cases = beam::cases();
     cases.extend([
@@ -132,10 +167,12 @@ pub fn registry() -> Vec<Case> {
                        duration_s = 0.09\n[[flat]]\nwheel = \"1L\"\nlength_mm = 50\ndepth_mm = 0.35\n"
                 .into()),
             quantities: sec43(),
+            tolerance_pct: 10.0,
         },
         modes::vehicle(),
         modes::track(),
         mems::case(),
+        indicator::case(),
     ]);
     cases
 }
@@ -150,14 +187,14 @@ pub fn run_case(case: &Case, settings: Settings) -> Result<RunResult> {
     run(&mut model, &opts)
 }
 
-/// A case's values, one per quantity, at the given settings.
-pub fn values(case: &Case, settings: Settings) -> Result<Vec<f64>> {
+/// A case's values, one per quantity, at the given settings, with the run for simulation cases.
+pub fn values(case: &Case, settings: Settings) -> Result<(Vec<f64>, Option<RunResult>)> {
     let direct = match &case.compute {
         Compute::Run(_) => None,
         Compute::Direct(f) => Some(f(settings)?),
     };
     let run = if direct.is_none() { Some(run_case(case, settings)?) } else { None };
-    Ok(case
+    let v = case
         .quantities
         .iter()
         .map(|q| match (&q.read, &run, &direct) {
@@ -165,26 +202,48 @@ pub fn values(case: &Case, settings: Settings) -> Result<Vec<f64>> {
             (Read::Value(i), _, Some(v)) => v[*i],
             _ => unreachable!("case `{}` mixes run and value quantities", case.name),
         })
-        .collect())
+        .collect();
+    Ok((v, run))
 }
 
 /// Evaluates a case at thesis settings and, when asked, at converged settings.
-pub fn evaluate(case: &Case, converged: bool) -> Result<Vec<Row>> {
-    let ours = values(case, Settings::Thesis)?;
-    let conv = if converged { Some(values(case, Settings::Converged)?) } else { None };
-    Ok(case
+pub fn evaluate(case: &Case, converged: bool) -> Result<Evaluation> {
+    let (ours, run_t) = values(case, Settings::Thesis)?;
+    let (conv, run_c) = if converged {
+        let (v, r) = values(case, Settings::Converged)?;
+        (Some(v), r)
+    } else {
+        (None, None)
+    };
+    let within = |x: f64, t: f64| (100.0 * (x - t) / t).abs() <= case.tolerance_pct;
+    let rows = case
         .quantities
         .iter()
         .enumerate()
-        .map(|(i, q)| Row {
-            case: case.name.into(),
-            quantity: q.name.into(),
-            unit: q.unit.into(),
-            thesis: q.thesis,
-            ours: ours[i],
-            ours_converged: conv.as_ref().map(|c| c[i]),
-            delta_pct: 100.0 * (ours[i] - q.thesis) / q.thesis,
-            note: q.note.into(),
+        .map(|(i, q)| {
+            let c = conv.as_ref().map(|c| c[i]);
+            let status = if within(ours[i], q.thesis) {
+                Status::Reproduced
+            } else if c.is_some_and(|c| within(c, q.thesis)) {
+                Status::ReproducedConverged
+            } else {
+                Status::NotReproduced
+            };
+            Row {
+                case: case.name.into(),
+                quantity: q.name.trim().into(),
+                unit: q.unit.into(),
+                thesis: q.thesis,
+                ours: ours[i],
+                ours_converged: c,
+                delta_pct: 100.0 * (ours[i] - q.thesis) / q.thesis,
+                tolerance_pct: case.tolerance_pct,
+                status,
+                source: case.source.into(),
+                note: q.note.into(),
+            }
         })
-        .collect())
+        .collect();
+    let runs = [(Settings::Thesis, run_t), (Settings::Converged, run_c)].into_iter().filter_map(|(s, r)| r.map(|r| (s, r))).collect();
+    Ok(Evaluation { rows, runs })
 }

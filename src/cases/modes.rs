@@ -9,11 +9,11 @@ use crate::vehicle::VehicleParams;
 use crate::vehicle_modes::{vehicle_modes, MatrixSource};
 
 pub fn vehicle() -> Case {
-    Case { name: "vehicle-modes", source: "Sec. 3.6.1, Table 3.1, Table 3.2", compute: Compute::Direct(vehicle_table_3_2), quantities: table_3_2() }
+    Case { name: "vehicle-modes", source: "Sec. 3.6.1, Table 3.1, Table 3.2", compute: Compute::Direct(vehicle_table_3_2), tolerance_pct: 1.0, quantities: table_3_2() }
 }
 
 pub fn track() -> Case {
-    Case { name: "track-modes", source: "Sec. 3.6.2, Table 3.3, Fig 3.6", compute: Compute::Direct(track_fig_3_6), quantities: fig_3_6() }
+    Case { name: "track-modes", source: "Sec. 3.6.2, Table 3.3, Fig 3.6", compute: Compute::Direct(track_fig_3_6), tolerance_pct: 1.0, quantities: fig_3_6() }
 }
 
 /// Table 3.2: (natural Hz, damped Hz, dominant mode as printed).
