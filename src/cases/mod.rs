@@ -25,6 +25,8 @@ pub enum Compute {
 /// Where a quantity's value comes from.
 pub enum Read {
     Run(Extract),
+    /// From the run and a reference run of the same scenario without flats.
+    RunAndReference(fn(&RunResult, &RunResult) -> f64),
     Value(usize),
 }
 
@@ -83,6 +85,8 @@ pub enum Status {
     ReproducedConverged,
     /// Outside the tolerance: the note and INTERPRETATIONS.md say why.
     NotReproduced,
+    /// The thesis prints no number (a regression-only row).
+    NoThesisValue,
 }
 
 impl Status {
@@ -91,6 +95,7 @@ impl Status {
             Status::Reproduced => "reproduced",
             Status::ReproducedConverged => "reproduced (converged)",
             Status::NotReproduced => "not reproduced",
+            Status::NoThesisValue => "no thesis value",
         }
     }
 }
@@ -117,8 +122,21 @@ fn peak_abs(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max(b.abs())) }
 fn peak_dev(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max((b - v[0]).abs())) }
 fn mm(v: f64) -> f64 { v * 1e3 }
 
+/// Settling time (ms after the strike) of the flat's effect: the last time the difference between the
+/// run and the same run without flats exceeds 5 % of its largest value (N9). The reference removes
+/// the moving-load and sleeper-passing response, which never settles.
+fn settling_ms(r: &RunResult, reference: &RunResult, channel: &str) -> f64 {
+    let (t, y, y0) = (r.series.col("t_s"), r.series.col(channel), reference.series.col(channel));
+    let t0 = r.summary.strike_time_s;
+    let d: Vec<f64> = y.iter().zip(y0).map(|(a, b)| a - b).collect();
+    let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= t0).collect();
+    let peak = after.iter().fold(0.0_f64, |m, &i| m.max(d[i].abs()));
+    after.iter().rev().find(|&&i| d[i].abs() > 0.05 * peak).map_or(0.0, |&i| (t[i] - t0) * 1e3)
+}
+
 fn sec43() -> Vec<Quantity> {
     let q = |name, unit, thesis, extract: Extract, note| Quantity { name, unit, thesis, read: Read::Run(extract), note };
+    let qr = |name, unit, thesis, extract: fn(&RunResult, &RunResult) -> f64, note| Quantity { name, unit, thesis, read: Read::RunAndReference(extract), note };
     vec![
         q("static wheel 1L displacement", "mm", 1.15, |r| mm(r.series.col("wheel_disp_1L_m")[0]), "Fig 4.4a steady deflection"),
         q("max wheel 1L displacement", "mm", 1.24, |r| mm(r.series.col("wheel_disp_1L_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.4a"),
@@ -141,6 +159,16 @@ fn sec43() -> Vec<Quantity> {
         q("peak front bogie pitch", "rad", 2.61e-5, |r| peak_abs(r.series.col("bogie1_pitch_rad")), "Fig 4.13"),
         q("peak front bogie roll", "rad", 3.56e-5, |r| peak_abs(r.series.col("bogie1_roll_rad")), "Fig 4.14"),
         q("peak left rail acceleration at x = 30 m", "g", 219.0, |r| r.summary.peak_rail_accel_g["L"], "Fig 4.16"),
+        qr("wheel 1L displacement recovery", "ms", 15.5, |r, o| settling_ms(r, o, "wheel_disp_1L_m"), "Fig 4.4: 5 % settling after the strike (N9)"),
+        q("wheel displacement oscillation", "Hz", 45.6, |r| {
+            let s = &r.series;
+            1e3 / crate::simulate::dominant_period_ms(s.col("t_s"), s.col("wheel_disp_1L_m"), r.summary.strike_time_s, 0.08, 20.0, 100.0)
+        }, "Fig 4.4: spectral peak (20–100 Hz) of the wheel 1L displacement, 80 ms after the strike (12.5 Hz bins). It is the sleeper-passing frequency v/0.6 m = 46.3 Hz, not a system resonance (N9)"),
+        qr("wheel 1L velocity settling", "ms", 28.3, |r, o| settling_ms(r, o, "wheel_vel_1L_m_s"), "Fig 4.5 (N9)"),
+        qr("wheel 1L acceleration settling", "ms", 16.9, |r, o| settling_ms(r, o, "wheel_acc_1L_m_s2"), "Fig 4.6 (N9)"),
+        qr("wheelset 1 roll settling", "ms", 45.8, |r, o| settling_ms(r, o, "wheelset1_roll_rad"), "Fig 4.11 (N9)"),
+        qr("rail deflection recovery at x = 30 m", "ms", 25.0, |r, o| settling_ms(r, o, "rail_disp_obs_L_m"), "Fig 4.15 (N9)"),
+        qr("left rail acceleration settling at x = 30 m", "ms", 9.5, |r, o| settling_ms(r, o, "rail_acc_obs_L_m_s2"), "Fig 4.16 (N9)"),
     ]
 }
 
@@ -169,12 +197,60 @@ pub fn registry() -> Vec<Case> {
             quantities: sec43(),
             tolerance_pct: 10.0,
         },
+        multi_flat("multi-flat/two-on-1L-45deg", "[[flat]]\nwheel = \"1L\"\nlength_mm = 60\ndepth_mm = 0.45\n[[flat]]\nwheel = \"1L\"\nlength_mm = 60\ndepth_mm = 0.45\nphase_deg = 45\n", two_flats_45()),
+        multi_flat("multi-flat/1L-and-1R", "[[flat]]\nwheel = \"1L\"\nlength_mm = 60\n[[flat]]\nwheel = \"1R\"\nlength_mm = 60\n", pair("1L", "1R")),
+        multi_flat("multi-flat/1L-and-2L", "[[flat]]\nwheel = \"1L\"\nlength_mm = 60\n[[flat]]\nwheel = \"2L\"\nlength_mm = 60\n", pair("1L", "2L")),
         modes::vehicle(),
         modes::track(),
         mems::case(),
         indicator::case(),
     ]);
     cases
+}
+
+/// A chapter 5 multiple-flat case at 100 km/h and 103 kN on the sec. 4.3 vehicle and track.
+fn multi_flat(name: &'static str, flats: &str, quantities: Vec<Quantity>) -> Case {
+    let scenario = format!("vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\nduration_s = 0.09\n{flats}");
+    Case { name, source: "Ch. 5, Figs 5.1-5.20", compute: Compute::Run(scenario), quantities, tolerance_pct: 10.0 }
+}
+
+/// Peak |acceleration| of a wheel in [t₁, t₂] s.
+fn peak_accel_g(r: &RunResult, wheel: &str, t1: f64, t2: f64) -> f64 {
+    let (t, a) = (r.series.col("t_s"), r.series.col(&format!("wheel_acc_{wheel}_m_s2")));
+    (0..t.len()).filter(|&i| t[i] >= t1 && t[i] < t2).fold(0.0_f64, |m, i| m.max(a[i].abs())) / crate::units::STANDARD_GRAVITY_M_S2
+}
+
+/// Second strike of the 45° flat: R φ / v after the first (R = 0.475 m, v = 100 km/h).
+const SECOND_STRIKE_S: f64 = 0.475 * std::f64::consts::FRAC_PI_4 / (100.0 / 3.6);
+
+fn two_flats_45() -> Vec<Quantity> {
+    const N: &str = "Ch. 5 prints no value: the leading and trailing flats' peaks differ 'not significantly' for phase > 45° and L_f ≤ 60 mm. Depth 0.45 mm as printed (eq. 3.51 gives 0.474 mm)";
+    fn lead(r: &RunResult) -> f64 {
+        let t0 = r.summary.strike_time_s;
+        peak_accel_g(r, "1L", t0 - 2e-3, t0 + 0.6 * SECOND_STRIKE_S)
+    }
+    fn trail(r: &RunResult) -> f64 {
+        let t0 = r.summary.strike_time_s + SECOND_STRIKE_S;
+        peak_accel_g(r, "1L", t0 - 0.4 * SECOND_STRIKE_S, t0 + SECOND_STRIKE_S)
+    }
+    vec![
+        Quantity { name: "leading flat peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(lead), note: N },
+        Quantity { name: "trailing flat peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(trail), note: N },
+        Quantity { name: "trailing / leading peak", unit: "-", thesis: f64::NAN, read: Read::Run(|r| trail(r) / lead(r)), note: N },
+    ]
+}
+
+fn pair(a: &'static str, b: &'static str) -> Vec<Quantity> {
+    const N: &str = "Ch. 5 prints no value for this case ('[withheld]' in the text): regression row";
+    let (fa, fb): (Extract, Extract) = match (a, b) {
+        ("1L", "1R") => (|r| r.summary.peak_wheel_accel_g["1L"], |r| r.summary.peak_wheel_accel_g["1R"]),
+        _ => (|r| r.summary.peak_wheel_accel_g["1L"], |r| r.summary.peak_wheel_accel_g["2L"]),
+    };
+    vec![
+        Quantity { name: "peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(fa), note: N },
+        Quantity { name: if b == "1R" { "peak 1R acceleration" } else { "peak 2L acceleration" }, unit: "g", thesis: f64::NAN, read: Read::Run(fb), note: N },
+        Quantity { name: "impact factor", unit: "-", thesis: f64::NAN, read: Read::Run(impact_factor), note: N },
+    ]
 }
 
 /// Runs a simulation case's scenario with the given settings.
@@ -193,17 +269,28 @@ pub fn values(case: &Case, settings: Settings) -> Result<(Vec<f64>, Option<RunRe
         Compute::Run(_) => None,
         Compute::Direct(f) => Some(f(settings)?),
     };
-    let run = if direct.is_none() { Some(run_case(case, settings)?) } else { None };
+    let sim = if direct.is_none() { Some(run_case(case, settings)?) } else { None };
+    let reference = if case.quantities.iter().any(|q| matches!(q.read, Read::RunAndReference(_))) {
+        let mut sc = Scenario::from_toml(case.scenario().expect("simulation case"), case.name)?;
+        sc.settings = settings;
+        // Same timeline without the flats: keep the reference wheel and the duration.
+        let (mut cfg, opts) = sc.build()?;
+        cfg.flats.clear();
+        Some(run(&mut Model::new(cfg), &opts)?)
+    } else {
+        None
+    };
     let v = case
         .quantities
         .iter()
-        .map(|q| match (&q.read, &run, &direct) {
+        .map(|q| match (&q.read, &sim, &direct) {
             (Read::Run(f), Some(r), _) => f(r),
+            (Read::RunAndReference(f), Some(r), _) => f(r, reference.as_ref().expect("reference run")),
             (Read::Value(i), _, Some(v)) => v[*i],
             _ => unreachable!("case `{}` mixes run and value quantities", case.name),
         })
         .collect();
-    Ok((v, run))
+    Ok((v, sim))
 }
 
 /// Evaluates a case at thesis settings and, when asked, at converged settings.
@@ -222,7 +309,9 @@ pub fn evaluate(case: &Case, converged: bool) -> Result<Evaluation> {
         .enumerate()
         .map(|(i, q)| {
             let c = conv.as_ref().map(|c| c[i]);
-            let status = if within(ours[i], q.thesis) {
+            let status = if q.thesis.is_nan() {
+                Status::NoThesisValue
+            } else if within(ours[i], q.thesis) {
                 Status::Reproduced
             } else if c.is_some_and(|c| within(c, q.thesis)) {
                 Status::ReproducedConverged
