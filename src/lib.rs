@@ -15,6 +15,7 @@ pub mod beam;
 pub mod beam_modal;
 pub mod cases;
 pub mod contact;
+pub mod cosim;
 pub mod error;
 pub mod flat;
 pub mod indicator;

@@ -59,6 +59,8 @@ enum Command {
     /// Beam on a Winkler / Pasternak foundation under a moving load or mass (thesis ch. 2).
     #[command(subcommand)]
     Beam(commands::beam::Beam),
+    /// Coupling error of the partitioned vehicle/track (co-simulation) run vs the monolithic one.
+    Cosim(commands::cosim::Cosim),
     /// The smart-wheelset flat-size indicator (thesis ch. 6).
     #[command(subcommand)]
     Indicator(commands::indicator::Indicator),
@@ -225,6 +227,7 @@ fn main() -> std::process::ExitCode {
         Command::Beam(b) => commands::beam::run(b),
         Command::Mems(m) => commands::mems::run(m),
         Command::Indicator(i) => commands::indicator::run(i),
+        Command::Cosim(c) => commands::cosim::run(c),
         Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {

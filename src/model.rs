@@ -113,6 +113,21 @@ pub struct Interface {
     pub wheelset_x_m: [f64; 4],
 }
 
+/// What drives the wheel–rail contact in the right-hand side. The monolithic model uses `Coupled`;
+/// a partitioned (co-simulation) run gives each unit one of the external drives, so both units run
+/// this same right-hand side (no equation written twice).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive {
+    /// Vehicle and track integrated together.
+    Coupled,
+    /// Track unit: each wheel's contact-point displacement (wheel minus flat profile, m) is
+    /// `z_m + zdot_m_s·(t − t0_s)`, the first-order extrapolation from the last exchange; the vehicle
+    /// block is frozen (zero derivatives).
+    Wheels { z_m: [f64; NWHEELS], zdot_m_s: [f64; NWHEELS], t0_s: f64 },
+    /// Vehicle unit: the contact forces (N) are given; the track block is frozen.
+    Forces([f64; NWHEELS]),
+}
+
 /// The coupled model with its work buffers.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -138,6 +153,8 @@ pub struct Model {
     shape: [Vec<f64>; 4],
     /// Interface values of the last right-hand-side evaluation.
     pub iface: Interface,
+    /// Contact drive (default: coupled).
+    pub drive: Drive,
 }
 
 impl Model {
@@ -191,6 +208,7 @@ impl Model {
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
             iface: Interface::default(),
+            drive: Drive::Coupled,
             modes_c,
             cfg,
         }
@@ -304,6 +322,12 @@ impl Model {
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
         let ls = tp.half_pad_gauge_m;
+        if let Drive::Forces(p) = self.drive {
+            self.iface.contact_force_n = p;
+            dv[NDOF..].fill(0.0);
+            self.vehicle_accelerations(x, v, dv);
+            return;
+        }
 
         // Rail displacement and velocity at the pads.
         {
@@ -347,10 +371,12 @@ impl Model {
         }
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);
-            let zw = x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)];
             let q = &x[l.q(rail)..l.q(rail) + k];
             let zr: f64 = self.shape[w].iter().zip(q).map(|(a, b)| a * b).sum();
-            let irr = self.irregularity(i, t_s);
+            let (zw, irr) = match self.drive {
+                Drive::Wheels { z_m, zdot_m_s, t0_s } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
+                _ => (x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)], self.irregularity(i, t_s)),
+            };
             let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);
             self.iface.contact_force_n[i] = p;
             self.iface.rail_under_wheel_m[i] = zr;
@@ -379,7 +405,18 @@ impl Model {
             }
         }
 
-        // Vehicle (eq. 3.1–3.34 assembled spring by spring).
+        if matches!(self.drive, Drive::Wheels { .. }) {
+            dv[..NDOF].fill(0.0);
+            return;
+        }
+        self.vehicle_accelerations(x, v, dv);
+    }
+
+    /// Vehicle accelerations (eq. 3.1–3.34 assembled spring by spring) under the contact forces of
+    /// `iface.contact_force_n`.
+    #[inline(always)]
+    fn vehicle_accelerations(&self, x: &[f64], v: &[f64], dv: &mut [f64]) {
+        let lp = self.cfg.vehicle.half_primary_gauge_m;
         let xv = &x[..NDOF];
         let vv = &v[..NDOF];
         for r in 0..NDOF {

@@ -3,6 +3,7 @@ use railfmu::error::{Error, Result};
 use std::path::Path;
 
 pub mod beam;
+pub mod cosim;
 pub mod indicator;
 pub mod mems;
 pub mod modes;
