@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
-# Runs every test from a fresh machine. Only the Rust toolchain is needed today (the FMU work will add
-# libclang-dev and a pinned requirements.txt here).
+# Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
+# bindings, the pinned Python FMI master), then the Rust tests of the whole workspace (release-mode
+# test profile), packages the FMUs and checks them with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
+if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -q && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q libclang-dev
+fi
+python3 -m pip install -q -r requirements.txt
 export INSTA_UPDATE=no
 cargo test --release --workspace --all-targets
+cargo xtask fmu
+python3 fmu/tests/fmpy_check.py

@@ -1,0 +1,122 @@
+//! `modelDescription.xml` generated from a model's variable table. Units are declared through
+//! `<UnitDefinitions>` and `<TypeDefinitions>` and referenced by `declaredType` (importers such as the
+//! `fmi` crate reject `unit=` directly on `<Float64>`).
+use crate::{Causality, Kind, Slave, Variability};
+use std::fmt::Write;
+
+/// (type name, unit, SI base-unit exponents kg, m, s, A).
+pub const QUANTITIES: [(&str, &str, [i32; 4]); 11] = [
+    ("Time", "s", [0, 0, 1, 0]),
+    ("Length", "m", [0, 1, 0, 0]),
+    ("Velocity", "m/s", [0, 1, -1, 0]),
+    ("Acceleration", "m/s2", [0, 1, -2, 0]),
+    ("Force", "N", [1, 1, -2, 0]),
+    ("Mass", "kg", [1, 0, 0, 0]),
+    ("Voltage", "V", [1, 2, -3, -1]),
+    ("Capacitance", "F", [-1, -2, 4, 2]),
+    ("Angle", "rad", [0, 0, 0, 0]),
+    ("Stiffness", "N/m", [1, 0, -2, 0]),
+    ("AccelerationG", "g", [0, 1, -2, 0]),
+];
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn num(v: f64) -> String {
+    // Shortest round-trip representation.
+    format!("{v:?}")
+}
+
+/// The model description of `M`.
+pub fn model_description<M: Slave>() -> String {
+    let info = &M::INFO;
+    let vars = M::variables();
+    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{id}\" instantiationToken=\"{tok}\" description=\"{d}\" generationTool=\"railfmu {ver}\" variableNamingConvention=\"flat\">",
+        id = info.model_identifier,
+        tok = info.instantiation_token,
+        d = esc(info.description),
+        ver = env!("CARGO_PKG_VERSION")
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"false\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
+        info.model_identifier
+    );
+    let used: Vec<&(&str, &str, [i32; 4])> = QUANTITIES.iter().filter(|q| vars.iter().any(|v| matches!(v.kind, Kind::Float64 { declared_type, .. } if declared_type == q.0))).collect();
+    if !used.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for (_, unit, e) in &used {
+            let mut base = String::new();
+            for (name, k) in ["kg", "m", "s", "A"].iter().zip(e) {
+                if *k != 0 {
+                    let _ = write!(base, " {name}=\"{k}\"");
+                }
+            }
+            if *unit == "g" {
+                base.push_str(" factor=\"9.80665\"");
+            }
+            let _ = writeln!(x, "    <Unit name=\"{unit}\">\n      <BaseUnit{base}/>\n    </Unit>");
+        }
+        x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+        for (name, unit, _) in &used {
+            let _ = writeln!(x, "    <Float64Type name=\"{name}\" unit=\"{unit}\"/>");
+        }
+        x.push_str("  </TypeDefinitions>\n");
+    }
+    x.push_str("  <LogCategories>\n    <Category name=\"logStatusError\"/>\n    <Category name=\"logStatusFatal\"/>\n  </LogCategories>\n");
+    let _ = writeln!(x, "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>", num(info.stop_time_s), num(info.step_s));
+    x.push_str("  <ModelVariables>\n");
+    for v in vars {
+        let causality = match v.causality {
+            Causality::Independent => "independent",
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        };
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        };
+        let mut attrs = format!("name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" variability=\"{variability}\" description=\"{}\"", v.name, v.vr, esc(v.description));
+        let tag = match v.kind {
+            Kind::Float64 { declared_type, start, min, max } => {
+                if !declared_type.is_empty() {
+                    let _ = write!(attrs, " declaredType=\"{declared_type}\"");
+                }
+                if let Some(m) = min {
+                    let _ = write!(attrs, " min=\"{}\"", num(m));
+                }
+                if let Some(m) = max {
+                    let _ = write!(attrs, " max=\"{}\"", num(m));
+                }
+                if let Some(s) = start {
+                    let _ = write!(attrs, " start=\"{}\"", num(s));
+                }
+                "Float64"
+            }
+            Kind::Boolean { start } => {
+                if let Some(s) = start {
+                    let _ = write!(attrs, " start=\"{s}\"");
+                }
+                "Boolean"
+            }
+        };
+        let _ = writeln!(x, "    <{tag} {attrs}/>");
+    }
+    x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
+    for v in vars.iter().filter(|v| v.causality == Causality::Output) {
+        let _ = writeln!(x, "    <Output valueReference=\"{}\"/>", v.vr);
+    }
+    for v in vars.iter().filter(|v| v.causality == Causality::Output) {
+        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", v.vr);
+    }
+    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}

@@ -1,0 +1,192 @@
+//! `MemsAccelerometer`: the dynamic MEMS sensor of `railfmu::mems` as an FMI 3.0 Co-Simulation FMU.
+//! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
+//! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
+//! capacitances, bridge output voltage, stop contact.
+#![allow(non_snake_case)]
+use railfmu::mems::{MemsParams, MemsSensor};
+use railfmu_fmi3::{export_fmi3, Causality::*, Info, Kind, Slave, Var, Variability::*};
+
+const fn f64v(name: &'static str, vr: u32, causality: railfmu_fmi3::Causality, variability: railfmu_fmi3::Variability, declared_type: &'static str, start: Option<f64>, min: Option<f64>, description: &'static str) -> Var {
+    Var { name, vr, causality, variability, kind: Kind::Float64 { declared_type, start, min, max: None }, description }
+}
+
+/// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
+pub static VARIABLES: [Var; 8] = [
+    f64v("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
+    f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), Some(0.0), "half-bridge bias V_s (eq. 7.11)"),
+    f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), None, "axle-box acceleration along the sense axis"),
+    f64v("displacement_m", 3, Output, Continuous, "Length", None, None, "proof-mass displacement relative to the frame"),
+    f64v("c1_f", 4, Output, Continuous, "Capacitance", None, None, "sense capacitance C1 (gap closing)"),
+    f64v("c2_f", 5, Output, Continuous, "Capacitance", None, None, "sense capacitance C2 (gap opening)"),
+    f64v("output_v", 6, Output, Continuous, "Voltage", None, None, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply"),
+    Var { name: "on_stop", vr: 7, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "proof mass on a mechanical stop" },
+];
+
+#[derive(Clone)]
+pub struct Mems {
+    params: MemsParams,
+    sensor: Option<MemsSensor>,
+    accel: f64,
+    out: [f64; 4],
+    on_stop: bool,
+}
+
+impl Slave for Mems {
+    const INFO: Info = Info {
+        model_identifier: "MemsAccelerometer",
+        instantiation_token: "{6c1f0a52-3b7e-4d8a-9a41-7d2b5c0e1f01}",
+        description: "Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7), dynamic model",
+        stop_time_s: 0.01,
+        step_s: 1e-5,
+    };
+
+    fn variables() -> &'static [Var] {
+        &VARIABLES
+    }
+
+    fn new() -> Self {
+        Self { params: MemsParams::default(), sensor: None, accel: 0.0, out: [0.0; 4], on_stop: false }
+    }
+
+    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+        match vr {
+            1 => Ok(self.params.supply_v),
+            2 => Ok(self.accel),
+            3..=6 => Ok(self.out[vr as usize - 3]),
+            _ => Err(format!("no Float64 variable with value reference {vr}")),
+        }
+    }
+
+    fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        match vr {
+            1 => self.params.supply_v = value,
+            2 => self.accel = value,
+            _ => return Err(format!("value reference {vr} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+        if vr == 7 { Ok(self.on_stop) } else { Err(format!("no Boolean variable with value reference {vr}")) }
+    }
+
+    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
+        let s = MemsSensor::new(&self.params).map_err(|e| e.to_string())?;
+        let c = self.params.design().map_err(|e| e.to_string())?.capacitance_f;
+        self.out = [0.0, c, c, 0.0];
+        self.sensor = Some(s);
+        Ok(())
+    }
+
+    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<(), String> {
+        let s = self.sensor.as_mut().ok_or("not initialised")?;
+        let r = s.step(self.accel, h_s).map_err(|e| e.to_string())?;
+        self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
+        self.on_stop = r.on_stop;
+        Ok(())
+    }
+}
+
+export_fmi3!(Mems);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The committed XML is what the variable table generates.
+    #[test]
+    fn committed_model_description_is_current() {
+        let fresh = railfmu_fmi3::xml::model_description::<Mems>();
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/MemsAccelerometer.xml");
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(fresh == committed, "modelDescription/MemsAccelerometer.xml is stale: run `cargo xtask fmu`");
+    }
+}
+
+/// The exported C functions called through their C signatures, as a master would.
+#[cfg(test)]
+mod abi {
+    use super::fmi3_exports::*;
+    use railfmu_fmi3::sys::*;
+    use std::ffi::CString;
+    use std::ptr::{null, null_mut};
+
+    unsafe extern "C" fn quiet(_: fmi3InstanceEnvironment, _: fmi3Status, _: fmi3String, _: fmi3String) {}
+
+    fn instantiate(token: &str, log: fmi3LogMessageCallback) -> fmi3Instance {
+        let (name, tok) = (CString::new("mems").unwrap(), CString::new(token).unwrap());
+        unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), log, None) }
+    }
+
+    fn ready(log: fmi3LogMessageCallback) -> fmi3Instance {
+        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, log);
+        assert!(!i.is_null());
+        unsafe {
+            assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
+            assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
+        }
+        i
+    }
+
+    fn step(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
+        let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+        unsafe { fmi3DoStep(i, t, h, false, &mut a, &mut b, &mut c, &mut d) }
+    }
+
+    fn set(i: fmi3Instance, vr: u32, v: f64) -> fmi3Status {
+        unsafe { fmi3SetFloat64(i, &vr, 1, &v, 1) }
+    }
+
+    fn get(i: fmi3Instance, vr: u32) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi3GetFloat64(i, &vr, 1, &mut v, 1) }, fmi3Status_fmi3OK);
+        v
+    }
+
+    #[test]
+    fn bad_calls_return_errors_not_crashes() {
+        assert!(instantiate("{wrong}", Some(quiet)).is_null());
+        assert!(instantiate("{wrong}", None).is_null(), "NULL logger tolerated");
+        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, None);
+        assert_eq!(step(i, 0.0, 1e-5), fmi3Status_fmi3Error, "doStep before initialisation");
+        unsafe { fmi3FreeInstance(i) };
+        let i = ready(Some(quiet));
+        assert_eq!(set(i, 2, f64::NAN), fmi3Status_fmi3Error);
+        assert_eq!(set(i, 2, f64::INFINITY), fmi3Status_fmi3Error);
+        assert_eq!(set(i, 1, 3.0), fmi3Status_fmi3Error, "fixed parameter after initialisation");
+        assert_eq!(step(i, 0.0, -1e-5), fmi3Status_fmi3Error);
+        assert_eq!(step(i, 0.0, 0.0), fmi3Status_fmi3Error);
+        assert_eq!(step(i, 0.5, 1e-5), fmi3Status_fmi3Error, "time discontinuity");
+        assert_eq!(unsafe { fmi3GetContinuousStates(i, null_mut(), 0) }, fmi3Status_fmi3Error, "Model Exchange function");
+        assert_eq!(step(i, 0.0, 1e-5), fmi3Status_fmi3OK);
+        unsafe { fmi3FreeInstance(i) };
+        assert_eq!(unsafe { fmi3DoStep(null_mut(), 0.0, 1e-5, false, null_mut(), null_mut(), null_mut(), null_mut()) }, fmi3Status_fmi3Error);
+    }
+
+    #[test]
+    fn two_instances_are_independent_and_state_rolls_back() {
+        let (a, b) = (ready(None), ready(None));
+        let run = |i: fmi3Instance, n: usize, t0: f64| {
+            for k in 0..n {
+                assert_eq!(set(i, 2, 400.0 * ((k as f64) * 0.1).sin()), fmi3Status_fmi3OK);
+                assert_eq!(step(i, t0 + k as f64 * 1e-5, 1e-5), fmi3Status_fmi3OK);
+            }
+            get(i, 3)
+        };
+        let xa = run(a, 300, 0.0);
+        let _ = run(b, 17, 0.0); // interleaved work on the other instance
+        let mut saved: fmi3FMUState = null_mut();
+        assert_eq!(unsafe { fmi3GetFMUState(a, &mut saved) }, fmi3Status_fmi3OK);
+        let next = run(a, 50, 300.0 * 1e-5);
+        assert_eq!(unsafe { fmi3SetFMUState(a, saved) }, fmi3Status_fmi3OK);
+        assert_eq!(run(a, 50, 300.0 * 1e-5).to_bits(), next.to_bits(), "rollback reproduces the step");
+        let c = ready(None);
+        assert_eq!(run(c, 300, 0.0).to_bits(), xa.to_bits(), "bit-identical to a lone instance");
+        unsafe {
+            assert_eq!(fmi3FreeFMUState(a, &mut saved), fmi3Status_fmi3OK);
+            fmi3FreeInstance(a);
+            fmi3FreeInstance(b);
+            fmi3FreeInstance(c);
+        }
+    }
+}

@@ -1,0 +1,28 @@
+"""FMU checks through fmpy (the reference FMI 3.0 master): schema/structure validation of every packaged
+FMU, and a simulation of MemsAccelerometer against the design displacement at 50 g."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import fmpy
+from fmpy.validation import validate_fmu
+
+root = Path(__file__).resolve().parents[2]
+fmus = sorted((root / "target" / "fmu").glob("*.fmu"))
+if not fmus:
+    sys.exit("no FMUs in target/fmu: run `cargo xtask fmu` first")
+failed = False
+for f in fmus:
+    problems = validate_fmu(str(f))
+    print(f"{f.name}: {'OK' if not problems else problems}")
+    failed |= bool(problems)
+
+mems = root / "target" / "fmu" / "MemsAccelerometer.fmu"
+t = np.arange(0.0, 0.01, 1e-5)
+inp = np.zeros(len(t), dtype=[("time", np.float64), ("accel_m_s2", np.float64)])
+inp["time"], inp["accel_m_s2"] = t, np.where(t > 1e-3, 50 * 9.80665, 0.0)
+r = fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=0.01, step_size=1e-5, input=inp, output=["displacement_m", "output_v"])
+x = r["displacement_m"][-1]
+print(f"MemsAccelerometer: displacement after a 50 g step {x:.4e} m (design 1.2446e-07 m)")
+failed |= abs(x / 1.2446e-7 - 1) > 1e-3
+sys.exit(1 if failed else 0)

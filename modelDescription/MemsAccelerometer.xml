@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="MemsAccelerometer" instantiationToken="{6c1f0a52-3b7e-4d8a-9a41-7d2b5c0e1f01}" description="Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7), dynamic model" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="MemsAccelerometer" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="F">
+      <BaseUnit kg="-1" m="-2" s="4" A="2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" unit="s"/>
+    <Float64Type name="Length" unit="m"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Voltage" unit="V"/>
+    <Float64Type name="Capacitance" unit="F"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError"/>
+    <Category name="logStatusFatal"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.01" stepSize="1e-5"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
+    <Float64 name="supply_v" valueReference="1" causality="parameter" variability="fixed" description="half-bridge bias V_s (eq. 7.11)" declaredType="Voltage" min="0.0" start="5.0"/>
+    <Float64 name="accel_m_s2" valueReference="2" causality="input" variability="continuous" description="axle-box acceleration along the sense axis" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="displacement_m" valueReference="3" causality="output" variability="continuous" description="proof-mass displacement relative to the frame" declaredType="Length"/>
+    <Float64 name="c1_f" valueReference="4" causality="output" variability="continuous" description="sense capacitance C1 (gap closing)" declaredType="Capacitance"/>
+    <Float64 name="c2_f" valueReference="5" causality="output" variability="continuous" description="sense capacitance C2 (gap opening)" declaredType="Capacitance"/>
+    <Float64 name="output_v" valueReference="6" causality="output" variability="continuous" description="bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply" declaredType="Voltage"/>
+    <Boolean name="on_stop" valueReference="7" causality="output" variability="discrete" description="proof mass on a mechanical stop"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="3"/>
+    <Output valueReference="4"/>
+    <Output valueReference="5"/>
+    <Output valueReference="6"/>
+    <Output valueReference="7"/>
+    <InitialUnknown valueReference="3"/>
+    <InitialUnknown valueReference="4"/>
+    <InitialUnknown valueReference="5"/>
+    <InitialUnknown valueReference="6"/>
+    <InitialUnknown valueReference="7"/>
+  </ModelStructure>
+</fmiModelDescription>
