@@ -100,6 +100,28 @@ impl System for Impulse<'_> {
     }
 }
 
+/// Advances a track unit (its [`Drive::Wheels`] already set) over [t, t + h] in `substeps` RK4 steps
+/// and returns the step-averaged contact force per wheel (impulse / h with the RK4 stage weights).
+/// `each(k, forces)` sees the forces at the start of every sub-step.
+pub fn advance_track(model: &mut Model, rk: &mut Rk4, y: &mut [f64], t: f64, h: f64, substeps: usize, mut each: impl FnMut(usize, &[f64; NWHEELS])) -> [f64; NWHEELS] {
+    let dt = h / substeps as f64;
+    let mut unit = Impulse { model, stage: 0, dt, impulse: [0.0; NWHEELS] };
+    for k in 0..substeps {
+        rk.step(&mut unit, t + k as f64 * dt, y, dt, |u, _, _| each(k, &u.model.iface.contact_force_n));
+    }
+    unit.impulse.map(|j| j / h)
+}
+
+/// Advances a vehicle unit under the constant contact forces `forces` over [t, t + h]; `each(k, ẏ)`
+/// sees the state derivative at the start of every sub-step.
+pub fn advance_vehicle(model: &mut Model, rk: &mut Rk4, y: &mut [f64], t: f64, h: f64, substeps: usize, forces: [f64; NWHEELS], mut each: impl FnMut(usize, &[f64])) {
+    let dt = h / substeps as f64;
+    model.drive = Drive::Forces(forces);
+    for k in 0..substeps {
+        rk.step(model, t + k as f64 * dt, y, dt, |_, _, dy| each(k, dy));
+    }
+}
+
 /// Runs `cfg` partitioned with communication step `h_s`. Internally each unit takes RK4 steps of
 /// h/m with m = ⌈h/dt⌉ (dt = `opts.dt_s`), so for h ≤ dt the internal step is h itself.
 pub fn run_partitioned(cfg: ModelConfig, opts: &RunOptions, h_s: f64, scheme: Scheme) -> Result<CosimResult> {
@@ -127,37 +149,31 @@ pub fn run_partitioned(cfg: ModelConfig, opts: &RunOptions, h_s: f64, scheme: Sc
     for s in 0..steps {
         let t = s as f64 * h_s;
         let (z, zd) = contact_point(&veh, &yv, t);
-        trk.drive = Drive::Wheels { z_m: z, zdot_m_s: if scheme == Scheme::ZeroOrderHold { [0.0; NWHEELS] } else { zd }, t0_s: t };
-        let mut unit = Impulse { model: &mut trk, stage: 0, dt, impulse: [0.0; NWHEELS] };
-        for k in 0..substeps {
-            let tk = t + k as f64 * dt;
-            let pk = &mut p_sub[k];
-            rkt.step(&mut unit, tk, &mut yt, dt, |u, _, _| {
-                *pk = u.model.iface.contact_force_n;
-                for (m, p) in peak.iter_mut().zip(u.model.iface.contact_force_n) {
-                    *m = m.max(p);
-                }
-            });
-        }
+        let x_m = [0, 1, 2, 3].map(|w| veh.wheelset_x(w, t));
+        let zdot_m_s = if scheme == Scheme::ZeroOrderHold { [0.0; NWHEELS] } else { zd };
+        trk.drive = Drive::Wheels { z_m: z, zdot_m_s, t0_s: t, x_m, speed_m_s: veh.cfg.speed_m_s };
+        let avg = advance_track(&mut trk, &mut rkt, &mut yt, t, h_s, substeps, |k, p| {
+            p_sub[k] = *p;
+            for (m, p) in peak.iter_mut().zip(p) {
+                *m = m.max(*p);
+            }
+        });
         let force = match scheme {
             Scheme::ZeroOrderHold => p_last,
-            Scheme::ExtrapolatedAverage => unit.impulse.map(|j| j / h_s),
+            Scheme::ExtrapolatedAverage => avg,
         };
         // The force at the end of the track step (for the next hold).
         trk.rhs(t + h_s, &yt, &mut scratch);
         p_last = trk.iface.contact_force_n;
-        veh.drive = Drive::Forces(force);
-        for k in 0..substeps {
+        advance_vehicle(&mut veh, &mut rkv, &mut yv, t, h_s, substeps, force, |k, dy| {
             let pk = p_sub[k];
-            rkv.step(&mut veh, t + k as f64 * dt, &mut yv, dt, |_, _, dy| {
-                for i in 0..NWHEELS {
-                    let ws = i / 2;
-                    let a = dy[np + dof::zw(ws)] + vehicle::side_sign(i) * lp * dy[np + dof::phi_w(ws)];
-                    let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
-                    peak_acc[i] = peak_acc[i].max((a - corr).abs());
-                }
-            });
-        }
+            for i in 0..NWHEELS {
+                let ws = i / 2;
+                let a = dy[np + dof::zw(ws)] + vehicle::side_sign(i) * lp * dy[np + dof::phi_w(ws)];
+                let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
+                peak_acc[i] = peak_acc[i].max((a - corr).abs());
+            }
+        });
         if !yv[0].is_finite() || !yt[n / 2 - 1].is_finite() || peak.iter().any(|p| !p.is_finite() || *p > 1e9) {
             return Err(Error::NonFinite { time_s: t + h_s });
         }
@@ -207,6 +223,79 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
         out.push('\n');
     }
     Ok(out)
+}
+
+/// The scenario parameters both rail FMUs (`RailVehicle`, `RailTrack`) expose, so that a pair built
+/// from the same values starts from the same coupled static equilibrium.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitParams {
+    /// Sun–Dhanasekar vehicle (Table 4.1) instead of the freight car (Tables 3.1/4.2).
+    pub sun_dhanasekar_vehicle: bool,
+    /// Track of Table 4.1 instead of Table 4.3.
+    pub track_4_1: bool,
+    pub nonlinear_pad: bool,
+    pub nonlinear_ballast: bool,
+    pub speed_m_s: f64,
+    pub static_wheel_load_n: f64,
+    /// Deflection modes per rail.
+    pub modes: f64,
+    /// Internal RK4 step (s); each communication step is cut into ⌈h/dt⌉ equal sub-steps.
+    pub internal_step_s: f64,
+    /// Per wheel 1L…4R: flat length (m, 0 = none), depth (m, 0 = L²/16R), phase (rad).
+    pub flat_length_m: [f64; NWHEELS],
+    pub flat_depth_m: [f64; NWHEELS],
+    pub flat_phase_rad: [f64; NWHEELS],
+}
+
+impl Default for UnitParams {
+    /// Sec. 4.3: freight car at 100 km/h, 103 kN, 50 mm × 0.35 mm flat on 1L.
+    fn default() -> Self {
+        let mut flat_length_m = [0.0; NWHEELS];
+        let mut flat_depth_m = [0.0; NWHEELS];
+        flat_length_m[0] = 0.05;
+        flat_depth_m[0] = 0.35e-3;
+        Self {
+            sun_dhanasekar_vehicle: false,
+            track_4_1: false,
+            nonlinear_pad: true,
+            nonlinear_ballast: true,
+            speed_m_s: 100.0 / 3.6,
+            static_wheel_load_n: 103e3,
+            modes: 100.0,
+            internal_step_s: 4.615e-5,
+            flat_length_m,
+            flat_depth_m,
+            flat_phase_rad: [0.0; NWHEELS],
+        }
+    }
+}
+
+impl UnitParams {
+    /// The model configuration, through the scenario validation (errors name the field).
+    pub fn build(&self) -> Result<(ModelConfig, RunOptions)> {
+        use std::fmt::Write;
+        let law = |n: bool| if n { "nonlinear" } else { "linear" };
+        let mut t = format!(
+            "vehicle = \"{}\"\ntrack = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
+            if self.sun_dhanasekar_vehicle { "sun-dhanasekar" } else { "freight" },
+            if self.track_4_1 { "thesis-4.1" } else { "thesis-4.3" },
+            law(self.nonlinear_pad),
+            law(self.nonlinear_ballast),
+            self.speed_m_s * 3.6,
+            self.static_wheel_load_n * 1e-3,
+            self.modes.round().max(1.0) as usize,
+            self.internal_step_s,
+        );
+        for (i, name) in vehicle::WHEEL_NAMES.iter().enumerate() {
+            if self.flat_length_m[i] > 0.0 {
+                let _ = write!(t, "[[flat]]\nwheel = \"{name}\"\nlength_mm = {:?}\nphase_deg = {:?}\n", self.flat_length_m[i] * 1e3, self.flat_phase_rad[i].to_degrees());
+                if self.flat_depth_m[i] > 0.0 {
+                    let _ = writeln!(t, "depth_mm = {:?}", self.flat_depth_m[i] * 1e3);
+                }
+            }
+        }
+        Ok(crate::scenario::Scenario::from_toml(&t, "FMU parameters")?.build()?)
+    }
 }
 
 #[cfg(test)]

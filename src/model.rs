@@ -121,9 +121,9 @@ pub enum Drive {
     /// Vehicle and track integrated together.
     Coupled,
     /// Track unit: each wheel's contact-point displacement (wheel minus flat profile, m) is
-    /// `z_m + zdot_m_s·(t − t0_s)`, the first-order extrapolation from the last exchange; the vehicle
-    /// block is frozen (zero derivatives).
-    Wheels { z_m: [f64; NWHEELS], zdot_m_s: [f64; NWHEELS], t0_s: f64 },
+    /// `z_m + zdot_m_s·(t − t0_s)`, the first-order extrapolation from the last exchange, and each
+    /// wheelset rolls from `x_m` (m) at `speed_m_s`; the vehicle block is frozen (zero derivatives).
+    Wheels { z_m: [f64; NWHEELS], zdot_m_s: [f64; NWHEELS], t0_s: f64, x_m: [f64; 4], speed_m_s: f64 },
     /// Vehicle unit: the contact forces (N) are given; the track block is frozen.
     Forces([f64; NWHEELS]),
 }
@@ -217,6 +217,11 @@ impl Model {
     /// Length of the state vector.
     pub fn nstate(&self) -> usize {
         2 * self.layout.npos()
+    }
+
+    /// Sets the wheelset positions at t = 0 (m), e.g. from a vehicle FMU's initial outputs.
+    pub fn set_start_positions(&mut self, x0_m: [f64; 4]) {
+        self.x0 = x0_m;
     }
 
     /// Rail position of wheelset `w` at time `t_s` (m).
@@ -363,7 +368,10 @@ impl Model {
         // Wheel–rail contact (eq. 3.61, 3.67).
         let lp = self.cfg.vehicle.half_primary_gauge_m;
         for w in 0..4 {
-            let xw = self.wheelset_x(w, t_s);
+            let xw = match self.drive {
+                Drive::Wheels { t0_s, x_m, speed_m_s, .. } => x_m[w] + speed_m_s * (t_s - t0_s),
+                _ => self.wheelset_x(w, t_s),
+            };
             self.iface.wheelset_x_m[w] = xw;
             let mut sh = std::mem::take(&mut self.shape[w]);
             self.fill_shape(xw, &mut sh);
@@ -374,7 +382,7 @@ impl Model {
             let q = &x[l.q(rail)..l.q(rail) + k];
             let zr: f64 = self.shape[w].iter().zip(q).map(|(a, b)| a * b).sum();
             let (zw, irr) = match self.drive {
-                Drive::Wheels { z_m, zdot_m_s, t0_s } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
+                Drive::Wheels { z_m, zdot_m_s, t0_s, .. } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
                 _ => (x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)], self.irregularity(i, t_s)),
             };
             let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);

@@ -25,4 +25,16 @@ r = fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=0.01, step_size=1e-5,
 x = r["displacement_m"][-1]
 print(f"MemsAccelerometer: displacement after a 50 g step {x:.4e} m (design 1.2446e-07 m)")
 failed |= abs(x / 1.2446e-7 - 1) > 1e-3
+
+# RailVehicle + RailTrack coupled by fmpy against the monolithic run of the same case.
+import json, subprocess
+sys.path.insert(0, str(root / "examples"))
+from cosim_fmpy import run  # noqa: E402
+
+mono = json.loads(subprocess.run([str(root / "target" / "release" / "railfmu"), "validate", "--case", "sun-dhanasekar/nonlinear", "--json", "--thesis-only"], check=True, capture_output=True, text=True).stdout)
+mono_if = next(r["ours"] for r in mono if r["quantity"] == "impact factor")
+cosim_if = run(2e-5, 0.06)
+err = 100 * (cosim_if / mono_if - 1)
+print(f"RailVehicle + RailTrack (fmpy, h = 2e-5 s): impact factor {cosim_if:.4f} vs monolithic {mono_if:.4f} ({err:+.2f} %)")
+failed |= abs(err) > 2.0
 sys.exit(1 if failed else 0)

@@ -12,12 +12,26 @@ struct Fmu {
     doc: &'static str,
 }
 
-const FMUS: [Fmu; 1] = [Fmu {
+const FMUS: [Fmu; 3] = [
+    Fmu {
+        id: "RailVehicle",
+        package: "rail-vehicle-fmu",
+        xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::Vehicle>,
+        doc: "The 17-DOF freight car (thesis 3.2) with its wheel flats. Inputs: contact force per wheel 1L..4R (N), held over each step (RailTrack's step-averaged force). Outputs: wheel position, contact-point displacement (wheel minus flat profile) and its rate, axle-box accelerations, body motions. Couple with RailTrack: z/zdot/x to RailTrack, contact_force back.",
+    },
+    Fmu {
+        id: "RailTrack",
+        package: "rail-track-fmu",
+        xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::Track>,
+        doc: "Two Timoshenko rails on discrete pads, sleepers and ballast, with the nonlinear Hertz contact inside (thesis 3.3-3.5). Inputs per wheel: position, contact-point displacement and velocity; the FMU extrapolates the displacement with the velocity across each step and outputs the step-averaged contact force (second order; see validation/cosim.md). Unused wheels: wheel_active_* = false.",
+    },
+    Fmu {
     id: "MemsAccelerometer",
     package: "mems-accelerometer-fmu",
-    xml: railfmu_fmi3::xml::model_description::<MemsAccelerometer::Mems>,
+    xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::mems::Mems>,
     doc: "The capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7): a second-order proof mass with squeeze-film damping, discretised exactly for an input held over each communication step, with mechanical stops and output saturation. Input accel_m_s2; outputs displacement_m, c1_f, c2_f, output_v, on_stop.",
-}];
+    },
+];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()

@@ -1,0 +1,63 @@
+"""Couple RailVehicle and RailTrack with fmpy's FMU3Slave (the reference FMI 3.0 master) on the
+Sun-Dhanasekar nonlinear case and compare the impact factor with the monolithic run.
+
+    cargo xtask fmu && python3 examples/cosim_fmpy.py [h_s]
+
+Scheme: each communication step the vehicle's contact-point displacement z and rate zdot and the
+wheel positions go to the track, which extrapolates z with zdot across the step and returns the
+step-averaged contact force; the vehicle applies that force over the same step."""
+import sys
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.fmi3 import FMU3Slave
+
+WHEELS = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"]
+ROOT = Path(__file__).resolve().parents[1] / "target" / "fmu"
+
+
+def load(name):
+    path = ROOT / f"{name}.fmu"
+    md = read_model_description(str(path))
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    return fmu, vr
+
+
+def run(h=2e-5, stop=0.06):
+    veh, vv = load("RailVehicle")
+    trk, tv = load("RailTrack")
+    common = {"speed_m_s": 117 / 3.6, "static_wheel_load_n": 82e3}
+    for fmu, vr in ((veh, vv), (trk, tv)):
+        fmu.instantiate()
+        fmu.setBoolean([vr["sun_dhanasekar_vehicle"], vr["track_4_1"]], [True, True])
+        fmu.setFloat64([vr[k] for k in common], list(common.values()))
+    veh.setFloat64([vv["flat_length_1L_m"], vv["flat_depth_1L_m"]], [0.150, 2.15e-3])
+    veh.enterInitializationMode(startTime=0.0)
+    veh.exitInitializationMode()
+    out = lambda prefix: [vv[f"{prefix}_{w}_{u}"] for w, u in [(w, "m") for w in WHEELS]]
+    x = veh.getFloat64([vv[f"x_{w}_m"] for w in WHEELS])
+    trk.setFloat64([tv[f"x_{w}_m"] for w in WHEELS], x)
+    trk.enterInitializationMode(startTime=0.0)
+    trk.exitInitializationMode()
+    peak, t, n = 0.0, 0.0, int(round(stop / h))
+    for _ in range(n):
+        z = veh.getFloat64([vv[f"z_{w}_m"] for w in WHEELS])
+        zd = veh.getFloat64([vv[f"zdot_{w}_m_s"] for w in WHEELS])
+        x = veh.getFloat64([vv[f"x_{w}_m"] for w in WHEELS])
+        trk.setFloat64([tv[f"x_{w}_m"] for w in WHEELS] + [tv[f"z_{w}_m"] for w in WHEELS] + [tv[f"zdot_{w}_m_s"] for w in WHEELS], x + z + zd)
+        trk.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        p = trk.getFloat64([tv[f"contact_force_{w}_n"] for w in WHEELS])
+        peak = max(peak, trk.getFloat64([tv["peak_contact_force_1L_n"]])[0])
+        veh.setFloat64([vv[f"contact_force_{w}_n"] for w in WHEELS], p)
+        veh.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    for fmu in (veh, trk):
+        fmu.terminate()
+        fmu.freeInstance()
+    return peak / 82e3
+
+
+if __name__ == "__main__":
+    h = float(sys.argv[1]) if len(sys.argv) > 1 else 2e-5
+    print(f"impact factor (fmpy co-simulation, h = {h:g} s): {run(h):.4f}")

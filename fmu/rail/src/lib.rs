@@ -1,0 +1,426 @@
+//! `RailVehicle` and `RailTrack`: the two halves of the core model coupled across the Hertz contact
+//! (recommended scheme: the track extrapolates each contact-point displacement with its velocity and
+//! returns the step-averaged force; see `railfmu::cosim` and `validation/cosim.md`). Both expose the
+//! same scenario parameters ([`railfmu::cosim::UnitParams`]) so a pair starts from one static state.
+use railfmu::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
+use railfmu::integrate::Rk4;
+use railfmu::model::{Drive, Model};
+use railfmu::statics::initial_state;
+use railfmu::vehicle::{dof, side_sign, NWHEELS, WHEEL_NAMES};
+use railfmu_fmi3::{Causality, Info, Kind, Slave, Var, Variability};
+use std::sync::OnceLock;
+
+pub mod mems;
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+fn f64var(name: &'static str, vr: u32, c: Causality, v: Variability, ty: &'static str, start: Option<f64>, min: Option<f64>, d: &'static str) -> Var {
+    Var { name, vr, causality: c, variability: v, kind: Kind::Float64 { declared_type: ty, start, min, max: None }, description: d }
+}
+
+fn boolvar(name: &'static str, vr: u32, c: Causality, start: bool, d: &'static str) -> Var {
+    let v = if c == Causality::Parameter { Variability::Fixed } else { Variability::Discrete };
+    Var { name, vr, causality: c, variability: v, kind: Kind::Boolean { start: Some(start) }, description: d }
+}
+
+/// Value references 0–8: time and the shared scenario parameters.
+fn common_vars() -> Vec<Var> {
+    use Causality::*;
+    use Variability::*;
+    let d = UnitParams::default();
+    vec![
+        f64var("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
+        f64var("speed_m_s", 1, Parameter, Fixed, "Velocity", Some(d.speed_m_s), Some(0.0), "constant forward speed"),
+        f64var("static_wheel_load_n", 2, Parameter, Fixed, "Force", Some(d.static_wheel_load_n), Some(0.0), "static wheel load; gravity on the vehicle masses is scaled to it"),
+        f64var("modes", 3, Parameter, Fixed, "", Some(d.modes), Some(1.0), "deflection modes per rail (rounded)"),
+        f64var("internal_step_s", 4, Parameter, Fixed, "Time", Some(d.internal_step_s), Some(0.0), "internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps"),
+        boolvar("sun_dhanasekar_vehicle", 5, Parameter, d.sun_dhanasekar_vehicle, "Table 4.1 vehicle instead of the freight car"),
+        boolvar("track_4_1", 6, Parameter, d.track_4_1, "Table 4.1 track instead of Table 4.3"),
+        boolvar("nonlinear_pad", 7, Parameter, d.nonlinear_pad, "nonlinear railpad law (eq. 3.40-3.41)"),
+        boolvar("nonlinear_ballast", 8, Parameter, d.nonlinear_ballast, "nonlinear ballast law (eq. 3.43-3.44)"),
+    ]
+}
+
+fn get_common(p: &UnitParams, vr: u32) -> Option<f64> {
+    Some(match vr {
+        1 => p.speed_m_s,
+        2 => p.static_wheel_load_n,
+        3 => p.modes,
+        4 => p.internal_step_s,
+        _ => return None,
+    })
+}
+
+fn set_common(p: &mut UnitParams, vr: u32, v: f64) -> bool {
+    match vr {
+        1 => p.speed_m_s = v,
+        2 => p.static_wheel_load_n = v,
+        3 => p.modes = v,
+        4 => p.internal_step_s = v,
+        _ => return false,
+    }
+    true
+}
+
+fn common_bool(p: &mut UnitParams, vr: u32) -> Option<&mut bool> {
+    match vr {
+        5 => Some(&mut p.sun_dhanasekar_vehicle),
+        6 => Some(&mut p.track_4_1),
+        7 => Some(&mut p.nonlinear_pad),
+        8 => Some(&mut p.nonlinear_ballast),
+        _ => None,
+    }
+}
+
+fn substeps(h: f64, dt: f64) -> usize {
+    (h / dt - 1e-9).ceil().max(1.0) as usize
+}
+
+/// Body outputs of the vehicle, value references 240–248.
+const BODY: [(&str, usize, &str); 9] = [
+    ("car_bounce_m", dof::ZC, "Length"),
+    ("car_pitch_rad", dof::THETA_C, "Angle"),
+    ("car_roll_rad", dof::PHI_C, "Angle"),
+    ("bogie1_bounce_m", dof::zb(0), "Length"),
+    ("bogie2_bounce_m", dof::zb(1), "Length"),
+    ("bogie1_pitch_rad", dof::theta_b(0), "Angle"),
+    ("bogie2_pitch_rad", dof::theta_b(1), "Angle"),
+    ("bogie1_roll_rad", dof::phi_b(0), "Angle"),
+    ("bogie2_roll_rad", dof::phi_b(1), "Angle"),
+];
+
+/// The 17-DOF car with its wheel flats.
+#[derive(Clone)]
+pub struct Vehicle {
+    p: UnitParams,
+    model: Option<Model>,
+    y: Vec<f64>,
+    rk: Option<Rk4>,
+    force: [f64; NWHEELS],
+    x: [f64; NWHEELS],
+    z: [f64; NWHEELS],
+    zd: [f64; NWHEELS],
+    acc: [f64; NWHEELS],
+}
+
+impl Vehicle {
+    fn outputs(&mut self, t: f64) {
+        let m = self.model.as_mut().expect("initialised");
+        let (z, zd) = contact_point(m, &self.y, t);
+        self.z = z;
+        self.zd = zd;
+        self.x = std::array::from_fn(|i| m.wheelset_x(i / 2, t));
+        let mut dy = vec![0.0; self.y.len()];
+        m.drive = Drive::Forces(self.force);
+        m.rhs(t, &self.y, &mut dy);
+        let np = m.layout.npos();
+        let lp = m.cfg.vehicle.half_primary_gauge_m;
+        self.acc = std::array::from_fn(|i| dy[np + dof::zw(i / 2)] + side_sign(i) * lp * dy[np + dof::phi_w(i / 2)]);
+    }
+}
+
+impl Slave for Vehicle {
+    const INFO: Info = Info {
+        model_identifier: "RailVehicle",
+        instantiation_token: "{0b6f8a3e-2c1d-4e5f-9a7b-3c4d5e6f7a81}",
+        description: "17-DOF freight car with wheel flats (thesis 3.2, 3.4); couples to RailTrack through the contact-point displacement and the contact force",
+        stop_time_s: 0.1,
+        step_s: 2e-5,
+    };
+
+    fn variables() -> &'static [Var] {
+        static V: OnceLock<Vec<Var>> = OnceLock::new();
+        V.get_or_init(|| {
+            use Causality::*;
+            use Variability::*;
+            let d = UnitParams::default();
+            let mut v = common_vars();
+            for (i, w) in WHEEL_NAMES.iter().enumerate() {
+                let i32_ = i as u32;
+                v.push(f64var(leak(format!("flat_length_{w}_m")), 10 + i32_, Parameter, Fixed, "Length", Some(d.flat_length_m[i]), Some(0.0), "flat length on this wheel, 0 = none"));
+                v.push(f64var(leak(format!("flat_depth_{w}_m")), 20 + i32_, Parameter, Fixed, "Length", Some(d.flat_depth_m[i]), Some(0.0), "flat depth, 0 = L^2/16R (eq. 3.51)"));
+                v.push(f64var(leak(format!("flat_phase_{w}_rad")), 30 + i32_, Parameter, Fixed, "Angle", Some(0.0), None, "flat phase (eq. 3.52-3.53)"));
+                v.push(f64var(leak(format!("contact_force_{w}_n")), 100 + i32_, Input, Continuous, "Force", Some(d.static_wheel_load_n), None, "wheel-rail contact force, held over the step (RailTrack's step average)"));
+            }
+            for (i, w) in WHEEL_NAMES.iter().enumerate() {
+                let i32_ = i as u32;
+                v.push(f64var(leak(format!("x_{w}_m")), 200 + i32_, Output, Continuous, "Length", None, None, "longitudinal position on the rail"));
+                v.push(f64var(leak(format!("z_{w}_m")), 210 + i32_, Output, Continuous, "Length", None, None, "contact-point vertical displacement (wheel minus flat profile), down positive"));
+                v.push(f64var(leak(format!("zdot_{w}_m_s")), 220 + i32_, Output, Continuous, "Velocity", None, None, "its rate"));
+                v.push(f64var(leak(format!("axlebox_accel_{w}_m_s2")), 230 + i32_, Output, Continuous, "Acceleration", None, None, "axle-box vertical acceleration under the applied force"));
+            }
+            for (k, (name, _, ty)) in BODY.iter().enumerate() {
+                v.push(f64var(name, 240 + k as u32, Output, Continuous, ty, None, None, "body motion"));
+            }
+            v
+        })
+    }
+
+    fn new() -> Self {
+        let p = UnitParams::default();
+        Self { force: [p.static_wheel_load_n; NWHEELS], p, model: None, y: Vec::new(), rk: None, x: [0.0; 8], z: [0.0; 8], zd: [0.0; 8], acc: [0.0; 8] }
+    }
+
+    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+        if let Some(v) = get_common(&self.p, vr) {
+            return Ok(v);
+        }
+        let i = (vr % 10) as usize;
+        Ok(match vr {
+            10..=17 => self.p.flat_length_m[i],
+            20..=27 => self.p.flat_depth_m[i],
+            30..=37 => self.p.flat_phase_rad[i],
+            100..=107 => self.force[i],
+            200..=207 => self.x[i],
+            210..=217 => self.z[i],
+            220..=227 => self.zd[i],
+            230..=237 => self.acc[i],
+            240..=248 => self.y.get(BODY[(vr - 240) as usize].1).copied().unwrap_or(0.0),
+            _ => return Err(format!("no Float64 variable with value reference {vr}")),
+        })
+    }
+
+    fn set_f64(&mut self, vr: u32, v: f64) -> Result<(), String> {
+        if set_common(&mut self.p, vr, v) {
+            return Ok(());
+        }
+        let i = (vr % 10) as usize;
+        match vr {
+            10..=17 => self.p.flat_length_m[i] = v,
+            20..=27 => self.p.flat_depth_m[i] = v,
+            30..=37 => self.p.flat_phase_rad[i] = v,
+            100..=107 => self.force[i] = v,
+            _ => return Err(format!("value reference {vr} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+        common_bool(&mut self.p.clone(), vr).map(|b| *b).ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
+    }
+
+    fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
+        *common_bool(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
+        Ok(())
+    }
+
+    fn initialize(&mut self, start: f64) -> Result<(), String> {
+        if start != 0.0 {
+            return Err("the start time must be 0 (the flat timeline starts at t = 0)".into());
+        }
+        let (cfg, _) = self.p.build().map_err(|e| e.to_string())?;
+        let mut m = Model::new(cfg);
+        self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
+        self.rk = Some(Rk4::new(self.y.len()));
+        self.model = Some(m);
+        self.outputs(0.0);
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let (m, rk) = (self.model.as_mut().ok_or("not initialised")?, self.rk.as_mut().ok_or("not initialised")?);
+        advance_vehicle(m, rk, &mut self.y, t, h, substeps(h, self.p.internal_step_s), self.force, |_, _| {});
+        if !self.y[0].is_finite() {
+            return Err(format!("the vehicle state became non-finite at t = {}", t + h));
+        }
+        self.outputs(t + h);
+        Ok(())
+    }
+}
+
+/// Observation channels of the track, value references 240–243.
+const OBS: [(&str, &str); 4] = [("rail_accel_obs_L_m_s2", "Acceleration"), ("rail_accel_obs_R_m_s2", "Acceleration"), ("pad_force_obs_L_n", "Force"), ("ballast_force_obs_L_n", "Force")];
+
+/// The two-rail track with the Hertz contact inside it.
+#[derive(Clone)]
+pub struct Track {
+    p: UnitParams,
+    active: [bool; NWHEELS],
+    observe_x_m: f64,
+    observe_sleeper: usize,
+    model: Option<Model>,
+    y: Vec<f64>,
+    rk: Option<Rk4>,
+    x: [f64; NWHEELS],
+    z: [f64; NWHEELS],
+    zd: [f64; NWHEELS],
+    avg: [f64; NWHEELS],
+    peak: [f64; NWHEELS],
+    rail: [f64; NWHEELS],
+    obs: [f64; 4],
+}
+
+impl Track {
+    fn outputs(&mut self, t: f64) {
+        let m = self.model.as_mut().expect("initialised");
+        let mut dy = vec![0.0; self.y.len()];
+        m.rhs(t, &self.y, &mut dy);
+        self.rail = m.iface.rail_under_wheel_m;
+        let np = m.layout.npos();
+        let mut shape = vec![0.0; m.layout.modes];
+        m.fill_shape(self.observe_x_m, &mut shape);
+        let acc = |rail: usize| shape.iter().zip(m.rail_q(&dy[np..], rail)).map(|(s, q)| s * q).sum::<f64>();
+        self.obs = [acc(0), acc(1), m.pad_forces(0)[self.observe_sleeper], m.ballast_force(&self.y, self.observe_sleeper, 0)];
+    }
+
+    fn drive(&self, t: f64) -> Drive {
+        let z = std::array::from_fn(|i| if self.active[i] { self.z[i] } else { -1.0 });
+        let zd = std::array::from_fn(|i| if self.active[i] { self.zd[i] } else { 0.0 });
+        let x = std::array::from_fn(|w| if self.active[2 * w] { self.x[2 * w] } else { self.x[2 * w + 1] });
+        Drive::Wheels { z_m: z, zdot_m_s: zd, t0_s: t, x_m: x, speed_m_s: self.p.speed_m_s }
+    }
+}
+
+impl Slave for Track {
+    const INFO: Info = Info {
+        model_identifier: "RailTrack",
+        instantiation_token: "{5d2e7c91-8a4b-4f3e-b6d0-1e2f3a4b5c62}",
+        description: "Two Timoshenko rails on discrete pads, sleepers and ballast with nonlinear Hertz contact (thesis 3.3-3.5); inputs per wheel: position, contact-point displacement and velocity; outputs the step-averaged contact force",
+        stop_time_s: 0.1,
+        step_s: 2e-5,
+    };
+
+    fn variables() -> &'static [Var] {
+        static V: OnceLock<Vec<Var>> = OnceLock::new();
+        V.get_or_init(|| {
+            use Causality::*;
+            use Variability::*;
+            let mut v = common_vars();
+            v.push(f64var("observe_x_m", 9, Parameter, Fixed, "Length", Some(30.0), Some(0.0), "rail position of the observation point"));
+            v.push(f64var("observe_sleeper", 50, Parameter, Fixed, "", Some(50.0), Some(1.0), "observation sleeper (1-based)"));
+            for (i, w) in WHEEL_NAMES.iter().enumerate() {
+                let i32_ = i as u32;
+                v.push(boolvar(leak(format!("wheel_active_{w}")), 130 + i32_, Parameter, true, "false: this wheel does not exist (no contact)"));
+                v.push(f64var(leak(format!("x_{w}_m")), 100 + i32_, Input, Continuous, "Length", Some(0.0), None, "wheel position on the rail"));
+                v.push(f64var(leak(format!("z_{w}_m")), 110 + i32_, Input, Continuous, "Length", Some(0.0), None, "contact-point vertical displacement (wheel minus flat profile)"));
+                v.push(f64var(leak(format!("zdot_{w}_m_s")), 120 + i32_, Input, Continuous, "Velocity", Some(0.0), None, "its rate, used to extrapolate across the step"));
+            }
+            for (i, w) in WHEEL_NAMES.iter().enumerate() {
+                let i32_ = i as u32;
+                v.push(f64var(leak(format!("contact_force_{w}_n")), 200 + i32_, Output, Continuous, "Force", None, None, "contact force averaged over the last step (impulse / h)"));
+                v.push(f64var(leak(format!("peak_contact_force_{w}_n")), 210 + i32_, Output, Continuous, "Force", None, None, "largest contact force at the internal steps of the last step"));
+                v.push(f64var(leak(format!("rail_deflection_{w}_m")), 220 + i32_, Output, Continuous, "Length", None, None, "rail deflection under the wheel"));
+            }
+            for (k, (name, ty)) in OBS.iter().enumerate() {
+                v.push(f64var(name, 240 + k as u32, Output, Continuous, ty, None, None, "observation point / sleeper"));
+            }
+            v
+        })
+    }
+
+    fn new() -> Self {
+        Self {
+            p: UnitParams::default(),
+            active: [true; NWHEELS],
+            observe_x_m: 30.0,
+            observe_sleeper: 49,
+            model: None,
+            y: Vec::new(),
+            rk: None,
+            x: [0.0; 8],
+            z: [0.0; 8],
+            zd: [0.0; 8],
+            avg: [0.0; 8],
+            peak: [0.0; 8],
+            rail: [0.0; 8],
+            obs: [0.0; 4],
+        }
+    }
+
+    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+        if let Some(v) = get_common(&self.p, vr) {
+            return Ok(v);
+        }
+        let i = (vr % 10) as usize;
+        Ok(match vr {
+            9 => self.observe_x_m,
+            50 => (self.observe_sleeper + 1) as f64,
+            100..=107 => self.x[i],
+            110..=117 => self.z[i],
+            120..=127 => self.zd[i],
+            200..=207 => self.avg[i],
+            210..=217 => self.peak[i],
+            220..=227 => self.rail[i],
+            240..=243 => self.obs[(vr - 240) as usize],
+            _ => return Err(format!("no Float64 variable with value reference {vr}")),
+        })
+    }
+
+    fn set_f64(&mut self, vr: u32, v: f64) -> Result<(), String> {
+        if set_common(&mut self.p, vr, v) {
+            return Ok(());
+        }
+        let i = (vr % 10) as usize;
+        match vr {
+            9 => self.observe_x_m = v,
+            50 => self.observe_sleeper = (v.round() as usize).max(1) - 1,
+            100..=107 => self.x[i] = v,
+            110..=117 => self.z[i] = v,
+            120..=127 => self.zd[i] = v,
+            _ => return Err(format!("value reference {vr} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+        match vr {
+            130..=137 => Ok(self.active[(vr - 130) as usize]),
+            _ => common_bool(&mut self.p.clone(), vr).map(|b| *b).ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
+        }
+    }
+
+    fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
+        match vr {
+            130..=137 => self.active[(vr - 130) as usize] = v,
+            _ => *common_bool(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v,
+        }
+        Ok(())
+    }
+
+    /// Static equilibrium of the track with the configured vehicle standing at the input positions.
+    fn initialize(&mut self, _start: f64) -> Result<(), String> {
+        let mut p = self.p.clone();
+        p.flat_length_m = [0.0; NWHEELS]; // flats belong to the vehicle
+        let (cfg, opts) = p.build().map_err(|e| e.to_string())?;
+        if self.observe_sleeper >= cfg.track.sleepers {
+            return Err(format!("observe_sleeper {} does not exist (track has {})", self.observe_sleeper + 1, cfg.track.sleepers));
+        }
+        let _ = opts;
+        let mut m = Model::new(cfg);
+        let len = m.cfg.track.length_m;
+        let x0: [f64; 4] = std::array::from_fn(|w| if self.active[2 * w] { self.x[2 * w] } else { self.x[2 * w + 1] });
+        if x0.iter().any(|x| !(0.0..=len).contains(x)) {
+            return Err(format!("wheel positions {x0:?} m must lie on the {len} m track"));
+        }
+        m.set_start_positions(x0);
+        self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
+        self.rk = Some(Rk4::new(self.y.len()));
+        let mut dy = vec![0.0; self.y.len()];
+        m.rhs(0.0, &self.y, &mut dy);
+        self.avg = m.iface.contact_force_n;
+        self.peak = self.avg;
+        self.model = Some(m);
+        self.outputs(0.0);
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let drive = self.drive(t);
+        let (m, rk) = (self.model.as_mut().ok_or("not initialised")?, self.rk.as_mut().ok_or("not initialised")?);
+        m.drive = drive;
+        let mut peak = [0.0_f64; NWHEELS];
+        self.avg = advance_track(m, rk, &mut self.y, t, h, substeps(h, self.p.internal_step_s), |_, p| {
+            for (a, b) in peak.iter_mut().zip(p) {
+                *a = a.max(*b);
+            }
+        });
+        self.peak = peak;
+        if !self.avg.iter().all(|p| p.is_finite()) {
+            return Err(format!("the track state became non-finite at t = {}", t + h));
+        }
+        self.outputs(t + h);
+        Ok(())
+    }
+}
