@@ -8,6 +8,9 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
@@ -21,6 +24,7 @@
   <TypeDefinitions>
     <Float64Type name="Time" unit="s"/>
     <Float64Type name="Length" unit="m"/>
+    <Float64Type name="Velocity" unit="m/s"/>
     <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="Voltage" unit="V"/>
     <Float64Type name="Capacitance" unit="F"/>
@@ -39,6 +43,13 @@
     <Float64 name="c2_f" valueReference="5" causality="output" variability="continuous" description="sense capacitance C2 (gap opening)" declaredType="Capacitance"/>
     <Float64 name="output_v" valueReference="6" causality="output" variability="continuous" description="bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply" declaredType="Voltage"/>
     <Boolean name="on_stop" valueReference="7" causality="output" variability="discrete" description="proof mass on a mechanical stop"/>
+    <Float64 name="speed_m_s" valueReference="8" causality="input" variability="continuous" description="vehicle speed, for the revolution window and the indicator" declaredType="Velocity" min="0.0" start="0.0"/>
+    <Float64 name="wheel_radius_m" valueReference="9" causality="parameter" variability="fixed" description="wheel radius: one revolution is 2 pi R / v" declaredType="Length" min="0.0" start="0.475"/>
+    <Boolean name="full_load" valueReference="10" causality="parameter" variability="fixed" description="indicator calibration: full (103 kN) or empty (5 kN) car" start="true"/>
+    <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)" min="0.0" start="50.8"/>
+    <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor over the last completed wheel revolution (g, from the output voltage)"/>
+    <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the indicator (ch. 6), -1 when no length in 30-80 mm explains the peak"/>
+    <Boolean name="flat_alarm" valueReference="14" causality="output" variability="discrete" description="estimate at or above removal_limit_mm"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>
@@ -46,10 +57,16 @@
     <Output valueReference="5"/>
     <Output valueReference="6"/>
     <Output valueReference="7"/>
+    <Output valueReference="12"/>
+    <Output valueReference="13"/>
+    <Output valueReference="14"/>
     <InitialUnknown valueReference="3"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="6"/>
     <InitialUnknown valueReference="7"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
   </ModelStructure>
 </fmiModelDescription>

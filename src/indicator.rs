@@ -13,6 +13,34 @@ use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, Nonnegat
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
+/// The committed calibration (`validation/indicator/fit.json`, thesis settings).
+const DEFAULT_FITS: &str = include_str!("../validation/indicator/fit.json");
+
+/// Both load cases' fits, as `railfmu indicator fit` writes them.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Fits {
+    pub full: Fit,
+    pub empty: Fit,
+}
+
+impl Fits {
+    /// The committed calibration.
+    pub fn committed() -> Result<Fits> {
+        Self::from_json(DEFAULT_FITS)
+    }
+
+    pub fn from_json(text: &str) -> Result<Fits> {
+        serde_json::from_str(text).map_err(|e| InputError::Invalid { field: "fit".into(), reason: e.to_string() }.into())
+    }
+
+    pub fn for_load(&self, load: LoadCase) -> &Fit {
+        match load {
+            LoadCase::Full => &self.full,
+            LoadCase::Empty => &self.empty,
+        }
+    }
+}
+
 /// Calibrated flat-length range (mm), sec. 6.2.
 pub const FLAT_RANGE_MM: (f64, f64) = (30.0, 80.0);
 

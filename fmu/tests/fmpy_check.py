@@ -19,8 +19,8 @@ for f in fmus:
 
 mems = root / "target" / "fmu" / "MemsAccelerometer.fmu"
 t = np.arange(0.0, 0.01, 1e-5)
-inp = np.zeros(len(t), dtype=[("time", np.float64), ("accel_m_s2", np.float64)])
-inp["time"], inp["accel_m_s2"] = t, np.where(t > 1e-3, 50 * 9.80665, 0.0)
+inp = np.zeros(len(t), dtype=[("time", np.float64), ("accel_m_s2", np.float64), ("speed_m_s", np.float64)])
+inp["time"], inp["accel_m_s2"], inp["speed_m_s"] = t, np.where(t > 1e-3, 50 * 9.80665, 0.0), 100 / 3.6
 r = fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=0.01, step_size=1e-5, input=inp, output=["displacement_m", "output_v"])
 x = r["displacement_m"][-1]
 print(f"MemsAccelerometer: displacement after a 50 g step {x:.4e} m (design 1.2446e-07 m)")

@@ -2,14 +2,11 @@
 use super::{io, write};
 use clap::Subcommand;
 use railfmu::error::{InputError, Result};
-use railfmu::indicator::{removal_limit, Basis, Fit, LoadCase, Sample, FLAT_RANGE_MM};
+use railfmu::indicator::{removal_limit, Basis, Fit, Fits, LoadCase, Sample, FLAT_RANGE_MM};
 use railfmu::plot::lines;
-use serde::{Deserialize, Serialize};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
-/// The committed calibration (thesis settings), used when `--fit` is not given.
-const DEFAULT_FIT: &str = include_str!("../../validation/indicator/fit.json");
 
 #[derive(Subcommand)]
 pub enum Indicator {
@@ -41,13 +38,6 @@ pub enum Indicator {
         #[arg(long)]
         json: bool,
     },
-}
-
-/// Both load cases' fits.
-#[derive(Serialize, Deserialize)]
-pub struct Fits {
-    pub full: Fit,
-    pub empty: Fit,
 }
 
 pub fn run(cmd: &Indicator) -> Result<()> {
@@ -111,14 +101,13 @@ fn fit(dir: &Path) -> Result<()> {
 }
 
 fn estimate(accel_g: f64, v: f64, load: &str, fit: Option<&Path>, limit: &str, as_json: bool) -> Result<()> {
-    let text = match fit {
-        Some(p) => std::fs::read_to_string(p).map_err(io(format!("reading {}", p.display())))?,
-        None => DEFAULT_FIT.to_string(),
+    let fits = match fit {
+        Some(p) => Fits::from_json(&std::fs::read_to_string(p).map_err(io(format!("reading {}", p.display())))?)?,
+        None => Fits::committed()?,
     };
-    let fits: Fits = serde_json::from_str(&text).map_err(|e| InputError::Invalid { field: "fit".into(), reason: e.to_string() })?;
     let load = LoadCase::parse(load)?;
     let lim = removal_limit(limit)?;
-    let f = if load == LoadCase::Full { &fits.full } else { &fits.empty };
+    let f = fits.for_load(load);
     let e = f.estimate(accel_g, v)?;
     let out = json!({
         "flat_length_mm": e.flat_length_mm,

@@ -104,4 +104,35 @@ mod abi {
             fmi3FreeInstance(c);
         }
     }
+
+    /// Peak-hold over a revolution and the indicator: a repeated half-sine pulse whose height is the
+    /// committed calibration's peak for a 60 mm flat at 80 km/h is read back as about 60 mm.
+    #[test]
+    fn indicator_outputs_estimate_the_flat() {
+        let fits = railfmu::indicator::Fits::committed().unwrap();
+        let a_g = fits.full.peak_g(80.0, 60.0);
+        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, None);
+        unsafe {
+            assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
+            assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
+        }
+        let (v, h) = (80.0 / 3.6, 1e-5);
+        assert_eq!(set(i, 8, v), fmi3Status_fmi3OK);
+        let rev = 2.0 * std::f64::consts::PI * 0.475 / v;
+        let n = (2.5 * rev / h) as usize;
+        for k in 0..n {
+            let t = k as f64 * h;
+            let phase = t % rev;
+            let a = if phase < 2e-3 { a_g * 9.80665 * (std::f64::consts::PI * phase / 2e-3).sin() } else { 0.0 };
+            assert_eq!(set(i, 2, a), fmi3Status_fmi3OK);
+            assert_eq!(step(i, t, h), fmi3Status_fmi3OK);
+        }
+        let (peak, est) = (get(i, 12), get(i, 13));
+        assert!((peak / a_g - 1.0).abs() < 0.05, "peak-hold {peak} g vs pulse {a_g} g");
+        assert!((est - 60.0).abs() < 5.0, "estimate {est} mm");
+        let mut alarm = false;
+        assert_eq!(unsafe { fmi3GetBoolean(i, &14, 1, &mut alarm, 1) }, fmi3Status_fmi3OK);
+        assert!(alarm, "60 mm exceeds the AAR 50.8 mm default");
+        unsafe { fmi3FreeInstance(i) };
+    }
 }

@@ -2,6 +2,7 @@
 //! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
 //! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
 //! capacitances, bridge output voltage, stop contact.
+use railfmu::indicator::{Fits, LoadCase};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
 
@@ -10,7 +11,7 @@ const fn f64v(name: &'static str, vr: u32, causality: railfmu_fmi3::Causality, v
 }
 
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
-pub static VARIABLES: [Var; 8] = [
+pub static VARIABLES: [Var; 15] = [
     f64v("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
     f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), Some(0.0), "half-bridge bias V_s (eq. 7.11)"),
     f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), None, "axle-box acceleration along the sense axis"),
@@ -19,6 +20,13 @@ pub static VARIABLES: [Var; 8] = [
     f64v("c2_f", 5, Output, Continuous, "Capacitance", None, None, "sense capacitance C2 (gap opening)"),
     f64v("output_v", 6, Output, Continuous, "Voltage", None, None, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply"),
     Var { name: "on_stop", vr: 7, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "proof mass on a mechanical stop" },
+    f64v("speed_m_s", 8, Input, Continuous, "Velocity", Some(0.0), Some(0.0), "vehicle speed, for the revolution window and the indicator"),
+    f64v("wheel_radius_m", 9, Parameter, Fixed, "Length", Some(0.475), Some(0.0), "wheel radius: one revolution is 2 pi R / v"),
+    Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
+    f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
+    f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor over the last completed wheel revolution (g, from the output voltage)"),
+    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the indicator (ch. 6), -1 when no length in 30-80 mm explains the peak"),
+    Var { name: "flat_alarm", vr: 14, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "estimate at or above removal_limit_mm" },
 ];
 
 #[derive(Clone)]
@@ -28,6 +36,31 @@ pub struct Mems {
     accel: f64,
     out: [f64; 4],
     on_stop: bool,
+    speed: f64,
+    radius: f64,
+    full_load: bool,
+    limit_mm: f64,
+    fits: Option<Fits>,
+    /// Peak |a| (g) in the running revolution, time into it (s), and the last completed revolution's.
+    running_peak: f64,
+    revolution_time: f64,
+    peak_g: f64,
+    estimate_mm: f64,
+    alarm: bool,
+    volts_per_g: f64,
+}
+
+impl Mems {
+    /// Closes a revolution: peak-hold, estimate, alarm.
+    fn close_revolution(&mut self) {
+        self.peak_g = self.running_peak;
+        self.running_peak = 0.0;
+        self.revolution_time = 0.0;
+        let load = if self.full_load { LoadCase::Full } else { LoadCase::Empty };
+        let est = self.fits.as_ref().and_then(|f| f.for_load(load).estimate(self.peak_g, self.speed * 3.6).ok()).map(|e| e.flat_length_mm);
+        self.estimate_mm = est.unwrap_or(-1.0);
+        self.alarm = est.is_some_and(|l| l >= self.limit_mm);
+    }
 }
 
 impl Slave for Mems {
@@ -44,7 +77,24 @@ impl Slave for Mems {
     }
 
     fn new() -> Self {
-        Self { params: MemsParams::default(), sensor: None, accel: 0.0, out: [0.0; 4], on_stop: false }
+        Self {
+            params: MemsParams::default(),
+            sensor: None,
+            accel: 0.0,
+            out: [0.0; 4],
+            on_stop: false,
+            speed: 0.0,
+            radius: 0.475,
+            full_load: true,
+            limit_mm: 50.8,
+            fits: None,
+            running_peak: 0.0,
+            revolution_time: 0.0,
+            peak_g: 0.0,
+            estimate_mm: -1.0,
+            alarm: false,
+            volts_per_g: 0.0,
+        }
     }
 
     fn get_f64(&self, vr: u32) -> Result<f64, String> {
@@ -52,6 +102,11 @@ impl Slave for Mems {
             1 => Ok(self.params.supply_v),
             2 => Ok(self.accel),
             3..=6 => Ok(self.out[vr as usize - 3]),
+            8 => Ok(self.speed),
+            9 => Ok(self.radius),
+            11 => Ok(self.limit_mm),
+            12 => Ok(self.peak_g),
+            13 => Ok(self.estimate_mm),
             _ => Err(format!("no Float64 variable with value reference {vr}")),
         }
     }
@@ -60,19 +115,38 @@ impl Slave for Mems {
         match vr {
             1 => self.params.supply_v = value,
             2 => self.accel = value,
+            8 => self.speed = value,
+            9 => self.radius = value,
+            11 => self.limit_mm = value,
             _ => return Err(format!("value reference {vr} is not settable")),
         }
         Ok(())
     }
 
     fn get_bool(&self, vr: u32) -> Result<bool, String> {
-        if vr == 7 { Ok(self.on_stop) } else { Err(format!("no Boolean variable with value reference {vr}")) }
+        match vr {
+            7 => Ok(self.on_stop),
+            10 => Ok(self.full_load),
+            14 => Ok(self.alarm),
+            _ => Err(format!("no Boolean variable with value reference {vr}")),
+        }
+    }
+
+    fn set_bool(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        match vr {
+            10 => self.full_load = value,
+            _ => return Err(format!("value reference {vr} is not a settable Boolean")),
+        }
+        Ok(())
     }
 
     fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
         let s = MemsSensor::new(&self.params).map_err(|e| e.to_string())?;
-        let c = self.params.design().map_err(|e| e.to_string())?.capacitance_f;
+        let d = self.params.design().map_err(|e| e.to_string())?;
+        let c = d.capacitance_f;
+        self.volts_per_g = d.sensitivity_v_per_g;
         self.out = [0.0, c, c, 0.0];
+        self.fits = Some(Fits::committed().map_err(|e| e.to_string())?);
         self.sensor = Some(s);
         Ok(())
     }
@@ -82,6 +156,12 @@ impl Slave for Mems {
         let r = s.step(self.accel, h_s).map_err(|e| e.to_string())?;
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
+        // The sensed acceleration (from the output voltage, so saturation and the stops count).
+        self.running_peak = self.running_peak.max((r.output_v / self.volts_per_g).abs());
+        self.revolution_time += h_s;
+        if self.speed > 0.0 && self.revolution_time >= 2.0 * std::f64::consts::PI * self.radius / self.speed {
+            self.close_revolution();
+        }
         Ok(())
     }
 }

@@ -12,4 +12,29 @@ mod tests {
         let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/RailVehicle.xml")).unwrap_or_default();
         assert!(fresh == committed, "modelDescription/RailVehicle.xml is stale: run `cargo xtask fmu`");
     }
+
+    /// Invalid parameters fail initialisation with an error status (and a log line), not a crash.
+    #[test]
+    fn invalid_parameters_are_refused_at_initialisation() {
+        use super::fmi3_exports::*;
+        use railfmu_fmi3::sys::*;
+        use std::ffi::CString;
+        use std::ptr::{null, null_mut};
+        let (name, tok) = (CString::new("v").unwrap(), CString::new(<super::Vehicle as railfmu_fmi3::Slave>::INFO.instantiation_token).unwrap());
+        for (vr, v, settable) in [(10u32, 5.0, true), (1, -3.0, false), (2, f64::NAN, false)] {
+            let i = unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), None, None) };
+            assert!(!i.is_null());
+            let set = unsafe { fmi3SetFloat64(i, &vr, 1, &v, 1) };
+            if settable {
+                assert_eq!(set, fmi3Status_fmi3OK);
+                unsafe {
+                    assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
+                    assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3Error, "a 5 m flat is longer than the wheel");
+                }
+            } else {
+                assert_eq!(set, fmi3Status_fmi3Error, "out of range or NaN: refused at set");
+            }
+            unsafe { fmi3FreeInstance(i) };
+        }
+    }
 }
