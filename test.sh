@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
-# bindings, the pinned Python FMI master), then the Rust tests of the whole workspace (release-mode
-# test profile), packages the FMUs and checks them with fmpy.
+# bindings, the pinned Python FMI master), packages the FMUs, runs the Rust tests of the whole
+# workspace (release-mode test profile) and checks the FMUs with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
@@ -10,6 +10,6 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev
 fi
 python3 -m pip install -q -r requirements.txt
 export INSTA_UPDATE=no
+cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
-cargo xtask fmu
 python3 fmu/tests/fmpy_check.py

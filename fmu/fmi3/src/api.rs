@@ -408,3 +408,65 @@ pub unsafe fn do_step<M: Slave>(
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Info, Var};
+
+    /// A model that panics when stepped.
+    #[derive(Clone)]
+    struct Boom;
+
+    static VARS: [Var; 0] = [];
+
+    impl Slave for Boom {
+        const INFO: Info = Info { model_identifier: "Boom", instantiation_token: "{boom}", description: "", stop_time_s: 1.0, step_s: 0.1 };
+        fn variables() -> &'static [Var] {
+            &VARS
+        }
+        fn new() -> Self {
+            Boom
+        }
+        fn get_f64(&self, _: u32) -> Result<f64, String> {
+            Ok(0.0)
+        }
+        fn set_f64(&mut self, _: u32, _: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn initialize(&mut self, _: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn step(&mut self, _: f64, _: f64) -> Result<(), String> {
+            panic!("model bug")
+        }
+    }
+
+    static LOGGED: std::sync::Mutex<Vec<(fmi3Status, String)>> = std::sync::Mutex::new(Vec::new());
+
+    unsafe extern "C" fn record(_: fmi3InstanceEnvironment, status: fmi3Status, _: fmi3String, message: fmi3String) {
+        LOGGED.lock().unwrap().push((status, CStr::from_ptr(message).to_string_lossy().into_owned()));
+    }
+
+    /// A panic inside the model becomes fmi3Fatal with a log line; afterwards only free is useful and
+    /// stepping returns an error instead of touching the broken model.
+    #[test]
+    fn a_panic_in_the_model_is_contained() {
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let (name, tok) = (CString::new("b").unwrap(), CString::new("{boom}").unwrap());
+        unsafe {
+            let i = instantiate::<Boom>(name.as_ptr(), tok.as_ptr(), false, std::ptr::null_mut(), Some(record));
+            assert!(!i.is_null());
+            assert_eq!(enter_initialization::<Boom>(i, 0.0, false, 0.0), OK);
+            assert_eq!(exit_initialization::<Boom>(i), OK);
+            let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+            assert_eq!(do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d), FATAL);
+            assert_eq!(do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d), ERROR);
+            free_instance::<Boom>(i);
+        }
+        std::panic::set_hook(prev);
+        let log = LOGGED.lock().unwrap();
+        assert!(log.iter().any(|(s, m)| *s == FATAL && m.contains("model bug")), "{log:?}");
+    }
+}
