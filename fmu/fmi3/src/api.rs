@@ -225,91 +225,91 @@ unsafe fn slices<'a, T>(vrs: *const fmi3ValueReference, n_vr: usize, values: *co
     Ok((std::slice::from_raw_parts(vrs, n_vr), std::slice::from_raw_parts(values, n_values)))
 }
 
-pub unsafe fn get_float64<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *mut f64, n_values: usize) -> fmi3Status {
-    with::<M>(instance, "fmi3GetFloat64", |i| {
-        let (vr, _) = match slices(vrs, n_vr, values as *const f64, n_values) {
+/// `fmi3Get*`: `read(model, vr)` for every value reference (vr 0 is the time for Float64).
+unsafe fn get_values<M: Slave, T: Copy>(
+    instance: fmi3Instance,
+    function: &str,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut T,
+    n_values: usize,
+    read: impl Fn(&Instance<M>, u32) -> Result<T, String>,
+) -> fmi3Status {
+    with::<M>(instance, function, |i| {
+        let (vr, _) = match slices(vrs, n_vr, values as *const T, n_values) {
             Ok(s) => s,
             Err(e) => return i.error(&e),
         };
-        let out = std::slice::from_raw_parts_mut(values, n_values);
+        let out = if n_values == 0 { &mut [][..] } else { std::slice::from_raw_parts_mut(values, n_values) };
         for (k, &r) in vr.iter().enumerate() {
-            let v = if r == 0 { Ok(i.time_s) } else { i.model.get_f64(r) };
-            match v {
+            match read(i, r) {
                 Ok(v) => out[k] = v,
-                Err(e) => return i.error(&format!("fmi3GetFloat64: {e}")),
+                Err(e) => return i.error(&format!("{function}: {e}")),
             }
         }
         OK
     })
+}
+
+/// `fmi3Set*`: checks the variable's type (`is_kind`), causality and state, then `check` and `write`.
+#[allow(clippy::too_many_arguments)]
+unsafe fn set_values<M: Slave, T: Copy>(
+    instance: fmi3Instance,
+    function: &str,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const T,
+    n_values: usize,
+    is_kind: fn(&Kind) -> bool,
+    check: impl Fn(&crate::Var, T) -> Result<(), String>,
+    write: impl Fn(&mut M, u32, T) -> Result<(), String>,
+) -> fmi3Status {
+    with::<M>(instance, function, |i| {
+        let (vr, val) = match slices(vrs, n_vr, values, n_values) {
+            Ok(s) => s,
+            Err(e) => return i.error(&e),
+        };
+        for (&r, &v) in vr.iter().zip(val) {
+            let Some(d) = var::<M>(r).filter(|d| is_kind(&d.kind)) else {
+                return i.error(&format!("{function}: no variable of this type with value reference {r}"));
+            };
+            if !may_set(i.state, d.causality, d.variability) {
+                let s = i.state;
+                return i.error(&format!("`{}` cannot be set in state {s:?}", d.name));
+            }
+            if let Err(e) = check(d, v).and_then(|()| write(&mut i.model, r, v)) {
+                return i.error(&format!("`{}`: {e}", d.name));
+            }
+        }
+        OK
+    })
+}
+
+pub unsafe fn get_float64<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *mut f64, n_values: usize) -> fmi3Status {
+    get_values::<M, f64>(instance, "fmi3GetFloat64", vrs, n_vr, values, n_values, |i, r| if r == 0 { Ok(i.time_s) } else { i.model.get_f64(r) })
 }
 
 pub unsafe fn set_float64<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *const f64, n_values: usize) -> fmi3Status {
-    with::<M>(instance, "fmi3SetFloat64", |i| {
-        let (vr, val) = match slices(vrs, n_vr, values, n_values) {
-            Ok(s) => s,
-            Err(e) => return i.error(&e),
-        };
-        for (&r, &v) in vr.iter().zip(val) {
-            let Some(d) = var::<M>(r).filter(|d| matches!(d.kind, Kind::Float64 { .. })) else {
-                return i.error(&format!("fmi3SetFloat64: no Float64 variable with value reference {r}"));
-            };
-            if !may_set(i.state, d.causality, d.variability) {
-                let s = i.state;
-                return i.error(&format!("`{}` cannot be set in state {s:?}", d.name));
-            }
-            if !v.is_finite() {
-                return i.error(&format!("`{}` = {v}: inputs and parameters must be finite", d.name));
-            }
-            if let Kind::Float64 { min, max, .. } = d.kind {
-                if min.is_some_and(|m| v < m) || max.is_some_and(|m| v > m) {
-                    return i.error(&format!("`{}` = {v} is outside [{}, {}]", d.name, min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)));
-                }
-            }
-            if let Err(e) = i.model.set_f64(r, v) {
-                return i.error(&format!("`{}`: {e}", d.name));
+    let check = |d: &crate::Var, v: f64| {
+        if !v.is_finite() {
+            return Err(format!("{v}: inputs and parameters must be finite"));
+        }
+        if let Kind::Float64 { min, max, .. } = d.kind {
+            if min.is_some_and(|m| v < m) || max.is_some_and(|m| v > m) {
+                return Err(format!("{v} is outside [{}, {}]", min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)));
             }
         }
-        OK
-    })
+        Ok(())
+    };
+    set_values::<M, f64>(instance, "fmi3SetFloat64", vrs, n_vr, values, n_values, |k| matches!(k, Kind::Float64 { .. }), check, |m, r, v| m.set_f64(r, v))
 }
 
 pub unsafe fn get_boolean<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *mut bool, n_values: usize) -> fmi3Status {
-    with::<M>(instance, "fmi3GetBoolean", |i| {
-        let (vr, _) = match slices(vrs, n_vr, values as *const bool, n_values) {
-            Ok(s) => s,
-            Err(e) => return i.error(&e),
-        };
-        let out = std::slice::from_raw_parts_mut(values, n_values);
-        for (k, &r) in vr.iter().enumerate() {
-            match i.model.get_bool(r) {
-                Ok(v) => out[k] = v,
-                Err(e) => return i.error(&format!("fmi3GetBoolean: {e}")),
-            }
-        }
-        OK
-    })
+    get_values::<M, bool>(instance, "fmi3GetBoolean", vrs, n_vr, values, n_values, |i, r| i.model.get_bool(r))
 }
 
 pub unsafe fn set_boolean<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *const bool, n_values: usize) -> fmi3Status {
-    with::<M>(instance, "fmi3SetBoolean", |i| {
-        let (vr, val) = match slices(vrs, n_vr, values, n_values) {
-            Ok(s) => s,
-            Err(e) => return i.error(&e),
-        };
-        for (&r, &v) in vr.iter().zip(val) {
-            let Some(d) = var::<M>(r).filter(|d| matches!(d.kind, Kind::Boolean { .. })) else {
-                return i.error(&format!("fmi3SetBoolean: no Boolean variable with value reference {r}"));
-            };
-            if !may_set(i.state, d.causality, d.variability) {
-                let s = i.state;
-                return i.error(&format!("`{}` cannot be set in state {s:?}", d.name));
-            }
-            if let Err(e) = i.model.set_bool(r, v) {
-                return i.error(&format!("`{}`: {e}", d.name));
-            }
-        }
-        OK
-    })
+    set_values::<M, bool>(instance, "fmi3SetBoolean", vrs, n_vr, values, n_values, |k| matches!(k, Kind::Boolean { .. }), |_, _| Ok(()), |m, r, v| m.set_bool(r, v))
 }
 
 /// A saved instance: the model and the time.
