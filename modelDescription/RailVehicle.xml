@@ -17,8 +17,20 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -27,7 +39,11 @@
     <Float64Type name="Velocity" unit="m/s"/>
     <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Mass" unit="kg"/>
     <Float64Type name="Angle" unit="rad"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
+    <Float64Type name="Inertia" unit="kg.m2"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError"/>
@@ -117,6 +133,23 @@
     <Float64 name="bogie2_pitch_rad" valueReference="246" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
     <Float64 name="bogie1_roll_rad" valueReference="247" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
     <Float64 name="bogie2_roll_rad" valueReference="248" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="bogie_mass_kg" valueReference="60" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Mass" start="1700.0"/>
+    <Float64 name="bogie_pitch_inertia_kg_m2" valueReference="61" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Inertia" start="760.0"/>
+    <Float64 name="bogie_roll_inertia_kg_m2" valueReference="62" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Inertia" start="1600.0"/>
+    <Float64 name="car_mass_kg" valueReference="63" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Mass" start="76150.0"/>
+    <Float64 name="car_pitch_inertia_kg_m2" valueReference="64" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Inertia" start="726462.0"/>
+    <Float64 name="car_roll_inertia_kg_m2" valueReference="65" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Inertia" start="95576.0"/>
+    <Float64 name="half_bogie_spacing_m" valueReference="66" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Length" start="5.18"/>
+    <Float64 name="half_primary_gauge_m" valueReference="67" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Length" start="0.8"/>
+    <Float64 name="half_secondary_gauge_m" valueReference="68" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Length" start="0.8"/>
+    <Float64 name="half_wheelbase_m" valueReference="69" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Length" start="1.25"/>
+    <Float64 name="primary_damping_n_s_m" valueReference="70" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Damping" start="3500.0"/>
+    <Float64 name="primary_stiffness_n_m" valueReference="71" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Stiffness" start="788000000.0"/>
+    <Float64 name="secondary_damping_n_s_m" valueReference="72" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Damping" start="70000.0"/>
+    <Float64 name="secondary_stiffness_n_m" valueReference="73" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Stiffness" start="5320000.0"/>
+    <Float64 name="wheel_radius_m" valueReference="74" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Length" start="0.475"/>
+    <Float64 name="wheelset_mass_kg" valueReference="75" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Mass" start="1120.0"/>
+    <Float64 name="wheelset_roll_inertia_kg_m2" valueReference="76" causality="parameter" variability="fixed" description="vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset" declaredType="Inertia" start="420.1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200"/>

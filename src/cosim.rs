@@ -245,6 +245,9 @@ pub struct UnitParams {
     pub flat_length_m: [f64; NWHEELS],
     pub flat_depth_m: [f64; NWHEELS],
     pub flat_phase_rad: [f64; NWHEELS],
+    /// Vehicle-table fields set explicitly (name as in [`crate::vehicle::VehicleParams`], value SI);
+    /// the others come from the preset.
+    pub vehicle_overrides: Vec<(String, f64)>,
 }
 
 impl Default for UnitParams {
@@ -266,6 +269,7 @@ impl Default for UnitParams {
             flat_length_m,
             flat_depth_m,
             flat_phase_rad: [0.0; NWHEELS],
+            vehicle_overrides: Vec::new(),
         }
     }
 }
@@ -276,8 +280,14 @@ impl UnitParams {
         use std::fmt::Write;
         let law = |n: bool| if n { "nonlinear" } else { "linear" };
         let mut t = format!(
-            "vehicle = \"{}\"\ntrack = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
-            if self.sun_dhanasekar_vehicle { "sun-dhanasekar" } else { "freight" },
+            "{}track = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
+            if !self.vehicle_overrides.is_empty() {
+                String::new()
+            } else if self.sun_dhanasekar_vehicle {
+                "vehicle = \"sun-dhanasekar\"\n".into()
+            } else {
+                "vehicle = \"freight\"\n".into()
+            },
             if self.track_4_1 { "thesis-4.1" } else { "thesis-4.3" },
             law(self.nonlinear_pad),
             law(self.nonlinear_ballast),
@@ -286,6 +296,12 @@ impl UnitParams {
             self.modes.round().max(1.0) as usize,
             self.internal_step_s,
         );
+        if !self.vehicle_overrides.is_empty() {
+            let _ = writeln!(t, "[vehicle]\npreset = \"{}\"", if self.sun_dhanasekar_vehicle { "sun-dhanasekar" } else { "freight" });
+            for (k, v) in &self.vehicle_overrides {
+                let _ = writeln!(t, "{k} = {v:?}");
+            }
+        }
         for (i, name) in vehicle::WHEEL_NAMES.iter().enumerate() {
             if self.flat_length_m[i] > 0.0 {
                 let _ = write!(t, "[[flat]]\nwheel = \"{name}\"\nlength_mm = {:?}\nphase_deg = {:?}\n", self.flat_length_m[i] * 1e3, self.flat_phase_rad[i].to_degrees());

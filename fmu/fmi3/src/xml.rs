@@ -5,7 +5,7 @@ use crate::{Causality, Kind, Slave, Variability};
 use std::fmt::Write;
 
 /// (type name, unit, SI base-unit exponents kg, m, s, A).
-pub const QUANTITIES: [(&str, &str, [i32; 4]); 11] = [
+pub const QUANTITIES: [(&str, &str, [i32; 4]); 13] = [
     ("Time", "s", [0, 0, 1, 0]),
     ("Length", "m", [0, 1, 0, 0]),
     ("Velocity", "m/s", [0, 1, -1, 0]),
@@ -17,6 +17,8 @@ pub const QUANTITIES: [(&str, &str, [i32; 4]); 11] = [
     ("Angle", "rad", [0, 0, 0, 0]),
     ("Stiffness", "N/m", [1, 0, -2, 0]),
     ("AccelerationG", "g", [0, 1, -2, 0]),
+    ("Inertia", "kg.m2", [1, 2, 0, 0]),
+    ("Damping", "N.s/m", [1, 0, -1, 0]),
 ];
 
 fn esc(s: &str) -> String {

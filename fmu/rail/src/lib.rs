@@ -6,7 +6,7 @@ use railfmu::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
 use railfmu::integrate::Rk4;
 use railfmu::model::{Drive, Model};
 use railfmu::statics::initial_state;
-use railfmu::vehicle::{dof, side_sign, NWHEELS, WHEEL_NAMES};
+use railfmu::vehicle::{dof, side_sign, VehicleParams, NWHEELS, WHEEL_NAMES};
 use railfmu_fmi3::{Causality, Info, Kind, Slave, Var, Variability};
 use std::sync::OnceLock;
 
@@ -73,6 +73,39 @@ fn common_bool(p: &mut UnitParams, vr: u32) -> Option<&mut bool> {
         _ => None,
     }
 }
+
+/// The vehicle table (Tables 3.1/4.1/4.2) as (field, freight value, Sun–Dhanasekar value), in the
+/// order of its value references 60, 61, …
+fn vehicle_fields() -> &'static [(&'static str, f64, f64)] {
+    static F: OnceLock<Vec<(&'static str, f64, f64)>> = OnceLock::new();
+    F.get_or_init(|| {
+        let (f, sd) = (serde_json::to_value(VehicleParams::freight()).expect("serialises"), serde_json::to_value(VehicleParams::sun_dhanasekar()).expect("serialises"));
+        f.as_object()
+            .expect("object")
+            .iter()
+            .map(|(k, v)| (leak(k.clone()), v.as_f64().expect("number"), sd[k].as_f64().expect("number")))
+            .collect()
+    })
+}
+
+/// SI unit type of a vehicle-table field, from its name.
+fn field_type(name: &str) -> &'static str {
+    if name.ends_with("_kg_m2") {
+        "Inertia"
+    } else if name.ends_with("_n_s_m") {
+        "Damping"
+    } else if name.ends_with("_kg") {
+        "Mass"
+    } else if name.ends_with("_n_m") {
+        "Stiffness"
+    } else if name.ends_with("_m") {
+        "Length"
+    } else {
+        ""
+    }
+}
+
+const VEHICLE_VR: u32 = 60;
 
 fn substeps(h: f64, dt: f64) -> usize {
     (h / dt - 1e-9).ceil().max(1.0) as usize
@@ -154,6 +187,9 @@ impl Slave for Vehicle {
             for (k, (name, _, ty)) in BODY.iter().enumerate() {
                 v.push(f64var(name, 240 + k as u32, Output, Continuous, ty, None, None, "body motion"));
             }
+            for (k, (name, freight, _)) in vehicle_fields().iter().enumerate() {
+                v.push(f64var(name, VEHICLE_VR + k as u32, Parameter, Fixed, field_type(name), Some(*freight), None, "vehicle table (start: freight car); unset fields follow sun_dhanasekar_vehicle's preset"));
+            }
             v
         })
     }
@@ -178,6 +214,11 @@ impl Slave for Vehicle {
             220..=227 => self.zd[i],
             230..=237 => self.acc[i],
             240..=248 => self.y.get(BODY[(vr - 240) as usize].1).copied().unwrap_or(0.0),
+            _ if (VEHICLE_VR..VEHICLE_VR + vehicle_fields().len() as u32).contains(&vr) => {
+                let (name, freight, sd) = vehicle_fields()[(vr - VEHICLE_VR) as usize];
+                let preset = if self.p.sun_dhanasekar_vehicle { sd } else { freight };
+                self.p.vehicle_overrides.iter().find(|(k, _)| k == name).map_or(preset, |(_, v)| *v)
+            }
             _ => return Err(format!("no Float64 variable with value reference {vr}")),
         })
     }
@@ -192,6 +233,11 @@ impl Slave for Vehicle {
             20..=27 => self.p.flat_depth_m[i] = v,
             30..=37 => self.p.flat_phase_rad[i] = v,
             100..=107 => self.force[i] = v,
+            _ if (VEHICLE_VR..VEHICLE_VR + vehicle_fields().len() as u32).contains(&vr) => {
+                let name = vehicle_fields()[(vr - VEHICLE_VR) as usize].0;
+                self.p.vehicle_overrides.retain(|(k, _)| k != name);
+                self.p.vehicle_overrides.push((name.to_string(), v));
+            }
             _ => return Err(format!("value reference {vr} is not settable")),
         }
         Ok(())

@@ -21,7 +21,8 @@ mod tests {
         use std::ffi::CString;
         use std::ptr::{null, null_mut};
         let (name, tok) = (CString::new("v").unwrap(), CString::new(<super::Vehicle as railfmu_fmi3::Slave>::INFO.instantiation_token).unwrap());
-        for (vr, v, settable) in [(10u32, 5.0, true), (1, -3.0, false), (2, f64::NAN, false)] {
+        let car_mass = <super::Vehicle as railfmu_fmi3::Slave>::variables().iter().find(|v| v.name == "car_mass_kg").expect("vehicle table exposed").vr;
+        for (vr, v, settable) in [(10u32, 5.0, true), (car_mass, -76_150.0, true), (1, -3.0, false), (2, f64::NAN, false)] {
             let i = unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), None, None) };
             assert!(!i.is_null());
             let set = unsafe { fmi3SetFloat64(i, &vr, 1, &v, 1) };
@@ -29,7 +30,7 @@ mod tests {
                 assert_eq!(set, fmi3Status_fmi3OK);
                 unsafe {
                     assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
-                    assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3Error, "a 5 m flat is longer than the wheel");
+                    assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3Error, "a 5 m flat or a negative mass is refused");
                 }
             } else {
                 assert_eq!(set, fmi3Status_fmi3Error, "out of range or NaN: refused at set");
