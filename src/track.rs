@@ -198,7 +198,8 @@ impl TrackParams {
 pub enum Support {
     Linear { k_n_m: f64, c_n_s_m: f64 },
     /// Eq. 3.40–3.41: K = k₀ e^{bz}, C = η √(m K).
-    Pad { k0_n_m: f64, b_1_m: f64, eta: f64, mass_kg: f64, law: ForceLaw },
+    /// `c0_n_s_m` = η √(m k₀), the damping at zero compression (precomputed for the hot path).
+    Pad { k0_n_m: f64, b_1_m: f64, eta: f64, mass_kg: f64, c0_n_s_m: f64, law: ForceLaw },
     /// Eq. 3.43–3.44: K = k₀ + k₂ z², C = η √(m K).
     Ballast { k0_n_m: f64, k2_n_m3: f64, eta: f64, mass_kg: f64, law: ForceLaw },
 }
@@ -210,11 +211,13 @@ impl Support {
             Law::Linear => Support::Linear { k_n_m: t.pad_stiffness_n_m, c_n_s_m: t.pad_damping_n_s_m },
             Law::Nonlinear => {
                 let (ms, mr) = (t.sleeper_mass_kg, t.bay_rail_mass_kg());
+                let mass_kg = ms * mr / (ms + mr); // eq. 3.42
                 Support::Pad {
                     k0_n_m: t.pad_k0_n_m,
                     b_1_m: t.pad_exponent_1_m,
                     eta: t.pad_loss_factor,
-                    mass_kg: ms * mr / (ms + mr), // eq. 3.42
+                    mass_kg,
+                    c0_n_s_m: t.pad_loss_factor * (mass_kg * t.pad_k0_n_m).sqrt(),
                     law: force,
                 }
             }
@@ -279,7 +282,7 @@ impl Support {
     pub fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         match *self {
             Support::Linear { k_n_m, c_n_s_m } => k_n_m * z_m + c_n_s_m * zdot_m_s,
-            Support::Pad { k0_n_m, b_1_m, eta, mass_kg, law } => {
+            Support::Pad { k0_n_m, b_1_m, c0_n_s_m, law, .. } => {
                 // One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
                 let e = (0.5 * b_1_m * z_m).exp();
                 let k = k0_n_m * e * e;
@@ -289,7 +292,7 @@ impl Support {
                     ForceLaw::Tangent if b_1_m * z_m.abs() > 1e-4 => (k - k0_n_m) / b_1_m,
                     ForceLaw::Tangent => self.elastic_force(z_m),
                 };
-                elastic + eta * (mass_kg * k0_n_m).sqrt() * e * zdot_m_s
+                elastic + c0_n_s_m * e * zdot_m_s
             }
             Support::Ballast { eta, mass_kg, .. } => {
                 self.elastic_force(z_m) + eta * (mass_kg * self.stiffness(z_m)).sqrt() * zdot_m_s

@@ -448,10 +448,24 @@ mod tests {
         LOGGED.lock().unwrap().push((status, CStr::from_ptr(message).to_string_lossy().into_owned()));
     }
 
+    /// The panic test runs in a child process, so that a failure to contain the panic (an abort)
+    /// cannot take the test runner down with it.
+    #[test]
+    fn a_panic_in_the_model_is_contained_in_a_subprocess() {
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["api::tests::child_panic_flow", "--exact", "--ignored", "--nocapture"])
+            .output()
+            .expect("child runs");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "child failed: {text}{}", String::from_utf8_lossy(&out.stderr));
+        assert!(text.contains("1 passed"), "{text}");
+    }
+
     /// A panic inside the model becomes fmi3Fatal with a log line; afterwards only free is useful and
     /// stepping returns an error instead of touching the broken model.
     #[test]
-    fn a_panic_in_the_model_is_contained() {
+    #[ignore = "run by a_panic_in_the_model_is_contained_in_a_subprocess"]
+    fn child_panic_flow() {
         let prev = std::panic::take_hook();
         std::panic::set_hook(Box::new(|_| {}));
         let (name, tok) = (CString::new("b").unwrap(), CString::new("{boom}").unwrap());
