@@ -24,23 +24,28 @@ def load(name):
     return fmu, vr
 
 
-def run(h=2e-5, stop=0.06):
+SUN_DHANASEKAR = dict(sun_dhanasekar=True, speed_m_s=117 / 3.6, load_n=82e3, flat_m=(0.150, 2.15e-3))
+SEC_4_3 = dict(sun_dhanasekar=False, speed_m_s=100 / 3.6, load_n=103e3, flat_m=(0.050, 0.35e-3))
+
+
+def run(h=2e-5, stop=0.06, case=SUN_DHANASEKAR):
+    """Returns (impact factor, peak 1L axle-box acceleration in g) of the coupled FMUs."""
     veh, vv = load("RailVehicle")
     trk, tv = load("RailTrack")
-    common = {"speed_m_s": 117 / 3.6, "static_wheel_load_n": 82e3}
+    common = {"speed_m_s": case["speed_m_s"], "static_wheel_load_n": case["load_n"]}
     for fmu, vr in ((veh, vv), (trk, tv)):
         fmu.instantiate()
-        fmu.setBoolean([vr["sun_dhanasekar_vehicle"], vr["track_4_1"]], [True, True])
+        fmu.setBoolean([vr["sun_dhanasekar_vehicle"], vr["track_4_1"]], [case["sun_dhanasekar"]] * 2)
         fmu.setFloat64([vr[k] for k in common], list(common.values()))
-    veh.setFloat64([vv["flat_length_1L_m"], vv["flat_depth_1L_m"]], [0.150, 2.15e-3])
+    veh.setFloat64([vv["flat_length_1L_m"], vv["flat_depth_1L_m"]], list(case["flat_m"]))
     veh.enterInitializationMode(startTime=0.0)
     veh.exitInitializationMode()
-    out = lambda prefix: [vv[f"{prefix}_{w}_{u}"] for w, u in [(w, "m") for w in WHEELS]]
     x = veh.getFloat64([vv[f"x_{w}_m"] for w in WHEELS])
     trk.setFloat64([tv[f"x_{w}_m"] for w in WHEELS], x)
     trk.enterInitializationMode(startTime=0.0)
     trk.exitInitializationMode()
-    peak, t, n = 0.0, 0.0, int(round(stop / h))
+    a0 = veh.getFloat64([vv["axlebox_accel_1L_m_s2"]])[0]
+    peak, peak_a, t, n = 0.0, 0.0, 0.0, int(round(stop / h))
     for _ in range(n):
         z = veh.getFloat64([vv[f"z_{w}_m"] for w in WHEELS])
         zd = veh.getFloat64([vv[f"zdot_{w}_m_s"] for w in WHEELS])
@@ -51,13 +56,15 @@ def run(h=2e-5, stop=0.06):
         peak = max(peak, trk.getFloat64([tv["peak_contact_force_1L_n"]])[0])
         veh.setFloat64([vv[f"contact_force_{w}_n"] for w in WHEELS], p)
         veh.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        peak_a = max(peak_a, abs(veh.getFloat64([vv["axlebox_accel_1L_m_s2"]])[0] - a0))
         t += h
     for fmu in (veh, trk):
         fmu.terminate()
         fmu.freeInstance()
-    return peak / 82e3
+    return peak / case["load_n"], peak_a / 9.80665
 
 
 if __name__ == "__main__":
     h = float(sys.argv[1]) if len(sys.argv) > 1 else 2e-5
-    print(f"impact factor (fmpy co-simulation, h = {h:g} s): {run(h):.4f}")
+    imp, acc = run(h)
+    print(f"Sun-Dhanasekar nonlinear, fmpy co-simulation at h = {h:g} s: impact factor {imp:.4f}, peak 1L acceleration {acc:.2f} g")

@@ -29,12 +29,21 @@ failed |= abs(x / 1.2446e-7 - 1) > 1e-3
 # RailVehicle + RailTrack coupled by fmpy against the monolithic run of the same case.
 import json, subprocess
 sys.path.insert(0, str(root / "examples"))
-from cosim_fmpy import run  # noqa: E402
+from cosim_fmpy import SEC_4_3, SUN_DHANASEKAR, run  # noqa: E402
 
-mono = json.loads(subprocess.run([str(root / "target" / "release" / "railfmu"), "validate", "--case", "sun-dhanasekar/nonlinear", "--json", "--thesis-only"], check=True, capture_output=True, text=True).stdout)
-mono_if = next(r["ours"] for r in mono if r["quantity"] == "impact factor")
-cosim_if = run(2e-5, 0.06)
-err = 100 * (cosim_if / mono_if - 1)
-print(f"RailVehicle + RailTrack (fmpy, h = 2e-5 s): impact factor {cosim_if:.4f} vs monolithic {mono_if:.4f} ({err:+.2f} %)")
-failed |= abs(err) > 2.0
+
+def monolithic(case, quantity):
+    rows = json.loads(subprocess.run([str(root / "target" / "release" / "railfmu"), "validate", "--case", case, "--json", "--thesis-only"], check=True, capture_output=True, text=True).stdout)
+    return next(r["ours"] for r in rows if r["quantity"] == quantity)
+
+
+for label, case, stop, quantity, index, tol in [
+    ("Sun-Dhanasekar impact factor", SUN_DHANASEKAR, 0.06, ("sun-dhanasekar/nonlinear", "impact factor"), 0, 2.0),
+    ("sec. 4.3 peak 1L acceleration (g)", SEC_4_3, 0.09, ("single-flat-100kmh", "peak wheel 1L acceleration"), 1, 5.0),
+]:
+    ours = run(2e-5, stop, case)[index]
+    mono = monolithic(*quantity)
+    err = 100 * (ours / mono - 1)
+    print(f"RailVehicle + RailTrack (fmpy, h = 2e-5 s): {label} {ours:.4f} vs monolithic {mono:.4f} ({err:+.2f} %)")
+    failed |= abs(err) > tol
 sys.exit(1 if failed else 0)
