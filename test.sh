@@ -8,7 +8,7 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev
   sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -q && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q libclang-dev
 fi
-python3 -m pip install -q -r requirements.txt
+python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip install -q --break-system-packages -r requirements.txt
 export INSTA_UPDATE=no
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
