@@ -329,6 +329,7 @@ impl Model {
         let ls = tp.half_pad_gauge_m;
         if let Drive::Forces(p) = self.drive {
             self.iface.contact_force_n = p;
+            dx[NDOF..].fill(0.0); // the track block stays frozen
             dv[NDOF..].fill(0.0);
             self.vehicle_accelerations(x, v, dv);
             return;
@@ -414,6 +415,7 @@ impl Model {
         }
 
         if matches!(self.drive, Drive::Wheels { .. }) {
+            dx[..NDOF].fill(0.0); // the vehicle block stays frozen
             dv[..NDOF].fill(0.0);
             return;
         }
