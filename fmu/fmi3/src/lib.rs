@@ -9,6 +9,7 @@
 pub use fmi_sys::fmi3 as sys;
 
 pub mod api;
+pub mod conformance;
 mod exports;
 pub mod xml;
 

@@ -26,21 +26,9 @@ mod abi {
     use std::ffi::CString;
     use std::ptr::{null, null_mut};
 
-    unsafe extern "C" fn quiet(_: fmi3InstanceEnvironment, _: fmi3Status, _: fmi3String, _: fmi3String) {}
-
-    fn instantiate(token: &str, log: fmi3LogMessageCallback) -> fmi3Instance {
+    fn instantiate(token: &str) -> fmi3Instance {
         let (name, tok) = (CString::new("mems").unwrap(), CString::new(token).unwrap());
-        unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), log, None) }
-    }
-
-    fn ready(log: fmi3LogMessageCallback) -> fmi3Instance {
-        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, log);
-        assert!(!i.is_null());
-        unsafe {
-            assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
-            assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
-        }
-        i
+        unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), None, None) }
     }
 
     fn step(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
@@ -59,50 +47,8 @@ mod abi {
     }
 
     #[test]
-    fn bad_calls_return_errors_not_crashes() {
-        assert!(instantiate("{wrong}", Some(quiet)).is_null());
-        assert!(instantiate("{wrong}", None).is_null(), "NULL logger tolerated");
-        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, None);
-        assert_eq!(step(i, 0.0, 1e-5), fmi3Status_fmi3Error, "doStep before initialisation");
-        unsafe { fmi3FreeInstance(i) };
-        let i = ready(Some(quiet));
-        assert_eq!(set(i, 2, f64::NAN), fmi3Status_fmi3Error);
-        assert_eq!(set(i, 2, f64::INFINITY), fmi3Status_fmi3Error);
-        assert_eq!(set(i, 1, 3.0), fmi3Status_fmi3Error, "fixed parameter after initialisation");
-        assert_eq!(step(i, 0.0, -1e-5), fmi3Status_fmi3Error);
-        assert_eq!(step(i, 0.0, 0.0), fmi3Status_fmi3Error);
-        assert_eq!(step(i, 0.5, 1e-5), fmi3Status_fmi3Error, "time discontinuity");
-        assert_eq!(unsafe { fmi3GetContinuousStates(i, null_mut(), 0) }, fmi3Status_fmi3Error, "Model Exchange function");
-        assert_eq!(step(i, 0.0, 1e-5), fmi3Status_fmi3OK);
-        unsafe { fmi3FreeInstance(i) };
-        assert_eq!(unsafe { fmi3DoStep(null_mut(), 0.0, 1e-5, false, null_mut(), null_mut(), null_mut(), null_mut()) }, fmi3Status_fmi3Error);
-    }
-
-    #[test]
-    fn two_instances_are_independent_and_state_rolls_back() {
-        let (a, b) = (ready(None), ready(None));
-        let run = |i: fmi3Instance, n: usize, t0: f64| {
-            for k in 0..n {
-                assert_eq!(set(i, 2, 400.0 * ((k as f64) * 0.1).sin()), fmi3Status_fmi3OK);
-                assert_eq!(step(i, t0 + k as f64 * 1e-5, 1e-5), fmi3Status_fmi3OK);
-            }
-            get(i, 3)
-        };
-        let xa = run(a, 300, 0.0);
-        let _ = run(b, 17, 0.0); // interleaved work on the other instance
-        let mut saved: fmi3FMUState = null_mut();
-        assert_eq!(unsafe { fmi3GetFMUState(a, &mut saved) }, fmi3Status_fmi3OK);
-        let next = run(a, 50, 300.0 * 1e-5);
-        assert_eq!(unsafe { fmi3SetFMUState(a, saved) }, fmi3Status_fmi3OK);
-        assert_eq!(run(a, 50, 300.0 * 1e-5).to_bits(), next.to_bits(), "rollback reproduces the step");
-        let c = ready(None);
-        assert_eq!(run(c, 300, 0.0).to_bits(), xa.to_bits(), "bit-identical to a lone instance");
-        unsafe {
-            assert_eq!(fmi3FreeFMUState(a, &mut saved), fmi3Status_fmi3OK);
-            fmi3FreeInstance(a);
-            fmi3FreeInstance(b);
-            fmi3FreeInstance(c);
-        }
+    fn conformance() {
+        railfmu_fmi3::conformance::check::<super::Mems>(&|_| {}, 1e-5);
     }
 
     /// Peak-hold over a revolution and the indicator: a repeated half-sine pulse whose height is the
@@ -111,7 +57,7 @@ mod abi {
     fn indicator_outputs_estimate_the_flat() {
         let fits = railfmu::indicator::Fits::committed().unwrap();
         let a_g = fits.full.peak_g(80.0, 60.0);
-        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token, None);
+        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token);
         unsafe {
             assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
             assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);

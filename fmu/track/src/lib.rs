@@ -12,4 +12,17 @@ mod tests {
         let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/RailTrack.xml")).unwrap_or_default();
         assert!(fresh == committed, "modelDescription/RailTrack.xml is stale: run `cargo xtask fmu`");
     }
+
+    /// Puts the freight car's wheelsets on the track around x = 30 m.
+    fn place_wheels(i: railfmu_fmi3::sys::fmi3Instance) {
+        for (k, x) in [36.43, 36.43, 33.93, 33.93, 26.07, 26.07, 23.57, 23.57].iter().enumerate() {
+            let vr = 100 + k as u32;
+            assert_eq!(unsafe { super::fmi3_exports::fmi3SetFloat64(i, &vr, 1, x, 1) }, railfmu_fmi3::sys::fmi3Status_fmi3OK);
+        }
+    }
+
+    #[test]
+    fn conformance() {
+        railfmu_fmi3::conformance::check::<super::Track>(&place_wheels, 2e-5);
+    }
 }

@@ -38,4 +38,9 @@ mod tests {
             unsafe { fmi3FreeInstance(i) };
         }
     }
+
+    #[test]
+    fn conformance() {
+        railfmu_fmi3::conformance::check::<super::Vehicle>(&|_| {}, 2e-5);
+    }
 }

@@ -1,0 +1,103 @@
+//! A conformance check every FMU runs in its tests, through the same functions its C exports call:
+//! wrong call order, non-finite and out-of-range values, bad steps, time discontinuity, wrong token,
+//! NULL logger, unsupported functions, two instances bit-identical, and rollback by FMU state.
+use crate::api::*;
+use crate::sys::*;
+use crate::{Causality, Kind, Slave};
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+const OK: fmi3Status = fmi3Status_fmi3OK;
+const ERROR: fmi3Status = fmi3Status_fmi3Error;
+
+unsafe extern "C" fn quiet(_: fmi3InstanceEnvironment, _: fmi3Status, _: fmi3String, _: fmi3String) {}
+
+fn new<M: Slave>(token: &str) -> fmi3Instance {
+    let (name, tok) = (CString::new("conformance").unwrap(), CString::new(token).unwrap());
+    unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), Some(quiet)) }
+}
+
+/// An initialised instance; `prepare` sets what initialisation needs (e.g. wheel positions).
+fn ready<M: Slave>(prepare: &dyn Fn(fmi3Instance)) -> fmi3Instance {
+    let i = new::<M>(M::INFO.instantiation_token);
+    assert!(!i.is_null(), "instantiation with the right token");
+    prepare(i);
+    unsafe {
+        assert_eq!(enter_initialization::<M>(i, 0.0, false, 0.0), OK);
+        assert_eq!(exit_initialization::<M>(i), OK, "initialisation with the defaults");
+    }
+    i
+}
+
+fn step<M: Slave>(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
+    let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+    unsafe { do_step::<M>(i, t, h, &mut a, &mut b, &mut c, &mut d) }
+}
+
+fn set<M: Slave>(i: fmi3Instance, vr: u32, v: f64) -> fmi3Status {
+    unsafe { set_float64::<M>(i, &vr, 1, &v, 1) }
+}
+
+fn outputs<M: Slave>(i: fmi3Instance) -> Vec<u64> {
+    M::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.kind, Kind::Float64 { .. }))
+        .map(|v| {
+            let mut x = f64::NAN;
+            assert_eq!(unsafe { get_float64::<M>(i, &v.vr, 1, &mut x, 1) }, OK);
+            x.to_bits()
+        })
+        .collect()
+}
+
+/// Runs every check; `h` is a communication step the model accepts.
+pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
+    assert!(new::<M>("{wrong token}").is_null(), "wrong token refused");
+    let (name, tok) = (CString::new("n").unwrap(), CString::new(M::INFO.instantiation_token).unwrap());
+    let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), None) };
+    assert!(!i.is_null(), "NULL logger tolerated");
+    assert_eq!(step::<M>(i, 0.0, h), ERROR, "doStep before initialisation");
+    assert_eq!(unsafe { exit_initialization::<M>(i) }, ERROR, "exit before enter");
+    unsafe { free_instance::<M>(i) };
+
+    let i = ready::<M>(prepare);
+    let input = M::variables().iter().find(|v| v.causality == Causality::Input && matches!(v.kind, Kind::Float64 { .. }));
+    if let Some(v) = input {
+        assert_eq!(set::<M>(i, v.vr, f64::NAN), ERROR, "NaN input");
+        assert_eq!(set::<M>(i, v.vr, f64::INFINITY), ERROR, "+inf input");
+        assert_eq!(set::<M>(i, v.vr, f64::NEG_INFINITY), ERROR, "-inf input");
+    }
+    if let Some(p) = M::variables().iter().find(|v| v.causality == Causality::Parameter && matches!(v.kind, Kind::Float64 { .. })) {
+        assert_eq!(set::<M>(i, p.vr, 1.0), ERROR, "fixed parameter after initialisation");
+    }
+    assert_eq!(step::<M>(i, 0.0, -h), ERROR, "negative step");
+    assert_eq!(step::<M>(i, 0.0, 0.0), ERROR, "zero step");
+    assert_eq!(step::<M>(i, 1.0, h), ERROR, "time discontinuity");
+    assert_eq!(unsafe { unsupported::<M>(i, "fmi3GetContinuousStates") }, ERROR, "Model Exchange function");
+    assert_eq!(unsafe { get_float64::<M>(i, null(), 1, null_mut(), 1) }, ERROR, "NULL arrays");
+    unsafe { free_instance::<M>(i) };
+
+    // Two instances interleaved give bit-identical outputs to each other, and a rollback repeats a step.
+    let (a, b) = (ready::<M>(prepare), ready::<M>(prepare));
+    for k in 0..5 {
+        let t = k as f64 * h;
+        assert_eq!(step::<M>(a, t, h), OK);
+        assert_eq!(step::<M>(b, t, h), OK);
+    }
+    assert_eq!(outputs::<M>(a), outputs::<M>(b), "two instances agree bit for bit");
+    let mut saved: fmi3FMUState = null_mut();
+    assert_eq!(unsafe { get_fmu_state::<M>(a, &mut saved) }, OK);
+    assert_eq!(step::<M>(a, 5.0 * h, h), OK);
+    let after = outputs::<M>(a);
+    assert_eq!(unsafe { set_fmu_state::<M>(a, saved) }, OK);
+    assert_eq!(step::<M>(a, 5.0 * h, h), OK);
+    assert_eq!(outputs::<M>(a), after, "rollback reproduces the step");
+    unsafe {
+        assert_eq!(free_fmu_state::<M>(a, &mut saved), OK);
+        assert_eq!(terminate::<M>(a), OK);
+        assert_eq!(step::<M>(a, 6.0 * h, h), ERROR, "doStep after terminate");
+        assert_eq!(reset::<M>(a), OK);
+        free_instance::<M>(a);
+        free_instance::<M>(b);
+    }
+}
