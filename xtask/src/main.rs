@@ -1,6 +1,8 @@
-//! `cargo xtask fmu`: builds the FMU libraries in release mode, writes each `modelDescription/<id>.xml`
-//! from its variable table, and packages `target/fmu/<id>.fmu` (modelDescription.xml,
-//! binaries/x86_64-linux/<id>.so, documentation/index.html). Stored without compression.
+//! `cargo xtask fmu [--update-xml]`: builds the FMU libraries in release mode and packages
+//! `target/fmu/<id>.fmu` (modelDescription.xml generated from the variable table,
+//! binaries/x86_64-linux/<id>.so, documentation/index.html; stored without compression). The committed
+//! `modelDescription/<id>.xml` must equal the generated one; `--update-xml` rewrites it after a change
+//! of the variable table (so CI, which never passes it, cannot silently refresh a stale file).
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -37,9 +39,14 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
 }
 
-fn package(f: &Fmu, target: &Path) -> Result<PathBuf, String> {
+fn package(f: &Fmu, target: &Path, update_xml: bool) -> Result<PathBuf, String> {
     let xml = (f.xml)();
-    std::fs::write(root().join("modelDescription").join(format!("{}.xml", f.id)), &xml).map_err(|e| e.to_string())?;
+    let committed = root().join("modelDescription").join(format!("{}.xml", f.id));
+    if update_xml {
+        std::fs::write(&committed, &xml).map_err(|e| e.to_string())?;
+    } else if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+        return Err(format!("{} differs from the variable table: run `cargo xtask fmu --update-xml` and commit it", committed.display()));
+    }
     let so = target.join("release").join(format!("lib{}.so", f.id));
     let bin = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     let out = target.join("fmu").join(format!("{}.fmu", f.id));
@@ -57,10 +64,11 @@ fn package(f: &Fmu, target: &Path) -> Result<PathBuf, String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) != Some("fmu") {
-        eprintln!("usage: cargo xtask fmu");
+    if args.first().map(String::as_str) != Some("fmu") || args.iter().skip(1).any(|a| a != "--update-xml") {
+        eprintln!("usage: cargo xtask fmu [--update-xml]");
         return ExitCode::FAILURE;
     }
+    let update_xml = args.iter().any(|a| a == "--update-xml");
     let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"));
     let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     build.current_dir(root()).args(["build", "--release"]);
@@ -75,7 +83,7 @@ fn main() -> ExitCode {
         }
     }
     for f in &FMUS {
-        match package(f, &target) {
+        match package(f, &target, update_xml) {
             Ok(p) => eprintln!("wrote {}", p.display()),
             Err(e) => {
                 eprintln!("{}: {e}", f.id);

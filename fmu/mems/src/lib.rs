@@ -14,7 +14,7 @@ mod tests {
         let fresh = railfmu_fmi3::xml::model_description::<Mems>();
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/MemsAccelerometer.xml");
         let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(fresh == committed, "modelDescription/MemsAccelerometer.xml is stale: run `cargo xtask fmu`");
+        assert!(fresh == committed, "modelDescription/MemsAccelerometer.xml is stale: run `cargo xtask fmu --update-xml`");
     }
 }
 

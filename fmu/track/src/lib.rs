@@ -10,7 +10,7 @@ mod tests {
     fn committed_model_description_is_current() {
         let fresh = railfmu_fmi3::xml::model_description::<super::Track>();
         let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/RailTrack.xml")).unwrap_or_default();
-        assert!(fresh == committed, "modelDescription/RailTrack.xml is stale: run `cargo xtask fmu`");
+        assert!(fresh == committed, "modelDescription/RailTrack.xml is stale: run `cargo xtask fmu --update-xml`");
     }
 
     /// Puts the freight car's wheelsets on the track around x = 30 m.

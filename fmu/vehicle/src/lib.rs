@@ -10,7 +10,7 @@ mod tests {
     fn committed_model_description_is_current() {
         let fresh = railfmu_fmi3::xml::model_description::<super::Vehicle>();
         let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/RailVehicle.xml")).unwrap_or_default();
-        assert!(fresh == committed, "modelDescription/RailVehicle.xml is stale: run `cargo xtask fmu`");
+        assert!(fresh == committed, "modelDescription/RailVehicle.xml is stale: run `cargo xtask fmu --update-xml`");
     }
 
     /// Invalid parameters fail initialisation with an error status (and a log line), not a crash.
