@@ -198,10 +198,12 @@ impl TrackParams {
 pub enum Support {
     Linear { k_n_m: f64, c_n_s_m: f64 },
     /// Eq. 3.40–3.41: K = k₀ e^{bz}, C = η √(m K).
-    /// `c0_n_s_m` = η √(m k₀), the damping at zero compression (precomputed for the hot path).
-    Pad { k0_n_m: f64, b_1_m: f64, eta: f64, mass_kg: f64, c0_n_s_m: f64, law: ForceLaw },
+    /// `c0_n_s_m` = η √(m k₀), the damping at zero compression, and `k0_over_b_n` = k₀/b (precomputed
+    /// for the hot path: no division per pad).
+    Pad { k0_n_m: f64, b_1_m: f64, eta: f64, mass_kg: f64, c0_n_s_m: f64, k0_over_b_n: f64, law: ForceLaw },
     /// Eq. 3.43–3.44: K = k₀ + k₂ z², C = η √(m K).
-    Ballast { k0_n_m: f64, k2_n_m3: f64, eta: f64, mass_kg: f64, law: ForceLaw },
+    /// `k2_over_3_n_m3` = k₂/3, the cubic coefficient of the tangent force (precomputed).
+    Ballast { k0_n_m: f64, k2_n_m3: f64, k2_over_3_n_m3: f64, eta: f64, mass_kg: f64, law: ForceLaw },
 }
 
 impl Support {
@@ -218,6 +220,7 @@ impl Support {
                     eta: t.pad_loss_factor,
                     mass_kg,
                     c0_n_s_m: t.pad_loss_factor * (mass_kg * t.pad_k0_n_m).sqrt(),
+                    k0_over_b_n: if t.pad_exponent_1_m == 0.0 { 0.0 } else { t.pad_k0_n_m / t.pad_exponent_1_m },
                     law: force,
                 }
             }
@@ -231,6 +234,7 @@ impl Support {
             Law::Nonlinear => Support::Ballast {
                 k0_n_m: t.ballast_k0_n_m,
                 k2_n_m3: t.ballast_k2_n_m3,
+                k2_over_3_n_m3: t.ballast_k2_n_m3 / 3.0,
                 eta: t.ballast_loss_factor,
                 mass_kg: t.sleeper_mass_kg + t.bay_rail_mass_kg(), // eq. 3.45
                 law: force,
@@ -282,20 +286,25 @@ impl Support {
     pub fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         match *self {
             Support::Linear { k_n_m, c_n_s_m } => k_n_m * z_m + c_n_s_m * zdot_m_s,
-            Support::Pad { k0_n_m, b_1_m, c0_n_s_m, law, .. } => {
+            Support::Pad { k0_n_m, b_1_m, c0_n_s_m, k0_over_b_n, law, .. } => {
                 // One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
                 let e = (0.5 * b_1_m * z_m).exp();
-                let k = k0_n_m * e * e;
                 let elastic = match law {
-                    ForceLaw::Secant => k * z_m,
-                    // (K − k₀)/b = k₀ (e^{bz} − 1)/b; the cancellation costs < 1e-12 relative here.
-                    ForceLaw::Tangent if b_1_m * z_m.abs() > 1e-4 => (k - k0_n_m) / b_1_m,
+                    ForceLaw::Secant => k0_n_m * e * e * z_m,
+                    // (K − k₀)/b = (k₀/b)(e^{bz} − 1); the cancellation costs < 1e-12 relative here.
+                    ForceLaw::Tangent if b_1_m * z_m.abs() > 1e-4 => k0_over_b_n * (e * e - 1.0),
                     ForceLaw::Tangent => self.elastic_force(z_m),
                 };
                 elastic + c0_n_s_m * e * zdot_m_s
             }
-            Support::Ballast { eta, mass_kg, .. } => {
-                self.elastic_force(z_m) + eta * (mass_kg * self.stiffness(z_m)).sqrt() * zdot_m_s
+            Support::Ballast { k0_n_m, k2_n_m3, k2_over_3_n_m3, eta, mass_kg, law } => {
+                let z2 = z_m * z_m;
+                let k = k0_n_m + k2_n_m3 * z2;
+                let elastic = match law {
+                    ForceLaw::Secant => k * z_m,
+                    ForceLaw::Tangent => (k0_n_m + k2_over_3_n_m3 * z2) * z_m,
+                };
+                elastic + eta * (mass_kg * k).sqrt() * zdot_m_s
             }
         }
     }
