@@ -44,8 +44,8 @@ fn package(f: &Fmu, target: &Path, update_xml: bool) -> Result<PathBuf, String> 
     let committed = root().join("modelDescription").join(format!("{}.xml", f.id));
     if update_xml {
         std::fs::write(&committed, &xml).map_err(|e| e.to_string())?;
-    } else if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
-        return Err(format!("{} differs from the variable table: run `cargo xtask fmu --update-xml` and commit it", committed.display()));
+    } else {
+        railfmu_fmi3::xml::check_committed(&committed, &xml)?;
     }
     let so = target.join("release").join(format!("lib{}.so", f.id));
     let bin = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;

@@ -3,6 +3,16 @@
 //! `fmi` crate reject `unit=` directly on `<Float64>`).
 use crate::{Causality, Kind, Slave, Variability};
 use std::fmt::Write;
+use std::path::Path;
+
+/// `Err` with the fix when the committed `modelDescription/<id>.xml` at `path` is not `fresh`.
+pub fn check_committed(path: &Path, fresh: &str) -> Result<(), String> {
+    if std::fs::read_to_string(path).ok().as_deref() == Some(fresh) {
+        Ok(())
+    } else {
+        Err(format!("{} differs from the variable table: run `cargo xtask fmu --update-xml` and commit it", path.display()))
+    }
+}
 
 /// (type name, unit, SI base-unit exponents kg, m, s, A).
 pub const QUANTITIES: [(&str, &str, [i32; 4]); 13] = [

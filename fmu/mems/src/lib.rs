@@ -3,18 +3,13 @@
 pub use railfmu_rail_fmus::mems::Mems;
 railfmu_fmi3::export_fmi3!(Mems);
 
-
 #[cfg(test)]
 mod tests {
-    use super::Mems;
-
     /// The committed XML is what the variable table generates.
     #[test]
     fn committed_model_description_is_current() {
-        let fresh = railfmu_fmi3::xml::model_description::<Mems>();
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/MemsAccelerometer.xml");
-        let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(fresh == committed, "modelDescription/MemsAccelerometer.xml is stale: run `cargo xtask fmu --update-xml`");
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/MemsAccelerometer.xml");
+        railfmu_fmi3::xml::check_committed(&path, &railfmu_fmi3::xml::model_description::<super::Mems>()).unwrap();
     }
 }
 

@@ -64,7 +64,17 @@ fn set_common(p: &mut UnitParams, vr: u32, v: f64) -> bool {
     true
 }
 
-fn common_bool(p: &mut UnitParams, vr: u32) -> Option<&mut bool> {
+fn common_bool(p: &UnitParams, vr: u32) -> Option<bool> {
+    Some(match vr {
+        5 => p.sun_dhanasekar_vehicle,
+        6 => p.track_4_1,
+        7 => p.nonlinear_pad,
+        8 => p.nonlinear_ballast,
+        _ => return None,
+    })
+}
+
+fn common_bool_mut(p: &mut UnitParams, vr: u32) -> Option<&mut bool> {
     match vr {
         5 => Some(&mut p.sun_dhanasekar_vehicle),
         6 => Some(&mut p.track_4_1),
@@ -244,11 +254,11 @@ impl Slave for Vehicle {
     }
 
     fn get_bool(&self, vr: u32) -> Result<bool, String> {
-        common_bool(&mut self.p.clone(), vr).map(|b| *b).ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
+        common_bool(&self.p, vr).ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
     }
 
     fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
-        *common_bool(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
+        *common_bool_mut(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
         Ok(())
     }
 
@@ -413,14 +423,14 @@ impl Slave for Track {
     fn get_bool(&self, vr: u32) -> Result<bool, String> {
         match vr {
             130..=137 => Ok(self.active[(vr - 130) as usize]),
-            _ => common_bool(&mut self.p.clone(), vr).map(|b| *b).ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
+            _ => common_bool(&self.p, vr).ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
         }
     }
 
     fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
         match vr {
             130..=137 => self.active[(vr - 130) as usize] = v,
-            _ => *common_bool(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v,
+            _ => *common_bool_mut(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v,
         }
         Ok(())
     }
@@ -429,11 +439,10 @@ impl Slave for Track {
     fn initialize(&mut self, _start: f64) -> Result<(), String> {
         let mut p = self.p.clone();
         p.flat_length_m = [0.0; NWHEELS]; // flats belong to the vehicle
-        let (cfg, opts) = p.build().map_err(|e| e.to_string())?;
+        let (cfg, _) = p.build().map_err(|e| e.to_string())?;
         if self.observe_sleeper >= cfg.track.sleepers {
             return Err(format!("observe_sleeper {} does not exist (track has {})", self.observe_sleeper + 1, cfg.track.sleepers));
         }
-        let _ = opts;
         let mut m = Model::new(cfg);
         let len = m.cfg.track.length_m;
         let x0: [f64; 4] = std::array::from_fn(|w| if self.active[2 * w] { self.x[2 * w] } else { self.x[2 * w + 1] });

@@ -8,9 +8,8 @@ mod tests {
     /// The committed XML is what the variable table generates.
     #[test]
     fn committed_model_description_is_current() {
-        let fresh = railfmu_fmi3::xml::model_description::<super::Track>();
-        let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/RailTrack.xml")).unwrap_or_default();
-        assert!(fresh == committed, "modelDescription/RailTrack.xml is stale: run `cargo xtask fmu --update-xml`");
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/RailTrack.xml");
+        railfmu_fmi3::xml::check_committed(&path, &railfmu_fmi3::xml::model_description::<super::Track>()).unwrap();
     }
 
     /// Puts the freight car's wheelsets on the track around x = 30 m.
