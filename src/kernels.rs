@@ -17,20 +17,42 @@
 #[derive(Debug, Clone)]
 pub struct PadBasis {
     pads: usize,
-    /// Distinct pad columns per mode row: half the pads (plus the middle one) when mirrored.
-    cols: usize,
     mirrored: bool,
-    /// Basis row and sign of every mode (sign 0 for a mode that vanishes at every pad).
-    fold: Vec<(usize, f64)>,
-    /// Basis rows, row-major rows × `cols`; row r is mode r of the folded set.
-    rows: Vec<f64>,
+    /// Per mode: basis row and sign (0 for a mode that vanishes at every pad).
+    row_of: Vec<(usize, f64)>,
+    /// Whether `row_of` is the identity (no more modes than rows): gather reads the modes directly.
+    identity: bool,
+    /// Per mode: slot of its row in the block-major load space, and sign.
+    slot_of: Vec<(usize, f64)>,
+    /// One block (all rows) or two (odd modes, even modes) when mirrored.
+    blocks: Vec<Block>,
     fma: bool,
-    // Work buffers: folded mode vectors (4 × rows), half-pad fields (4 × 2 × cols), basis loads (2 × rows).
+    // Work buffers: folded mode vectors (4 × rows), block fields (4 × blocks × cols),
+    // symmetric/antisymmetric pad forces (2 × 2 × distinct columns), block loads (2 × slots).
     folded: [Vec<f64>; 4],
-    acc: [[Vec<f64>; 2]; 4],
+    field: [[Vec<f64>; 2]; 4],
     sums: [[Vec<f64>; 2]; 2],
-    basis_load: [Vec<f64>; 2],
+    block_load: [Vec<f64>; 2],
 }
+
+/// The basis rows of one mode class, stored both ways so both products run as row-axpys.
+#[derive(Debug, Clone)]
+struct Block {
+    /// First slot of the block in the coefficient space.
+    offset: usize,
+    rows: usize,
+    /// rows × `cols_pad`, row-major.
+    mat: Vec<f64>,
+    /// cols × `rows_pad`, row-major (the transpose).
+    tmat: Vec<f64>,
+}
+
+/// Padded length: a multiple of the 4 SIMD lanes.
+fn padded(n: usize) -> usize {
+    n.div_ceil(LANES) * LANES
+}
+
+const LANES: usize = 4;
 
 impl PadBasis {
     /// Basis for the modes with wavenumbers `alpha` (rad/m) at pads `x` (m) on a span of `length_m`.
@@ -49,31 +71,55 @@ impl PadBasis {
         let mirrored = (0..n).all(|i| (x[i] + x[n - 1 - i] - length_m).abs() < tol);
         let uniform = n > 0 && (0..n).all(|i| (x[i] - (i as f64 + 0.5) * length_m / n as f64).abs() < tol);
         let sine_series = alpha.iter().enumerate().all(|(m, a)| (a * length_m / std::f64::consts::PI - (m + 1) as f64).abs() < 1e-9);
-        let fold: Vec<(usize, f64)> = if uniform && sine_series {
+        let row_of: Vec<(usize, f64)> = if uniform && sine_series {
             (1..=alpha.len()).map(|k| alias(k, n)).collect()
         } else {
             (0..alpha.len()).map(|m| (m, 1.0)).collect()
         };
-        let nrows = fold.iter().map(|&(r, _)| r + 1).max().unwrap_or(0).min(alpha.len());
+        let nrows = row_of.iter().map(|&(r, _)| r + 1).max().unwrap_or(0).min(alpha.len());
         let (mirrored, cols) = if mirrored && sine_series { (true, n.div_ceil(2)) } else { (false, n) };
-        let mut rows = vec![0.0; nrows * cols];
-        for r in 0..nrows {
-            for c in 0..cols {
-                rows[r * cols + c] = (alpha[r] * x[c]).sin();
+        // Block of basis row r and its index inside the block.
+        let nblocks = if mirrored { 2 } else { 1 };
+        let place = |r: usize| (r % nblocks, r / nblocks);
+        let cols_pad = padded(cols);
+        let mut blocks: Vec<Block> = Vec::new();
+        let mut offset = 0;
+        for b in 0..nblocks {
+            let rows = (0..nrows).filter(|&r| place(r).0 == b).count();
+            let rows_pad = padded(rows);
+            let (mut mat, mut tmat) = (vec![0.0; rows * cols_pad], vec![0.0; cols * rows_pad]);
+            for r in (0..nrows).filter(|&r| place(r).0 == b) {
+                let j = place(r).1;
+                for c in 0..cols {
+                    let s = (alpha[r] * x[c]).sin();
+                    mat[j * cols_pad + c] = s;
+                    tmat[c * rows_pad + j] = s;
+                }
             }
+            blocks.push(Block { offset, rows, mat, tmat });
+            offset += rows_pad;
         }
+        let slot_of = row_of
+            .iter()
+            .map(|&(r, sgn)| {
+                let (b, j) = place(r);
+                (blocks[b].offset + j, sgn)
+            })
+            .collect();
+        let identity = row_of.iter().enumerate().all(|(m, &(r, sgn))| r == m && sgn == 1.0);
         let v = |len| vec![0.0; len];
         Self {
             pads: n,
-            cols,
             mirrored,
-            fold,
-            rows,
+            row_of,
+            identity,
+            slot_of,
+            blocks,
             fma,
             folded: std::array::from_fn(|_| v(nrows)),
-            acc: std::array::from_fn(|_| [v(cols), v(cols)]),
+            field: std::array::from_fn(|_| [v(cols_pad), v(cols_pad)]),
             sums: std::array::from_fn(|_| [v(cols), v(cols)]),
-            basis_load: [v(nrows), v(nrows)],
+            block_load: [v(offset), v(offset)],
         }
     }
 
@@ -84,27 +130,34 @@ impl PadBasis {
 
     /// Number of distinct mode rows the products run over.
     pub fn basis_rows(&self) -> usize {
-        self.folded[0].len()
+        self.blocks.iter().map(|b| b.rows).sum()
     }
 
     /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for four mode vectors (displacement and velocity of both rails).
     pub fn gather4(&mut self, x: [&[f64]; 4], out: [&mut [f64]; 4]) {
-        for (f, xc) in self.folded.iter_mut().zip(x) {
-            f.fill(0.0);
-            for (&(r, sgn), &xk) in self.fold.iter().zip(xc) {
-                f[r] += sgn * xk;
+        if !self.identity {
+            for (f, xc) in self.folded.iter_mut().zip(x) {
+                f.fill(0.0);
+                for (&(r, sgn), &xk) in self.row_of.iter().zip(xc) {
+                    f[r] += sgn * xk;
+                }
             }
         }
-        let (cols, n) = (self.cols, self.pads);
-        for (c, o) in out.into_iter().enumerate() {
-            let [odd, even] = &mut self.acc[c];
+        // Basis row r sits in block r mod B at index r div B: the coefficients are read with stride B.
+        let step = self.blocks.len();
+        for (b, blk) in self.blocks.iter().enumerate() {
+            let src: [&[f64]; 4] = if self.identity { x } else { std::array::from_fn(|c| &self.folded[c][..]) };
+            let coef = src.map(|s| &s[b..]);
+            let [f0, f1, f2, f3] = &mut self.field;
+            axpy_multi::<4>(self.fma, &blk.mat, blk.rows, coef, step, [&mut f0[b], &mut f1[b], &mut f2[b], &mut f3[b]]);
+        }
+        let n = self.pads;
+        for (o, [odd, even]) in out.into_iter().zip(&self.field) {
             if !self.mirrored {
-                axpy_rows(self.fma, &self.rows, cols, &self.folded[c], 0, 1, &mut o[..n]);
+                o[..n].copy_from_slice(&odd[..n]);
                 continue;
             }
-            // Rows with 0-based even index are the odd (mirror-symmetric) modes.
-            axpy_rows(self.fma, &self.rows, cols, &self.folded[c], 0, 2, odd);
-            axpy_rows(self.fma, &self.rows, cols, &self.folded[c], 1, 2, even);
+            // Block 0 holds the odd (mirror-symmetric) modes, block 1 the even ones.
             for i in 0..n / 2 {
                 o[i] = odd[i] + even[i];
                 o[n - 1 - i] = odd[i] - even[i];
@@ -117,7 +170,7 @@ impl PadBasis {
 
     /// `out_c[k] = Σ_i sin(α_k x_i) f_c[i]` for two pad-force vectors (left and right rail).
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
-        let (cols, n) = (self.cols, self.pads);
+        let n = self.pads;
         for c in 0..2 {
             let [sym, anti] = &mut self.sums[c];
             if self.mirrored {
@@ -131,18 +184,45 @@ impl PadBasis {
                 }
             } else {
                 sym.copy_from_slice(&f[c][..n]);
-                anti.copy_from_slice(&f[c][..n]);
             }
         }
-        let [s0, s1] = &self.sums;
-        let [b0, b1] = &mut self.basis_load;
-        dot_rows(self.fma, &self.rows, cols, [&s0[0], &s1[0]], [&s0[1], &s1[1]], self.mirrored, [b0, b1]);
-        for (o, b) in out.into_iter().zip(&self.basis_load) {
-            for (ok, &(r, sgn)) in o.iter_mut().zip(&self.fold) {
-                *ok = sgn * b[r];
+        for (b, blk) in self.blocks.iter().enumerate() {
+            let [s0, s1] = &self.sums;
+            let [l0, l1] = &mut self.block_load;
+            let range = blk.offset..blk.offset + padded(blk.rows);
+            axpy_multi::<2>(self.fma, &blk.tmat, s0[b].len(), [&s0[b], &s1[b]], 1, [&mut l0[range.clone()], &mut l1[range]]);
+        }
+        for (o, load) in out.into_iter().zip(&self.block_load) {
+            for (ok, &(slot, sgn)) in o.iter_mut().zip(&self.slot_of) {
+                *ok = sgn * load[slot];
             }
         }
     }
+}
+
+/// `out[a][b] = Σ_k x_a[k] y_b[k]` for every pair (rail deflection under each wheelset): four lanes
+/// of partial sums per pair, so the sums vectorise instead of waiting on one another.
+#[inline(always)]
+pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [[f64; B]; A] {
+    let n = x.iter().chain(&y).map(|s| s.len()).min().unwrap_or(0);
+    let (x, y) = (x.map(|s| &s[..n]), y.map(|s| &s[..n]));
+    let main = n - n % LANES;
+    let mut acc = [[[0.0; LANES]; B]; A];
+    for k0 in (0..main).step_by(LANES) {
+        for a in 0..A {
+            for b in 0..B {
+                for l in 0..LANES {
+                    acc[a][b][l] += x[a][k0 + l] * y[b][k0 + l];
+                }
+            }
+        }
+    }
+    std::array::from_fn(|a| {
+        std::array::from_fn(|b| {
+            let s = &acc[a][b];
+            (main..n).fold((s[0] + s[1]) + (s[2] + s[3]), |t, k| t + x[a][k] * y[b][k])
+        })
+    })
 }
 
 /// Basis row and sign of 1-based mode k sampled at x_i = (i + ½) L/N.
@@ -166,26 +246,24 @@ fn fma_available() -> bool {
     false
 }
 
-/// `out = Σ_{r = first, first+step, …} coef[r] · rows[r]`, four rows at a time.
-fn axpy_rows(fma: bool, rows: &[f64], cols: usize, coef: &[f64], first: usize, step: usize, out: &mut [f64]) {
+/// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
+/// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
+/// are `out_v.len()` long, a multiple of 4.
+fn axpy_multi<const V: usize>(fma: bool, mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, out: [&mut [f64]; V]) {
+    let coef = coef.map(|c| &c[..(rows * step).saturating_sub(step - 1)]);
     #[cfg(target_arch = "x86_64")]
     if fma {
         // SAFETY: the features were detected at construction.
-        return unsafe { axpy_rows_fma(rows, cols, coef, first, step, out) };
+        return unsafe { axpy_multi_fma(mat, rows, coef, step, out) };
     }
     let _ = fma;
-    axpy_rows_generic::<false>(rows, cols, coef, first, step, out)
+    axpy_multi_generic::<V, false>(mat, rows, coef, step, out)
 }
 
-/// `out_c[r] = rows[r] · (r even ? sym_c : anti_c)` (or `sym_c` for every row when not mirrored).
-fn dot_rows(fma: bool, rows: &[f64], cols: usize, sym: [&[f64]; 2], anti: [&[f64]; 2], mirrored: bool, out: [&mut Vec<f64>; 2]) {
-    #[cfg(target_arch = "x86_64")]
-    if fma {
-        // SAFETY: the features were detected at construction.
-        return unsafe { dot_rows_fma(rows, cols, sym, anti, mirrored, out) };
-    }
-    let _ = fma;
-    dot_rows_generic::<false>(rows, cols, sym, anti, mirrored, out)
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn axpy_multi_fma<const V: usize>(mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, out: [&mut [f64]; V]) {
+    axpy_multi_generic::<V, true>(mat, rows, coef, step, out)
 }
 
 #[inline(always)]
@@ -194,71 +272,54 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
 }
 
 #[inline(always)]
-fn axpy_rows_generic<const FMA: bool>(rows: &[f64], cols: usize, coef: &[f64], first: usize, step: usize, out: &mut [f64]) {
-    let out = &mut out[..cols];
-    out.fill(0.0);
-    let mut r = first;
-    let nrows = coef.len();
-    while r + 3 * step < nrows {
-        let (a, b, c, d) = (coef[r], coef[r + step], coef[r + 2 * step], coef[r + 3 * step]);
-        let (ra, rb) = (&rows[r * cols..][..cols], &rows[(r + step) * cols..][..cols]);
-        let (rc, rd) = (&rows[(r + 2 * step) * cols..][..cols], &rows[(r + 3 * step) * cols..][..cols]);
-        for i in 0..cols {
-            out[i] = madd::<FMA>(rd[i], d, madd::<FMA>(rc[i], c, madd::<FMA>(rb[i], b, madd::<FMA>(ra[i], a, out[i]))));
+fn axpy_multi_generic<const V: usize, const FMA: bool>(mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, mut out: [&mut [f64]; V]) {
+    let stride = out[0].len();
+    debug_assert!(stride % LANES == 0 && out.iter().all(|o| o.len() == stride));
+    // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
+    let mut c0 = 0;
+    if V <= 2 {
+        while c0 + 4 * LANES <= stride {
+            axpy_block::<V, 4, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+            c0 += 4 * LANES;
         }
-        r += 4 * step;
     }
-    while r < nrows {
-        let (a, ra) = (coef[r], &rows[r * cols..][..cols]);
-        for i in 0..cols {
-            out[i] = madd::<FMA>(ra[i], a, out[i]);
-        }
-        r += step;
+    while c0 + 2 * LANES <= stride {
+        axpy_block::<V, 2, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        c0 += 2 * LANES;
+    }
+    while c0 < stride {
+        axpy_block::<V, 1, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        c0 += LANES;
     }
 }
 
 #[inline(always)]
-fn dot_rows_generic<const FMA: bool>(
-    rows: &[f64],
-    cols: usize,
-    sym: [&[f64]; 2],
-    anti: [&[f64]; 2],
-    mirrored: bool,
-    out: [&mut Vec<f64>; 2],
+fn axpy_block<const V: usize, const B: usize, const FMA: bool>(
+    mat: &[f64],
+    stride: usize,
+    c0: usize,
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    out: &mut [&mut [f64]; V],
 ) {
-    const LANES: usize = 4;
-    let [o0, o1] = out;
-    let main = cols - cols % LANES;
-    for (r, row) in rows.chunks_exact(cols).enumerate() {
-        let [u0, u1] = if mirrored && r % 2 == 1 { anti } else { sym };
-        let (u0, u1) = (&u0[..cols], &u1[..cols]);
-        let (mut l0, mut l1) = ([0.0; LANES], [0.0; LANES]);
-        for ((a, b), c) in row[..main].chunks_exact(LANES).zip(u0[..main].chunks_exact(LANES)).zip(u1[..main].chunks_exact(LANES)) {
-            for j in 0..LANES {
-                l0[j] = madd::<FMA>(a[j], b[j], l0[j]);
-                l1[j] = madd::<FMA>(a[j], c[j], l1[j]);
+    let mut acc = [[[0.0; LANES]; B]; V];
+    for r in 0..rows {
+        let row = &mat[r * stride + c0..][..B * LANES];
+        for v in 0..V {
+            let a = coef[v][r * step];
+            for b in 0..B {
+                for l in 0..LANES {
+                    acc[v][b][l] = madd::<FMA>(row[b * LANES + l], a, acc[v][b][l]);
+                }
             }
         }
-        let (mut t0, mut t1) = ((l0[0] + l0[1]) + (l0[2] + l0[3]), (l1[0] + l1[1]) + (l1[2] + l1[3]));
-        for i in main..cols {
-            t0 = madd::<FMA>(row[i], u0[i], t0);
-            t1 = madd::<FMA>(row[i], u1[i], t1);
-        }
-        o0[r] = t0;
-        o1[r] = t1;
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn axpy_rows_fma(rows: &[f64], cols: usize, coef: &[f64], first: usize, step: usize, out: &mut [f64]) {
-    axpy_rows_generic::<true>(rows, cols, coef, first, step, out)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn dot_rows_fma(rows: &[f64], cols: usize, sym: [&[f64]; 2], anti: [&[f64]; 2], mirrored: bool, out: [&mut Vec<f64>; 2]) {
-    dot_rows_generic::<true>(rows, cols, sym, anti, mirrored, out)
+    for v in 0..V {
+        for b in 0..B {
+            out[v][c0 + b * LANES..][..LANES].copy_from_slice(&acc[v][b]);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -313,6 +374,7 @@ mod tests {
         let b = PadBasis::new(&alpha, &x, 60.0);
         assert_eq!(b.basis_rows(), 100);
         assert!(b.mirrored);
-        assert_eq!(b.cols, 50);
+        assert_eq!(b.sums[0][0].len(), 50, "distinct pad columns");
+        assert_eq!(b.blocks.len(), 2);
     }
 }

@@ -15,8 +15,9 @@
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
 use crate::contact::hertz_force;
 use crate::flat::{ContactInput, Flat, WheelProfile};
-use crate::kernels::PadBasis;
-use crate::track::{ForceLaw, Law, Support, TrackParams};
+use crate::kernels::{dots, PadBasis};
+use crate::support::{Support, SupportLaw};
+use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
 use std::f64::consts::PI;
 
@@ -98,6 +99,100 @@ impl RailModes {
     }
 }
 
+/// Vehicle coordinates padded to whole 4-lane SIMD vectors.
+const NDOF_PAD: usize = NDOF.div_ceil(4) * 4;
+
+/// The vehicle equations solved for the accelerations, a = M⁻¹ (g − K x − C v − p), stored column by
+/// column so the product runs as axpys over whole SIMD vectors.
+#[derive(Debug, Clone)]
+struct VehicleAccel {
+    /// Columns of −M⁻¹K (the first NDOF) and −M⁻¹C.
+    cols: [[f64; NDOF_PAD]; 2 * NDOF],
+    /// M⁻¹ g.
+    gravity: [f64; NDOF_PAD],
+    inv_mass: [f64; NDOF],
+}
+
+impl VehicleAccel {
+    fn new(mass: &[f64; NDOF], k: &[[f64; NDOF]; NDOF], c: &[[f64; NDOF]; NDOF], gravity: &[f64; NDOF]) -> Self {
+        let mut cols = [[0.0; NDOF_PAD]; 2 * NDOF];
+        let mut g = [0.0; NDOF_PAD];
+        for r in 0..NDOF {
+            for j in 0..NDOF {
+                cols[j][r] = -k[r][j] / mass[r];
+                cols[NDOF + j][r] = -c[r][j] / mass[r];
+            }
+            g[r] = gravity[r] / mass[r];
+        }
+        Self { cols, gravity: g, inv_mass: mass.map(|m| 1.0 / m) }
+    }
+
+    /// Accelerations for displacements `x`, velocities `v` and contact loads `p` (N, on the wheelset
+    /// bounce and roll coordinates) into `out`.
+    #[inline(always)]
+    fn eval(&self, x: &[f64], v: &[f64], p: &[f64; NDOF], out: &mut [f64]) {
+        let mut acc = self.gravity;
+        for (col, &s) in self.cols.iter().zip(x[..NDOF].iter().chain(&v[..NDOF])) {
+            for r in 0..NDOF_PAD {
+                acc[r] += col[r] * s;
+            }
+        }
+        for r in 0..NDOF {
+            out[r] = acc[r] - p[r] * self.inv_mass[r];
+        }
+    }
+}
+
+/// Sleeper constants for the pad/ballast loop.
+struct Sleepers {
+    /// Half distance between the railpads L_s (m).
+    half_gauge_m: f64,
+    inv_mass: f64,
+    /// L_s / J_s.
+    half_gauge_over_inertia: f64,
+}
+
+/// What the pad/ballast loop reads: rail deflection and rate at the pads, sleeper bounce and roll.
+struct SleeperState<'a> {
+    rail: [&'a [f64]; 2],
+    rail_rate: [&'a [f64]; 2],
+    bounce: &'a [f64],
+    roll: &'a [f64],
+    bounce_rate: &'a [f64],
+    roll_rate: &'a [f64],
+}
+
+impl Sleepers {
+    /// Pad forces per rail and sleeper bounce/roll accelerations (eq. 3.39, 3.46), for one law pair:
+    /// monomorphised, branch-free, so it runs on SIMD lanes.
+    #[inline(always)]
+    fn forces<P: SupportLaw, B: SupportLaw>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        let n = s.bounce.len();
+        let (f_l, f_r, a_bounce, a_roll) = (&mut f_l[..n], &mut f_r[..n], &mut a_bounce[..n], &mut a_roll[..n]);
+        let (zl, zr, zld, zrd) = (&s.rail[0][..n], &s.rail[1][..n], &s.rail_rate[0][..n], &s.rail_rate[1][..n]);
+        let (zs, ph, zsd, phd) = (&s.bounce[..n], &s.roll[..n], &s.bounce_rate[..n], &s.roll_rate[..n]);
+        let ls = self.half_gauge_m;
+        for i in 0..n {
+            let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
+            let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
+            let fl = pad.force(zl[i] - seat_l, zld[i] - seat_ld);
+            let fr = pad.force(zr[i] - seat_r, zrd[i] - seat_rd);
+            let bl = ballast.force(seat_l, seat_ld);
+            let br = ballast.force(seat_r, seat_rd);
+            f_l[i] = fl;
+            f_r[i] = fr;
+            a_bounce[i] = (fl + fr - bl - br) * self.inv_mass; // eq. 3.39
+            a_roll[i] = (fr - fl + bl - br) * self.half_gauge_over_inertia; // eq. 3.46
+        }
+    }
+}
+
 /// Instantaneous interface quantities the right-hand side leaves behind (for outputs and recording).
 #[derive(Debug, Clone, Default)]
 pub struct Interface {
@@ -134,9 +229,8 @@ pub struct Model {
     pub cfg: ModelConfig,
     pub layout: Layout,
     modes_c: RailModes,
-    veh_mass: [f64; NDOF],
     veh_k: [[f64; NDOF]; NDOF],
-    veh_c: [[f64; NDOF]; NDOF],
+    veh_accel: VehicleAccel,
     gravity: [f64; NDOF],
     /// Wheelset positions at t = 0 (m).
     x0: [f64; 4],
@@ -169,15 +263,10 @@ impl Model {
         };
         let layout = Layout { modes: cfg.modes, rot, sleepers: t.sleepers };
         let (kd, cd) = v.stiffness_damping();
-        let mut veh_k = [[0.0; NDOF]; NDOF];
-        let mut veh_c = [[0.0; NDOF]; NDOF];
-        for i in 0..NDOF {
-            for j in 0..NDOF {
-                veh_k[i][j] = kd[(i, j)];
-                veh_c[i][j] = cd[(i, j)];
-            }
-        }
+        let veh_k = std::array::from_fn(|i| std::array::from_fn(|j| kd[(i, j)]));
         let g_eff = NWHEELS as f64 * cfg.static_wheel_load_n / v.total_mass_kg();
+        let gravity = v.gravity_load(g_eff);
+        let veh_accel = VehicleAccel::new(&v.mass_diagonal(), &veh_k, &std::array::from_fn(|i| std::array::from_fn(|j| cd[(i, j)])), &gravity);
         let ref_ws = cfg.reference_wheel / 2;
         let car_x0 = cfg.impact_position_m - cfg.lead_in_m - v.wheelset_offset_m(ref_ws);
         let x0 = [0, 1, 2, 3].map(|w| car_x0 + v.wheelset_offset_m(w));
@@ -193,10 +282,9 @@ impl Model {
         let basis = PadBasis::new(&modes_c.alpha, &xs, t.length_m);
         Self {
             layout,
-            veh_mass: v.mass_diagonal(),
             veh_k,
-            veh_c,
-            gravity: v.gravity_load(g_eff),
+            veh_accel,
+            gravity,
             x0,
             profiles,
             pad: Support::pad(t, cfg.pad, cfg.force_law),
@@ -261,14 +349,23 @@ impl Model {
 
     /// Mode shapes sin(α_k x) at `x_m` into `out` (Chebyshev recurrence, no allocation).
     pub fn fill_shape(&self, x_m: f64, out: &mut [f64]) {
-        let th = PI * x_m / self.cfg.track.length_m;
-        let (s1, c2) = (th.sin(), 2.0 * th.cos());
-        let (mut prev, mut cur) = (0.0, s1);
-        for o in out.iter_mut() {
-            *o = cur;
-            let next = c2 * cur - prev;
-            prev = cur;
-            cur = next;
+        self.fill_shapes([x_m], [out]);
+    }
+
+    /// [`Model::fill_shape`] at W positions, the W recurrences interleaved (independent chains).
+    #[inline(always)]
+    fn fill_shapes<const W: usize>(&self, x_m: [f64; W], out: [&mut [f64]; W]) {
+        let th = x_m.map(|x| PI * x / self.cfg.track.length_m);
+        let c2 = th.map(|t| 2.0 * t.cos());
+        let (mut prev, mut cur) = ([0.0; W], th.map(f64::sin));
+        let len = out.iter().map(|o| o.len()).min().unwrap_or(0);
+        for k in 0..len {
+            for w in 0..W {
+                out[w][k] = cur[w];
+                let next = c2[w] * cur[w] - prev[w];
+                prev[w] = cur[w];
+                cur[w] = next;
+            }
         }
     }
 
@@ -326,7 +423,6 @@ impl Model {
         dx.copy_from_slice(v);
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
-        let ls = tp.half_pad_gauge_m;
         if let Drive::Forces(p) = self.drive {
             self.iface.contact_force_n = p;
             dx[NDOF..].fill(0.0); // the track block stays frozen
@@ -345,21 +441,32 @@ impl Model {
             );
         }
 
-        // Pads, ballast and sleepers.
-        let (zs0, ph0) = (l.zs(), l.phis());
-        let (inv_ms, ls_inv_js) = (1.0 / tp.sleeper_mass_kg, ls / tp.sleeper_roll_inertia_kg_m2);
-        for i in 0..n {
-            let (zs, ph, zsd, phd) = (x[zs0 + i], x[ph0 + i], v[zs0 + i], v[ph0 + i]);
-            let (seat_l, seat_r) = (zs - ls * ph, zs + ls * ph);
-            let (seat_ld, seat_rd) = (zsd - ls * phd, zsd + ls * phd);
-            let fl = self.pad.force(self.z[0][i] - seat_l, self.zd[0][i] - seat_ld);
-            let fr = self.pad.force(self.z[1][i] - seat_r, self.zd[1][i] - seat_rd);
-            let bl = self.ballast.force(seat_l, seat_ld);
-            let br = self.ballast.force(seat_r, seat_rd);
-            self.f[0][i] = fl;
-            self.f[1][i] = fr;
-            dv[zs0 + i] = (fl + fr - bl - br) * inv_ms; // eq. 3.39
-            dv[ph0 + i] = (fr - fl + bl - br) * ls_inv_js; // eq. 3.46
+        // Pads, ballast and sleepers, compiled per law pair.
+        let sl = Sleepers {
+            half_gauge_m: tp.half_pad_gauge_m,
+            inv_mass: 1.0 / tp.sleeper_mass_kg,
+            half_gauge_over_inertia: tp.half_pad_gauge_m / tp.sleeper_roll_inertia_kg_m2,
+        };
+        {
+            let (zs0, ph0) = (l.zs(), l.phis());
+            let (dv_zs, dv_ph) = dv[zs0..zs0 + 2 * n].split_at_mut(n);
+            let state = SleeperState {
+                rail: [&self.z[0], &self.z[1]],
+                rail_rate: [&self.zd[0], &self.zd[1]],
+                bounce: &x[zs0..zs0 + n],
+                roll: &x[ph0..ph0 + n],
+                bounce_rate: &v[zs0..zs0 + n],
+                roll_rate: &v[ph0..ph0 + n],
+            };
+            let [f0, f1] = &mut self.f;
+            let out = (&mut f0[..], &mut f1[..], dv_zs, dv_ph);
+            match (self.pad, self.ballast) {
+                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (p, b) => sl.forces(p, b, &state, out),
+            }
         }
         {
             let [g0, g1] = &mut self.g;
@@ -367,21 +474,27 @@ impl Model {
         }
 
         // Wheel–rail contact (eq. 3.61, 3.67).
-        let lp = self.cfg.vehicle.half_primary_gauge_m;
-        for w in 0..4 {
-            let xw = match self.drive {
+        let mut xw = [0.0; 4];
+        for (w, xw) in xw.iter_mut().enumerate() {
+            *xw = match self.drive {
                 Drive::Wheels { t0_s, x_m, speed_m_s, .. } => x_m[w] + speed_m_s * (t_s - t0_s),
                 _ => self.wheelset_x(w, t_s),
             };
-            self.iface.wheelset_x_m[w] = xw;
-            let mut sh = std::mem::take(&mut self.shape[w]);
-            self.fill_shape(xw, &mut sh);
-            self.shape[w] = sh;
         }
+        self.iface.wheelset_x_m = xw;
+        let mut shape = std::mem::take(&mut self.shape);
+        {
+            let [s0, s1, s2, s3] = &mut shape;
+            self.fill_shapes(xw, [s0, s1, s2, s3]);
+        }
+        self.shape = shape;
+        let (q_l, q_r) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
+        let [s0, s1, s2, s3] = &self.shape;
+        let rail_under = dots([s0, s1, s2, s3], [q_l, q_r]);
+        let lp = self.cfg.vehicle.half_primary_gauge_m;
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);
-            let q = &x[l.q(rail)..l.q(rail) + k];
-            let zr: f64 = self.shape[w].iter().zip(q).map(|(a, b)| a * b).sum();
+            let zr = rail_under[w][rail];
             let (zw, irr) = match self.drive {
                 Drive::Wheels { z_m, zdot_m_s, t0_s, .. } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
                 _ => (x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)], self.irregularity(i, t_s)),
@@ -393,24 +506,24 @@ impl Model {
             self.iface.irregularity_m[i] = irr;
         }
 
-        // Rail modes.
+        // Rail modes: dynamic rotation for the first `rot`, condensed above.
         let mc = &self.modes_c;
+        let scale = mc.load_scale;
         for rail in 0..2 {
             let (q0, p0) = (l.q(rail), l.p(rail));
-            let pw = [0, 1, 2, 3].map(|w| self.iface.contact_force_n[2 * w + rail]);
-            for m in 0..k {
-                let load = pw[0] * self.shape[0][m] + pw[1] * self.shape[1][m] + pw[2] * self.shape[2][m]
-                    + pw[3] * self.shape[3][m]
-                    - self.g[rail][m];
-                let q = x[q0 + m];
-                let elastic = if m < l.rot {
-                    let p = x[p0 + m];
-                    dv[p0 + m] = mc.b_pq[m] * q - mc.b_pp[m] * p;
-                    mc.a_qp[m] * p - mc.a_qq[m] * q
-                } else {
-                    -mc.a_eff[m] * q
-                };
-                dv[q0 + m] = elastic + mc.load_scale * load;
+            let pw = [0, 1, 2, 3].map(|w| scale * self.iface.contact_force_n[2 * w + rail]);
+            let g = &self.g[rail][..k];
+            let (s0, s1, s2, s3) = (&s0[..k], &s1[..k], &s2[..k], &s3[..k]);
+            let load = |m: usize| pw[0] * s0[m] + pw[1] * s1[m] + pw[2] * s2[m] + pw[3] * s3[m] - scale * g[m];
+            let (q, p) = (&x[q0..q0 + k], &x[p0..p0 + l.rot]);
+            let (dv_q, dv_rest) = dv[q0..].split_at_mut(k);
+            let dv_p = &mut dv_rest[p0 - q0 - k..][..l.rot];
+            for m in 0..l.rot {
+                dv_p[m] = mc.b_pq[m] * q[m] - mc.b_pp[m] * p[m];
+                dv_q[m] = mc.a_qp[m] * p[m] - mc.a_qq[m] * q[m] + load(m);
+            }
+            for m in l.rot..k {
+                dv_q[m] = load(m) - mc.a_eff[m] * q[m];
             }
         }
 
@@ -427,24 +540,14 @@ impl Model {
     #[inline(always)]
     fn vehicle_accelerations(&self, x: &[f64], v: &[f64], dv: &mut [f64]) {
         let lp = self.cfg.vehicle.half_primary_gauge_m;
-        let xv = &x[..NDOF];
-        let vv = &v[..NDOF];
-        for r in 0..NDOF {
-            let mut f = self.gravity[r];
-            for c in 0..NDOF {
-                f -= self.veh_k[r][c] * xv[c] + self.veh_c[r][c] * vv[c];
-            }
-            dv[r] = f;
-        }
+        let mut p = [0.0; NDOF];
         for i in 0..NWHEELS {
             let w = i / 2;
-            let p = self.iface.contact_force_n[i];
-            dv[dof::zw(w)] -= p;
-            dv[dof::phi_w(w)] -= vehicle::side_sign(i) * lp * p;
+            let f = self.iface.contact_force_n[i];
+            p[dof::zw(w)] += f;
+            p[dof::phi_w(w)] += vehicle::side_sign(i) * lp * f;
         }
-        for r in 0..NDOF {
-            dv[r] /= self.veh_mass[r];
-        }
+        self.veh_accel.eval(&x[..NDOF], &v[..NDOF], &p, &mut dv[..NDOF]);
     }
 
     /// Pad forces (N) of the last evaluation, rail 0 = left.

@@ -9,6 +9,7 @@
 use crate::contact::{hertz_force, hertz_overlap, linearised_stiffness};
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::support::SupportLaw;
 use crate::vehicle::{self, dof, NDOF, NWHEELS};
 use nalgebra::{DMatrix, DVector};
 

@@ -1,0 +1,74 @@
+//! A branch-free exponential that loops vectorise (libm's `exp` is an opaque scalar call): the railpad
+//! law evaluates one per pad and stage, 200 per right-hand side.
+//!
+//! Cody–Waite reduction x = n ln 2 + r with |r| ≤ ln 2 / 2, e^r by its Taylor polynomial of degree 13
+//! (truncation < 5e-18 relative), 2ⁿ assembled in the exponent bits. Accurate to 2 ulp on
+//! [−708, 709]; outside it the argument saturates (results near 2^±1022: the laws never get there, but
+//! nothing turns into a wrong small number), NaN stays NaN.
+
+const LOG2_E: f64 = std::f64::consts::LOG2_E;
+/// ln 2 split so `n · LN2_HI` is exact for |n| < 2¹¹.
+const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
+const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+/// 1.5 · 2⁵²: adding it rounds to an integer held in the low mantissa bits.
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// e^x, branch-free (see the module docs).
+#[inline(always)]
+pub fn exp(x: f64) -> f64 {
+    // Comparisons, not min/max, so NaN passes through.
+    let x = if x > 709.0 { 709.0 } else if x < -708.0 { -708.0 } else { x };
+    let shifted = x.mul_add(LOG2_E, SHIFT);
+    let n = shifted - SHIFT;
+    let r = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, x));
+    let mut p: f64 = 1.0 / 6_227_020_800.0; // 1/13!
+    for c in [
+        1.0 / 479_001_600.0,
+        1.0 / 39_916_800.0,
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+        1.0,
+    ] {
+        p = p.mul_add(r, c);
+    }
+    let n_bits = shifted.to_bits().wrapping_sub(SHIFT.to_bits()); // n as a two's-complement integer
+    p * f64::from_bits(n_bits.wrapping_add(1023) << 52)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ulps(a: f64, b: f64) -> u64 {
+        (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    #[test]
+    fn matches_libm_within_two_ulp() {
+        let mut worst = 0;
+        for i in 0..200_001 {
+            for x in [-708.0 + 1417.0 * i as f64 / 200_000.0, -12.0 + 24.0 * i as f64 / 200_000.0, (i as f64 - 1e5) * 1e-9] {
+                let u = ulps(exp(x), x.exp());
+                assert!(u <= 2, "exp({x:e}) = {:e}, libm {:e} ({u} ulp)", exp(x), x.exp());
+                worst = worst.max(u);
+            }
+        }
+        assert!(worst <= 2);
+    }
+
+    #[test]
+    fn edge_values() {
+        assert_eq!(exp(0.0), 1.0);
+        assert!(exp(f64::NAN).is_nan());
+        assert!(exp(1e6).is_finite() && exp(1e6) > 1e307);
+        assert!(exp(-1e6) > 0.0 && exp(-1e6) < 1e-307);
+    }
+}
