@@ -14,7 +14,11 @@ pub struct SymBand {
 impl SymBand {
     /// Zero matrix of order `n` with `half_band` super-diagonals.
     pub fn zeros(n: usize, half_band: usize) -> Self {
-        Self { n, half_band, a: vec![0.0; n * (half_band + 1)] }
+        Self {
+            n,
+            half_band,
+            a: vec![0.0; n * (half_band + 1)],
+        }
     }
 
     /// Order of the matrix.
@@ -25,7 +29,11 @@ impl SymBand {
     /// Adds `v` to entry (i, j) (and, by symmetry, (j, i)). Panics outside the band.
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         let (r, c) = if i <= j { (i, j) } else { (j, i) };
-        assert!(c - r <= self.half_band, "entry ({i}, {j}) outside the half band {}", self.half_band);
+        assert!(
+            c - r <= self.half_band,
+            "entry ({i}, {j}) outside the half band {}",
+            self.half_band
+        );
         self.a[r * (self.half_band + 1) + (c - r)] += v;
     }
 
@@ -35,7 +43,15 @@ impl SymBand {
             for (b, db) in dofs.iter().enumerate() {
                 if let (Some(i), Some(j)) = (da, db) {
                     if i <= j {
-                        self.add(*i, *j, if i == j { k[a][b] } else { 0.5 * (k[a][b] + k[b][a]) });
+                        self.add(
+                            *i,
+                            *j,
+                            if i == j {
+                                k[a][b]
+                            } else {
+                                0.5 * (k[a][b] + k[b][a])
+                            },
+                        );
                     }
                 }
             }
@@ -45,7 +61,16 @@ impl SymBand {
     /// `self + s · other` (same shape).
     pub fn plus_scaled(&self, s: f64, other: &SymBand) -> SymBand {
         assert_eq!((self.n, self.half_band), (other.n, other.half_band));
-        SymBand { n: self.n, half_band: self.half_band, a: self.a.iter().zip(&other.a).map(|(x, y)| x + s * y).collect() }
+        SymBand {
+            n: self.n,
+            half_band: self.half_band,
+            a: self
+                .a
+                .iter()
+                .zip(&other.a)
+                .map(|(x, y)| x + s * y)
+                .collect(),
+        }
     }
 
     /// Number of negative eigenvalues, by LDLᵀ without pivoting. A zero pivot (the matrix singular to
@@ -54,7 +79,10 @@ impl SymBand {
     pub fn negative_eigenvalues(&self) -> usize {
         let (n, b, w) = (self.n, self.half_band, self.half_band + 1);
         let mut a = self.a.clone();
-        let scale = a.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        let scale = a
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()))
+            .max(f64::MIN_POSITIVE);
         let mut negative = 0;
         for k in 0..n {
             let mut d = a[k * w];
@@ -98,10 +126,16 @@ mod tests {
         for i in 0..n {
             id.add(i, i, 1.0);
         }
-        let eig: Vec<f64> = (1..=n).map(|k| 2.0 - 2.0 * (k as f64 * std::f64::consts::PI / (n as f64 + 1.0)).cos()).collect();
+        let eig: Vec<f64> = (1..=n)
+            .map(|k| 2.0 - 2.0 * (k as f64 * std::f64::consts::PI / (n as f64 + 1.0)).cos())
+            .collect();
         for s in [0.05, 0.5, 1.0, 2.3, 3.9] {
             let want = eig.iter().filter(|&&e| e < s).count();
-            assert_eq!(t.plus_scaled(-s, &id).negative_eigenvalues(), want, "shift {s}");
+            assert_eq!(
+                t.plus_scaled(-s, &id).negative_eigenvalues(),
+                want,
+                "shift {s}"
+            );
         }
     }
 }

@@ -33,7 +33,13 @@ pub struct BeamParams {
 impl BeamParams {
     /// Table 2.1 (Mallik et al. 2006).
     pub fn table_2_1() -> Self {
-        Self { ei_n_m2: 1.75e6, mass_kg_m: 25.0, foundation_n_m2: 40.78e5, shear_n: 66.6875e4, load_n: 99.36e3 }
+        Self {
+            ei_n_m2: 1.75e6,
+            mass_kg_m: 25.0,
+            foundation_n_m2: 40.78e5,
+            shear_n: 66.6875e4,
+            load_n: 99.36e3,
+        }
     }
 
     pub fn validate(&self) -> Result<(), InputError> {
@@ -46,20 +52,37 @@ impl BeamParams {
     }
 
     /// a = ρ/(2EI) (s²/m⁴).
-    pub fn a(&self) -> f64 { self.mass_kg_m / (2.0 * self.ei_n_m2) }
+    pub fn a(&self) -> f64 {
+        self.mass_kg_m / (2.0 * self.ei_n_m2)
+    }
     /// b = √(k_f/EI) (1/m²).
-    pub fn b(&self) -> f64 { (self.foundation_n_m2 / self.ei_n_m2).sqrt() }
+    pub fn b(&self) -> f64 {
+        (self.foundation_n_m2 / self.ei_n_m2).sqrt()
+    }
     /// c₁ = k₁/(2EI) (1/m²).
-    pub fn c1(&self) -> f64 { self.shear_n / (2.0 * self.ei_n_m2) }
+    pub fn c1(&self) -> f64 {
+        self.shear_n / (2.0 * self.ei_n_m2)
+    }
     /// Characteristic wavenumber λ = √(b/2) (1/m), the distance scale of sec. 2.6.
-    pub fn lambda(&self) -> f64 { (0.5 * self.b()).sqrt() }
+    pub fn lambda(&self) -> f64 {
+        (0.5 * self.b()).sqrt()
+    }
     /// Critical speed v_cr = √((b + c₁)/a) (m/s).
-    pub fn critical_speed_m_s(&self) -> f64 { ((self.b() + self.c1()) / self.a()).sqrt() }
+    pub fn critical_speed_m_s(&self) -> f64 {
+        ((self.b() + self.c1()) / self.a()).sqrt()
+    }
     /// Critical damping c_cr = 2√(ρ k_f) (N s/m²); the damping ratio is c/c_cr.
-    pub fn critical_damping_n_s_m2(&self) -> f64 { 2.0 * (self.mass_kg_m * self.foundation_n_m2).sqrt() }
+    pub fn critical_damping_n_s_m2(&self) -> f64 {
+        2.0 * (self.mass_kg_m * self.foundation_n_m2).sqrt()
+    }
 
     /// The same beam on a Winkler foundation (k₁ = 0).
-    pub fn winkler(self) -> Self { Self { shear_n: 0.0, ..self } }
+    pub fn winkler(self) -> Self {
+        Self {
+            shear_n: 0.0,
+            ..self
+        }
+    }
 }
 
 /// Steady-state response to the moving load at one speed and damping.
@@ -109,35 +132,61 @@ impl SteadyState {
             let qp = dq(g);
             let on_axis = g.im.abs() <= 1e-10 * scale;
             // Radiation condition: a real root moves by δγ = i d v γ / Q′(γ) when damping appears.
-            let upper = if on_axis { (g.re / qp.re) > 0.0 } else { g.im > 0.0 };
+            let upper = if on_axis {
+                (g.re / qp.re) > 0.0
+            } else {
+                g.im > 0.0
+            };
             if upper {
                 ahead.push((I * p_ei / qp, g));
             } else {
                 behind.push((-I * p_ei / qp, g));
             }
         }
-        Ok(Self { ahead, behind, ei: beam.ei_n_m2 })
+        Ok(Self {
+            ahead,
+            behind,
+            ei: beam.ei_n_m2,
+        })
     }
 
     /// n-th derivative of the deflection with respect to ξ at `xi_m` (m^(1−n)).
     pub fn derivative(&self, xi_m: f64, n: i32) -> f64 {
-        let set = if xi_m >= 0.0 { &self.ahead } else { &self.behind };
-        set.iter().map(|(c, g)| (c * (I * g).powi(n) * (I * g * xi_m).exp()).re).sum::<f64>()
+        let set = if xi_m >= 0.0 {
+            &self.ahead
+        } else {
+            &self.behind
+        };
+        set.iter()
+            .map(|(c, g)| (c * (I * g).powi(n) * (I * g * xi_m).exp()).re)
+            .sum::<f64>()
     }
 
     /// Deflection w(ξ) (m, downward positive).
-    pub fn deflection_m(&self, xi_m: f64) -> f64 { self.derivative(xi_m, 0) }
+    pub fn deflection_m(&self, xi_m: f64) -> f64 {
+        self.derivative(xi_m, 0)
+    }
     /// Bending moment M = EI w″ (N m), eq. 2.24.
-    pub fn moment_n_m(&self, xi_m: f64) -> f64 { self.ei * self.derivative(xi_m, 2) }
+    pub fn moment_n_m(&self, xi_m: f64) -> f64 {
+        self.ei * self.derivative(xi_m, 2)
+    }
     /// Shear force T = EI w‴ (N), eq. 2.27.
-    pub fn shear_n(&self, xi_m: f64) -> f64 { self.ei * self.derivative(xi_m, 3) }
+    pub fn shear_n(&self, xi_m: f64) -> f64 {
+        self.ei * self.derivative(xi_m, 3)
+    }
 }
 
 /// Roots of Q(γ) = γ⁴ − Aγ² − iBγ + C (eq. 2.40 with A = 2av² − 2c₁, B = dv, C = b²) by the
 /// Aberth–Ehrlich iteration (simultaneous, cubically convergent; a companion-matrix QR can stall on
 /// this structure).
 fn quartic_roots(a: f64, b: f64, c: f64) -> [Complex<f64>; 4] {
-    let coef = [Complex::new(c, 0.0), Complex::new(0.0, -b), Complex::new(-a, 0.0), Complex::new(0.0, 0.0), Complex::new(1.0, 0.0)];
+    let coef = [
+        Complex::new(c, 0.0),
+        Complex::new(0.0, -b),
+        Complex::new(-a, 0.0),
+        Complex::new(0.0, 0.0),
+        Complex::new(1.0, 0.0),
+    ];
     let eval = |z: Complex<f64>| {
         let (mut p, mut dp) = (Complex::new(0.0, 0.0), Complex::new(0.0, 0.0));
         for k in (0..5).rev() {
@@ -147,7 +196,8 @@ fn quartic_roots(a: f64, b: f64, c: f64) -> [Complex<f64>; 4] {
         (p, dp)
     };
     let radius = 1.5 * (c.abs().sqrt() + a.abs() + b.abs().cbrt()).sqrt().max(1e-3);
-    let mut z: [Complex<f64>; 4] = [0, 1, 2, 3].map(|k| Complex::from_polar(radius, 0.4 + k as f64 * std::f64::consts::FRAC_PI_2));
+    let mut z: [Complex<f64>; 4] = [0, 1, 2, 3]
+        .map(|k| Complex::from_polar(radius, 0.4 + k as f64 * std::f64::consts::FRAC_PI_2));
     for _ in 0..500 {
         let mut moved = 0.0_f64;
         for i in 0..4 {
@@ -156,7 +206,10 @@ fn quartic_roots(a: f64, b: f64, c: f64) -> [Complex<f64>; 4] {
                 continue;
             }
             let ratio = p / dp;
-            let repulse: Complex<f64> = (0..4).filter(|&j| j != i).map(|j| Complex::new(1.0, 0.0) / (z[i] - z[j])).sum();
+            let repulse: Complex<f64> = (0..4)
+                .filter(|&j| j != i)
+                .map(|j| Complex::new(1.0, 0.0) / (z[i] - z[j]))
+                .sum();
             let step = ratio / (Complex::new(1.0, 0.0) - ratio * repulse);
             if step.norm().is_finite() {
                 z[i] -= step;
@@ -174,7 +227,11 @@ fn quartic_roots(a: f64, b: f64, c: f64) -> [Complex<f64>; 4] {
 /// the shear just beside it, P/2 (N).
 pub fn static_maxima(beam: &BeamParams) -> Result<(f64, f64, f64)> {
     let s = SteadyState::new(beam, 0.0, 0.0)?;
-    Ok((s.deflection_m(0.0), s.moment_n_m(0.0).abs(), 0.5 * beam.load_n.abs()))
+    Ok((
+        s.deflection_m(0.0),
+        s.moment_n_m(0.0).abs(),
+        0.5 * beam.load_n.abs(),
+    ))
 }
 
 /// Dynamic magnification factors (Figs 2.16–2.19), each relative to the static maximum.
@@ -198,7 +255,11 @@ pub struct Dmf {
 pub fn dmf(beam: &BeamParams, r: f64, zeta: f64) -> Result<Dmf> {
     non_negative("speed_ratio", r)?;
     non_negative("damping_ratio", zeta)?;
-    let s = SteadyState::new(beam, r * beam.critical_speed_m_s(), zeta * beam.critical_damping_n_s_m2())?;
+    let s = SteadyState::new(
+        beam,
+        r * beam.critical_speed_m_s(),
+        zeta * beam.critical_damping_n_s_m2(),
+    )?;
     let (w_st, m_st, _) = static_maxima(beam)?;
     let lam = beam.lambda();
     let n = 16_000;
@@ -236,23 +297,55 @@ pub fn deflection_by_quadrature(beam: &BeamParams, v_m_s: f64, c_n_s_m2: f64, xi
         (Complex::new(0.0, g * xi_m).exp() / q).re
     };
     let big = 2000.0 * beam.lambda();
-    let mut cuts: Vec<f64> = quartic_roots(qa, d * v_m_s, b * b).iter().map(|g| g.re).filter(|x| x.abs() < big).collect();
+    let mut cuts: Vec<f64> = quartic_roots(qa, d * v_m_s, b * b)
+        .iter()
+        .map(|g| g.re)
+        .filter(|x| x.abs() < big)
+        .collect();
     cuts.extend([-big, big, 0.0]);
-    let extra: Vec<f64> = (1..200).map(|i| -big + 2.0 * big * i as f64 / 200.0).collect();
+    let extra: Vec<f64> = (1..200)
+        .map(|i| -big + 2.0 * big * i as f64 / 200.0)
+        .collect();
     cuts.extend(extra);
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
     // Target 1e-9 of the static integral scale 2π/(8λ³), shared between the panels.
     let tol = 1e-9 * 2.0 * std::f64::consts::PI / (8.0 * beam.lambda().powi(3)) / cuts.len() as f64;
-    let total: f64 = cuts.windows(2).map(|w| adaptive_gk(&f, w[0], w[1], tol, 30)).sum();
+    let total: f64 = cuts
+        .windows(2)
+        .map(|w| adaptive_gk(&f, w[0], w[1], tol, 30))
+        .sum();
     beam.load_n / beam.ei_n_m2 / (2.0 * std::f64::consts::PI) * total
 }
 
 /// Adaptive 7–15 Gauss–Kronrod quadrature of `f` on [a, b] to absolute tolerance `tol`.
 fn adaptive_gk(f: &impl Fn(f64) -> f64, a: f64, b: f64, tol: f64, depth: u32) -> f64 {
-    const XK: [f64; 8] = [0.991455371120813, 0.949107912342759, 0.864864423359769, 0.741531185599394, 0.586087235467691, 0.405845151377397, 0.207784955007898, 0.0];
-    const WK: [f64; 8] = [0.022935322010529, 0.063092092629979, 0.104790010322250, 0.140653259715525, 0.169004726639267, 0.190350578064785, 0.204432940075298, 0.209482141084728];
-    const WG: [f64; 4] = [0.129484966168870, 0.279705391489277, 0.381830050505119, 0.417959183673469];
+    const XK: [f64; 8] = [
+        0.991455371120813,
+        0.949107912342759,
+        0.864864423359769,
+        0.741531185599394,
+        0.586087235467691,
+        0.405845151377397,
+        0.207784955007898,
+        0.0,
+    ];
+    const WK: [f64; 8] = [
+        0.022935322010529,
+        0.063092092629979,
+        0.104790010322250,
+        0.140653259715525,
+        0.169004726639267,
+        0.190350578064785,
+        0.204432940075298,
+        0.209482141084728,
+    ];
+    const WG: [f64; 4] = [
+        0.129484966168870,
+        0.279705391489277,
+        0.381830050505119,
+        0.417959183673469,
+    ];
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
     let (mut k, mut g) = (WK[7] * f(c), WG[3] * f(c));
     for i in 0..7 {
@@ -278,7 +371,10 @@ mod tests {
         let b = BeamParams::table_2_1().winkler();
         let (w, m, _) = static_maxima(&b).unwrap();
         let lam = b.lambda();
-        assert!((w / (b.load_n / (8.0 * b.ei_n_m2 * lam.powi(3))) - 1.0).abs() < 1e-12, "w {w}");
+        assert!(
+            (w / (b.load_n / (8.0 * b.ei_n_m2 * lam.powi(3))) - 1.0).abs() < 1e-12,
+            "w {w}"
+        );
         assert!((m / (b.load_n / (4.0 * lam)) - 1.0).abs() < 1e-12, "M {m}");
     }
 
@@ -289,7 +385,10 @@ mod tests {
         for r in [0.1, 0.3, 0.5, 0.75, 0.9, 0.99] {
             let s = SteadyState::new(&b, r * b.critical_speed_m_s(), 0.0).unwrap();
             let want = 1.0 / (1.0 - r * r as f64).sqrt();
-            assert!((s.deflection_m(0.0) / w_st / want - 1.0).abs() < 1e-9, "r = {r}");
+            assert!(
+                (s.deflection_m(0.0) / w_st / want - 1.0).abs() < 1e-9,
+                "r = {r}"
+            );
         }
     }
 
@@ -305,7 +404,10 @@ mod tests {
                 for xl in [-3.0, -1.0, -0.2, 0.0, 0.5, 2.0] {
                     let xi = xl / lam;
                     let (res, num) = (s.deflection_m(xi), deflection_by_quadrature(&b, v, c, xi));
-                    assert!((res - num).abs() <= 1e-6 * w_st, "r {r} z {z} ξλ {xl}: {res} vs {num}");
+                    assert!(
+                        (res - num).abs() <= 1e-6 * w_st,
+                        "r {r} z {z} ξλ {xl}: {res} vs {num}"
+                    );
                 }
             }
         }
@@ -314,7 +416,9 @@ mod tests {
     #[test]
     fn undamped_critical_speed_is_a_clear_error_and_near_critical_is_finite() {
         let b = BeamParams::table_2_1();
-        let e = SteadyState::new(&b, b.critical_speed_m_s(), 0.0).unwrap_err().to_string();
+        let e = SteadyState::new(&b, b.critical_speed_m_s(), 0.0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("critical"), "{e}");
         let s = SteadyState::new(&b, 0.999 * b.critical_speed_m_s(), 0.0).unwrap();
         assert!(s.deflection_m(0.0).is_finite());

@@ -91,7 +91,9 @@ impl System for Modal<'_> {
             Mover::Load => (p, 0.0),
             Mover::MassThesis => (p, mass),
             Mover::Mass => {
-                let conv: f64 = (0..k).map(|j| 2.0 * v * self.yp[j] * qd[j] + v * v * self.ypp[j] * q[j]).sum();
+                let conv: f64 = (0..k)
+                    .map(|j| 2.0 * v * self.yp[j] * qd[j] + v * v * self.ypp[j] * q[j])
+                    .sum();
                 (p - mass * conv, mass)
             }
         };
@@ -127,18 +129,39 @@ impl Traverse {
         let b = &self.beam;
         let k = self.modes;
         let alpha: Vec<f64> = (1..=k).map(|j| j as f64 * PI / self.length_m).collect();
-        let omega2: Vec<f64> = alpha.iter().map(|a| (b.ei_n_m2 * a.powi(4) + b.shear_n * a * a + b.foundation_n_m2) / b.mass_kg_m).collect();
+        let omega2: Vec<f64> = alpha
+            .iter()
+            .map(|a| (b.ei_n_m2 * a.powi(4) + b.shear_n * a * a + b.foundation_n_m2) / b.mass_kg_m)
+            .collect();
         let duration = self.length_m / self.speed_m_s;
         // 0.5 rad per step at the highest mode: RK4 phase error ~ (ωdt)⁵/120 < 3e-4 per step there,
         // and the modes that carry the response are far slower.
         let steps = ((duration * omega2[k - 1].sqrt() / 0.5).ceil() as usize).max(200);
         let dt = duration / steps as f64;
-        let mut sys = Modal { t: self, alpha, omega2, m0: 0.5 * b.mass_kg_m * self.length_m, y: vec![0.0; k], yp: vec![0.0; k], ypp: vec![0.0; k], r: vec![0.0; k] };
+        let mut sys = Modal {
+            t: self,
+            alpha,
+            omega2,
+            m0: 0.5 * b.mass_kg_m * self.length_m,
+            y: vec![0.0; k],
+            yp: vec![0.0; k],
+            ypp: vec![0.0; k],
+            r: vec![0.0; k],
+        };
         let mut state = vec![0.0; 2 * k];
         let mut rk = Rk4::new(2 * k);
         let every = (steps / samples.max(1)).max(1);
-        let mut out = TraverseResult { max_deflection_under_m: 0.0, max_moment_under_n_m: 0.0, max_midspan_m: 0.0, history: Vec::new() };
-        let mid: Vec<f64> = sys.alpha.iter().map(|a| (a * 0.5 * self.length_m).sin()).collect();
+        let mut out = TraverseResult {
+            max_deflection_under_m: 0.0,
+            max_moment_under_n_m: 0.0,
+            max_midspan_m: 0.0,
+            history: Vec::new(),
+        };
+        let mid: Vec<f64> = sys
+            .alpha
+            .iter()
+            .map(|a| (a * 0.5 * self.length_m).sin())
+            .collect();
         for n in 0..=steps {
             let t = n as f64 * dt;
             let x = self.speed_m_s * t;
@@ -169,7 +192,13 @@ mod tests {
     /// against his closed-form series, and the classic maximum dynamic factor ≈ 1.74 near α ≈ 0.6.
     #[test]
     fn fryba_moving_force_on_a_simply_supported_beam() {
-        let beam = BeamParams { ei_n_m2: 1e9, mass_kg_m: 1e4, foundation_n_m2: 0.0, shear_n: 0.0, load_n: 1e5 };
+        let beam = BeamParams {
+            ei_n_m2: 1e9,
+            mass_kg_m: 1e4,
+            foundation_n_m2: 0.0,
+            shear_n: 0.0,
+            load_n: 1e5,
+        };
         let l = 30.0;
         let vcr = PI / l * (beam.ei_n_m2 / beam.mass_kg_m).sqrt();
         let static_mid = beam.load_n * l.powi(3) / (48.0 * beam.ei_n_m2);
@@ -177,7 +206,10 @@ mod tests {
         let fryba = |alpha: f64| {
             // v(l/2, t) = v₀ Σ_j sin(jπ/2)/(j²(j² − α²)) [sin jωt − (α/j) sin ω_j t], v₀ = 2Pl³/(π⁴EI).
             let v0 = 2.0 * beam.load_n * l.powi(3) / (PI.powi(4) * beam.ei_n_m2);
-            let (v, w1) = (alpha * vcr, (PI / l).powi(2) * (beam.ei_n_m2 / beam.mass_kg_m).sqrt());
+            let (v, w1) = (
+                alpha * vcr,
+                (PI / l).powi(2) * (beam.ei_n_m2 / beam.mass_kg_m).sqrt(),
+            );
             let omega = PI * v / l;
             let n = 20_000;
             (0..=n)
@@ -186,7 +218,8 @@ mod tests {
                     (1..=modes)
                         .map(|j| {
                             let jf = j as f64;
-                            (jf * PI / 2.0).sin() / (jf * jf * (jf * jf - alpha * alpha)) * ((jf * omega * t).sin() - alpha / jf * (jf * jf * w1 * t).sin())
+                            (jf * PI / 2.0).sin() / (jf * jf * (jf * jf - alpha * alpha))
+                                * ((jf * omega * t).sin() - alpha / jf * (jf * jf * w1 * t).sin())
                         })
                         .sum::<f64>()
                         * v0
@@ -195,26 +228,53 @@ mod tests {
         };
         let mut best = (0.0, 0.0);
         for alpha in [0.5, 0.55, 0.6, 0.65, 0.7] {
-            let tr = Traverse { beam, length_m: l, modes, damping_n_s_m2: 0.0, speed_m_s: alpha * vcr, mover: Mover::Load };
+            let tr = Traverse {
+                beam,
+                length_m: l,
+                modes,
+                damping_n_s_m2: 0.0,
+                speed_m_s: alpha * vcr,
+                mover: Mover::Load,
+            };
             let ours = tr.run(10).unwrap().max_midspan_m;
             let theirs = fryba(alpha);
-            assert!((ours / theirs - 1.0).abs() < 5e-3, "α {alpha}: {ours} vs {theirs}");
+            assert!(
+                (ours / theirs - 1.0).abs() < 5e-3,
+                "α {alpha}: {ours} vs {theirs}"
+            );
             if ours / static_mid > best.1 {
                 best = (alpha, ours / static_mid);
             }
         }
-        assert!((best.1 - 1.73).abs() < 0.03 && (0.55..=0.65).contains(&best.0), "max factor {best:?}");
+        assert!(
+            (best.1 - 1.73).abs() < 0.03 && (0.55..=0.65).contains(&best.0),
+            "max factor {best:?}"
+        );
     }
 
     #[test]
     fn vanishing_mass_reproduces_the_moving_load() {
         let beam = BeamParams::table_2_1();
-        let base = Traverse { beam, length_m: 20.0, modes: 30, damping_n_s_m2: 100.0, speed_m_s: 25.0, mover: Mover::Load };
+        let base = Traverse {
+            beam,
+            length_m: 20.0,
+            modes: 30,
+            damping_n_s_m2: 100.0,
+            speed_m_s: 25.0,
+            mover: Mover::Load,
+        };
         let load = base.run(10).unwrap();
         for mover in [Mover::Mass, Mover::MassThesis] {
             // M = P/g → 0: scale the load by 1e-9 and compare per unit load (the response is linear in P
             // apart from the O(M) inertia).
-            let mass_small = Traverse { beam: BeamParams { load_n: 1e-9 * beam.load_n, ..beam }, mover, ..base };
+            let mass_small = Traverse {
+                beam: BeamParams {
+                    load_n: 1e-9 * beam.load_n,
+                    ..beam
+                },
+                mover,
+                ..base
+            };
             let r = mass_small.run(10).unwrap();
             let ratio = r.max_deflection_under_m / (1e-9 * load.max_deflection_under_m);
             assert!((ratio - 1.0).abs() < 1e-6, "{mover:?}: {ratio}");
@@ -223,7 +283,14 @@ mod tests {
 
     #[test]
     fn bad_traverse_is_refused() {
-        let t = Traverse { beam: BeamParams::table_2_1(), length_m: -1.0, modes: 10, damping_n_s_m2: 0.0, speed_m_s: 10.0, mover: Mover::Load };
+        let t = Traverse {
+            beam: BeamParams::table_2_1(),
+            length_m: -1.0,
+            modes: 10,
+            damping_n_s_m2: 0.0,
+            speed_m_s: 10.0,
+            mover: Mover::Load,
+        };
         assert!(t.run(10).is_err());
     }
 }

@@ -6,7 +6,11 @@ pub const HERTZ_CONSTANT_N_M15: f64 = 87e9;
 /// Eq. 3.47 with loss of contact: P = C_H δ^{3/2} for overlap δ > 0, else 0 (N).
 #[inline]
 pub fn hertz_force(c_h: f64, overlap_m: f64) -> f64 {
-    if overlap_m > 0.0 { c_h * overlap_m * overlap_m.sqrt() } else { 0.0 }
+    if overlap_m > 0.0 {
+        c_h * overlap_m * overlap_m.sqrt()
+    } else {
+        0.0
+    }
 }
 
 /// Overlap (m) that carries the load `p_n` (inverse of eq. 3.47).
@@ -29,7 +33,9 @@ mod tests {
         let d = hertz_overlap(HERTZ_CONSTANT_N_M15, p0);
         assert!((hertz_force(HERTZ_CONSTANT_N_M15, d) / p0 - 1.0).abs() < 1e-12);
         let h = 1e-10;
-        let kt = (hertz_force(HERTZ_CONSTANT_N_M15, d + h) - hertz_force(HERTZ_CONSTANT_N_M15, d - h)) / (2.0 * h);
+        let kt = (hertz_force(HERTZ_CONSTANT_N_M15, d + h)
+            - hertz_force(HERTZ_CONSTANT_N_M15, d - h))
+            / (2.0 * h);
         assert!((kt / linearised_stiffness(HERTZ_CONSTANT_N_M15, p0) - 1.0).abs() < 1e-5);
         assert_eq!(hertz_force(HERTZ_CONSTANT_N_M15, -1e-6), 0.0);
     }

@@ -93,7 +93,11 @@ impl System for Impulse<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.model.rhs(t, y, dy);
         let w = [1.0, 2.0, 2.0, 1.0][self.stage % 4] * self.dt / 6.0;
-        for (j, p) in self.impulse.iter_mut().zip(self.model.iface.contact_force_n) {
+        for (j, p) in self
+            .impulse
+            .iter_mut()
+            .zip(self.model.iface.contact_force_n)
+        {
             *j += w * p;
         }
         self.stage += 1;
@@ -103,18 +107,42 @@ impl System for Impulse<'_> {
 /// Advances a track unit (its [`Drive::Wheels`] already set) over [t, t + h] in `substeps` RK4 steps
 /// and returns the step-averaged contact force per wheel (impulse / h with the RK4 stage weights).
 /// `each(k, forces)` sees the forces at the start of every sub-step.
-pub fn advance_track(model: &mut Model, rk: &mut Rk4, y: &mut [f64], t: f64, h: f64, substeps: usize, mut each: impl FnMut(usize, &[f64; NWHEELS])) -> [f64; NWHEELS] {
+pub fn advance_track(
+    model: &mut Model,
+    rk: &mut Rk4,
+    y: &mut [f64],
+    t: f64,
+    h: f64,
+    substeps: usize,
+    mut each: impl FnMut(usize, &[f64; NWHEELS]),
+) -> [f64; NWHEELS] {
     let dt = h / substeps as f64;
-    let mut unit = Impulse { model, stage: 0, dt, impulse: [0.0; NWHEELS] };
+    let mut unit = Impulse {
+        model,
+        stage: 0,
+        dt,
+        impulse: [0.0; NWHEELS],
+    };
     for k in 0..substeps {
-        rk.step(&mut unit, t + k as f64 * dt, y, dt, |u, _, _| each(k, &u.model.iface.contact_force_n));
+        rk.step(&mut unit, t + k as f64 * dt, y, dt, |u, _, _| {
+            each(k, &u.model.iface.contact_force_n)
+        });
     }
     unit.impulse.map(|j| j / h)
 }
 
 /// Advances a vehicle unit under the constant contact forces `forces` over [t, t + h]; `each(k, ẏ)`
 /// sees the state derivative at the start of every sub-step.
-pub fn advance_vehicle(model: &mut Model, rk: &mut Rk4, y: &mut [f64], t: f64, h: f64, substeps: usize, forces: [f64; NWHEELS], mut each: impl FnMut(usize, &[f64])) {
+pub fn advance_vehicle(
+    model: &mut Model,
+    rk: &mut Rk4,
+    y: &mut [f64],
+    t: f64,
+    h: f64,
+    substeps: usize,
+    forces: [f64; NWHEELS],
+    mut each: impl FnMut(usize, &[f64]),
+) {
     let dt = h / substeps as f64;
     model.drive = Drive::Forces(forces);
     for k in 0..substeps {
@@ -124,7 +152,12 @@ pub fn advance_vehicle(model: &mut Model, rk: &mut Rk4, y: &mut [f64], t: f64, h
 
 /// Runs `cfg` partitioned with communication step `h_s`. Internally each unit takes RK4 steps of
 /// h/m with m = ⌈h/dt⌉ (dt = `opts.dt_s`), so for h ≤ dt the internal step is h itself.
-pub fn run_partitioned(cfg: ModelConfig, opts: &RunOptions, h_s: f64, scheme: Scheme) -> Result<CosimResult> {
+pub fn run_partitioned(
+    cfg: ModelConfig,
+    opts: &RunOptions,
+    h_s: f64,
+    scheme: Scheme,
+) -> Result<CosimResult> {
     positive("communication_step_s", h_s)?;
     let substeps = (h_s / opts.dt_s - 1e-9).ceil().max(1.0) as usize;
     let dt = h_s / substeps as f64;
@@ -150,8 +183,18 @@ pub fn run_partitioned(cfg: ModelConfig, opts: &RunOptions, h_s: f64, scheme: Sc
         let t = s as f64 * h_s;
         let (z, zd) = contact_point(&veh, &yv, t);
         let x_m = [0, 1, 2, 3].map(|w| veh.wheelset_x(w, t));
-        let zdot_m_s = if scheme == Scheme::ZeroOrderHold { [0.0; NWHEELS] } else { zd };
-        trk.drive = Drive::Wheels { z_m: z, zdot_m_s, t0_s: t, x_m, speed_m_s: veh.cfg.speed_m_s };
+        let zdot_m_s = if scheme == Scheme::ZeroOrderHold {
+            [0.0; NWHEELS]
+        } else {
+            zd
+        };
+        trk.drive = Drive::Wheels {
+            z_m: z,
+            zdot_m_s,
+            t0_s: t,
+            x_m,
+            speed_m_s: veh.cfg.speed_m_s,
+        };
         let avg = advance_track(&mut trk, &mut rkt, &mut yt, t, h_s, substeps, |k, p| {
             p_sub[k] = *p;
             for (m, p) in peak.iter_mut().zip(p) {
@@ -165,21 +208,38 @@ pub fn run_partitioned(cfg: ModelConfig, opts: &RunOptions, h_s: f64, scheme: Sc
         // The force at the end of the track step (for the next hold).
         trk.rhs(t + h_s, &yt, &mut scratch);
         p_last = trk.iface.contact_force_n;
-        advance_vehicle(&mut veh, &mut rkv, &mut yv, t, h_s, substeps, force, |k, dy| {
-            let pk = p_sub[k];
-            for i in 0..NWHEELS {
-                let ws = i / 2;
-                let a = dy[np + dof::zw(ws)] + vehicle::side_sign(i) * lp * dy[np + dof::phi_w(ws)];
-                let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
-                peak_acc[i] = peak_acc[i].max((a - corr).abs());
-            }
-        });
-        if !yv[0].is_finite() || !yt[n / 2 - 1].is_finite() || peak.iter().any(|p| !p.is_finite() || *p > 1e9) {
+        advance_vehicle(
+            &mut veh,
+            &mut rkv,
+            &mut yv,
+            t,
+            h_s,
+            substeps,
+            force,
+            |k, dy| {
+                let pk = p_sub[k];
+                for i in 0..NWHEELS {
+                    let ws = i / 2;
+                    let a =
+                        dy[np + dof::zw(ws)] + vehicle::side_sign(i) * lp * dy[np + dof::phi_w(ws)];
+                    let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
+                    peak_acc[i] = peak_acc[i].max((a - corr).abs());
+                }
+            },
+        );
+        if !yv[0].is_finite()
+            || !yt[n / 2 - 1].is_finite()
+            || peak.iter().any(|p| !p.is_finite() || *p > 1e9)
+        {
             return Err(Error::NonFinite { time_s: t + h_s });
         }
     }
     if steps == 0 {
-        return Err(InputError::Invalid { field: "communication_step_s".into(), reason: "longer than the run".into() }.into());
+        return Err(InputError::Invalid {
+            field: "communication_step_s".into(),
+            reason: "longer than the run".into(),
+        }
+        .into());
     }
     Ok(CosimResult {
         scheme,
@@ -201,7 +261,11 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
         .par_iter()
         .map(|&h| {
             let sub = (h / opts.dt_s - 1e-9).ceil().max(1.0);
-            let o = RunOptions { dt_s: h / sub, record_every: 1, ..opts.clone() };
+            let o = RunOptions {
+                dt_s: h / sub,
+                record_every: 1,
+                ..opts.clone()
+            };
             let mono = crate::simulate::run(&mut Model::new(cfg.clone()), &o)?.summary;
             let (mi, ma) = (mono.impact_factor, mono.peak_wheel_accel_g[wheel]);
             let mut line = format!("| {h:.3e} | {:.3e} | {mi:.4} | {ma:.2} |", h / sub);
@@ -209,7 +273,11 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
                 match run_partitioned(cfg.clone(), opts, h, scheme) {
                     Ok(r) => {
                         let i = cfg.reference_wheel;
-                        line += &format!(" {:+.2} | {:+.2} |", 100.0 * (r.impact_factor / mi - 1.0), 100.0 * (r.peak_wheel_accel_g[i] / ma - 1.0));
+                        line += &format!(
+                            " {:+.2} | {:+.2} |",
+                            100.0 * (r.impact_factor / mi - 1.0),
+                            100.0 * (r.peak_wheel_accel_g[i] / ma - 1.0)
+                        );
                     }
                     Err(e) => line += &format!(" {e} | |"),
                 }
@@ -297,14 +365,27 @@ impl UnitParams {
             self.internal_step_s,
         );
         if !self.vehicle_overrides.is_empty() {
-            let _ = writeln!(t, "[vehicle]\npreset = \"{}\"", if self.sun_dhanasekar_vehicle { "sun-dhanasekar" } else { "freight" });
+            let _ = writeln!(
+                t,
+                "[vehicle]\npreset = \"{}\"",
+                if self.sun_dhanasekar_vehicle {
+                    "sun-dhanasekar"
+                } else {
+                    "freight"
+                }
+            );
             for (k, v) in &self.vehicle_overrides {
                 let _ = writeln!(t, "{k} = {v:?}");
             }
         }
         for (i, name) in vehicle::WHEEL_NAMES.iter().enumerate() {
             if self.flat_length_m[i] > 0.0 {
-                let _ = write!(t, "[[flat]]\nwheel = \"{name}\"\nlength_mm = {:?}\nphase_deg = {:?}\n", self.flat_length_m[i] * 1e3, self.flat_phase_rad[i].to_degrees());
+                let _ = write!(
+                    t,
+                    "[[flat]]\nwheel = \"{name}\"\nlength_mm = {:?}\nphase_deg = {:?}\n",
+                    self.flat_length_m[i] * 1e3,
+                    self.flat_phase_rad[i].to_degrees()
+                );
                 if self.flat_depth_m[i] > 0.0 {
                     let _ = writeln!(t, "depth_mm = {:?}", self.flat_depth_m[i] * 1e3);
                 }
@@ -322,13 +403,21 @@ mod tests {
     use crate::simulate::run;
 
     fn sd() -> (ModelConfig, RunOptions) {
-        let text = cases::sd_scenario("nonlinear", "nonlinear").replace("duration_s = 0.075", "duration_s = 0.03");
+        let text = cases::sd_scenario("nonlinear", "nonlinear")
+            .replace("duration_s = 0.075", "duration_s = 0.03");
         Scenario::from_toml(&text, "sd").unwrap().build().unwrap()
     }
 
     fn monolithic_if(cfg: &ModelConfig, opts: &RunOptions, dt: f64) -> f64 {
-        let o = RunOptions { dt_s: dt, record_every: 1, ..opts.clone() };
-        run(&mut Model::new(cfg.clone()), &o).unwrap().summary.impact_factor
+        let o = RunOptions {
+            dt_s: dt,
+            record_every: 1,
+            ..opts.clone()
+        };
+        run(&mut Model::new(cfg.clone()), &o)
+            .unwrap()
+            .summary
+            .impact_factor
     }
 
     /// The extrapolated-average scheme matches the monolithic run within 2 % at h = 2e-5 s and stays
@@ -339,13 +428,25 @@ mod tests {
         let h = 2e-5;
         let mono = monolithic_if(&cfg, &opts, h);
         let s3 = run_partitioned(cfg.clone(), &opts, h, Scheme::ExtrapolatedAverage).unwrap();
-        assert!((s3.impact_factor / mono - 1.0).abs() < 0.02, "S3 {} vs {mono}", s3.impact_factor);
+        assert!(
+            (s3.impact_factor / mono - 1.0).abs() < 0.02,
+            "S3 {} vs {mono}",
+            s3.impact_factor
+        );
         let h = 1e-4;
         let sub = (h / opts.dt_s).ceil();
         let mono = monolithic_if(&cfg, &opts, h / sub);
         let s3 = run_partitioned(cfg.clone(), &opts, h, Scheme::ExtrapolatedAverage).unwrap();
-        let zoh = run_partitioned(cfg, &opts, h, Scheme::ZeroOrderHold).map(|r| r.impact_factor).unwrap_or(f64::INFINITY);
-        let (e3, e0) = ((s3.impact_factor / mono - 1.0).abs(), (zoh / mono - 1.0).abs());
-        assert!(e3 < 0.05 && e0 > 3.0 * e3, "h = 1e-4: S3 error {e3}, hold error {e0}");
+        let zoh = run_partitioned(cfg, &opts, h, Scheme::ZeroOrderHold)
+            .map(|r| r.impact_factor)
+            .unwrap_or(f64::INFINITY);
+        let (e3, e0) = (
+            (s3.impact_factor / mono - 1.0).abs(),
+            (zoh / mono - 1.0).abs(),
+        );
+        assert!(
+            e3 < 0.05 && e0 > 3.0 * e3,
+            "h = 1e-4: S3 error {e3}, hold error {e0}"
+        );
     }
 }

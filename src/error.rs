@@ -16,7 +16,11 @@ pub enum InputError {
     #[error("unknown wheel `{0}`: wheels are named 1L, 1R, 2L, 2R, 3L, 3R, 4L, 4R")]
     UnknownWheel(String),
     #[error("unknown preset `{name}` for `{field}`; known: {known}")]
-    UnknownPreset { field: String, name: String, known: String },
+    UnknownPreset {
+        field: String,
+        name: String,
+        known: String,
+    },
 }
 
 impl InputError {
@@ -27,11 +31,27 @@ impl InputError {
             None => f,
         };
         match self {
-            InputError::NotFinite { field, value } => InputError::NotFinite { field: fix(field), value },
-            InputError::NotPositive { field, value } => InputError::NotPositive { field: fix(field), value },
-            InputError::Negative { field, value } => InputError::Negative { field: fix(field), value },
-            InputError::Invalid { field, reason } => InputError::Invalid { field: fix(field), reason },
-            InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset { field: fix(field), name, known },
+            InputError::NotFinite { field, value } => InputError::NotFinite {
+                field: fix(field),
+                value,
+            },
+            InputError::NotPositive { field, value } => InputError::NotPositive {
+                field: fix(field),
+                value,
+            },
+            InputError::Negative { field, value } => InputError::Negative {
+                field: fix(field),
+                value,
+            },
+            InputError::Invalid { field, reason } => InputError::Invalid {
+                field: fix(field),
+                reason,
+            },
+            InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset {
+                field: fix(field),
+                name,
+                known,
+            },
             e @ InputError::UnknownWheel(_) => e,
         }
     }
@@ -46,17 +66,34 @@ pub enum Error {
         "time step dt = {dt_s:.4e} s is unstable for this model: its highest modal frequency is \
          {f_max_hz:.0} Hz (omega*dt = {omega_dt:.2} > {limit:.2}); use dt <= {dt_max_s:.3e} s or fewer modes"
     )]
-    UnstableStep { dt_s: f64, f_max_hz: f64, omega_dt: f64, limit: f64, dt_max_s: f64 },
+    UnstableStep {
+        dt_s: f64,
+        f_max_hz: f64,
+        omega_dt: f64,
+        limit: f64,
+        dt_max_s: f64,
+    },
     #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N)")]
     StaticNotConverged { iterations: usize, residual_n: f64 },
-    #[error("the state became non-finite at t = {time_s:.6} s (step too large or input out of range)")]
+    #[error(
+        "the state became non-finite at t = {time_s:.6} s (step too large or input out of range)"
+    )]
     NonFinite { time_s: f64 },
     #[error("wheel {wheel} leaves the track (x = {x_m:.3} m outside [{min_m:.2}, {max_m:.2}] m): shorten the run or lengthen the track")]
-    OffTrack { wheel: String, x_m: f64, min_m: f64, max_m: f64 },
+    OffTrack {
+        wheel: String,
+        x_m: f64,
+        min_m: f64,
+        max_m: f64,
+    },
     #[error("scenario file `{path}`: {message}")]
     Scenario { path: String, message: String },
     #[error("{context}: {source}")]
-    Io { context: String, #[source] source: std::io::Error },
+    Io {
+        context: String,
+        #[source]
+        source: std::io::Error,
+    },
     #[error("plot: {0}")]
     Plot(String),
 }
@@ -67,7 +104,10 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 pub fn positive(field: &str, value: f64) -> Result<f64, InputError> {
     finite(field, value)?;
     if value <= 0.0 {
-        return Err(InputError::NotPositive { field: field.into(), value });
+        return Err(InputError::NotPositive {
+            field: field.into(),
+            value,
+        });
     }
     Ok(value)
 }
@@ -76,7 +116,10 @@ pub fn positive(field: &str, value: f64) -> Result<f64, InputError> {
 pub fn non_negative(field: &str, value: f64) -> Result<f64, InputError> {
     finite(field, value)?;
     if value < 0.0 {
-        return Err(InputError::Negative { field: field.into(), value });
+        return Err(InputError::Negative {
+            field: field.into(),
+            value,
+        });
     }
     Ok(value)
 }
@@ -84,7 +127,10 @@ pub fn non_negative(field: &str, value: f64) -> Result<f64, InputError> {
 /// Checks that `value` is finite.
 pub fn finite(field: &str, value: f64) -> Result<f64, InputError> {
     if !value.is_finite() {
-        return Err(InputError::NotFinite { field: field.into(), value });
+        return Err(InputError::NotFinite {
+            field: field.into(),
+            value,
+        });
     }
     Ok(value)
 }

@@ -17,7 +17,13 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
     // Comparisons, not min/max, so NaN passes through.
-    let x = if x > 709.0 { 709.0 } else if x < -708.0 { -708.0 } else { x };
+    let x = if x > 709.0 {
+        709.0
+    } else if x < -708.0 {
+        -708.0
+    } else {
+        x
+    };
     let shifted = x.mul_add(LOG2_E, SHIFT);
     let n = shifted - SHIFT;
     let r = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, x));
@@ -55,9 +61,18 @@ mod tests {
     fn matches_libm_within_two_ulp() {
         let mut worst = 0;
         for i in 0..200_001 {
-            for x in [-708.0 + 1417.0 * i as f64 / 200_000.0, -12.0 + 24.0 * i as f64 / 200_000.0, (i as f64 - 1e5) * 1e-9] {
+            for x in [
+                -708.0 + 1417.0 * i as f64 / 200_000.0,
+                -12.0 + 24.0 * i as f64 / 200_000.0,
+                (i as f64 - 1e5) * 1e-9,
+            ] {
                 let u = ulps(exp(x), x.exp());
-                assert!(u <= 2, "exp({x:e}) = {:e}, libm {:e} ({u} ulp)", exp(x), x.exp());
+                assert!(
+                    u <= 2,
+                    "exp({x:e}) = {:e}, libm {:e} ({u} ulp)",
+                    exp(x),
+                    x.exp()
+                );
                 worst = worst.max(u);
             }
         }

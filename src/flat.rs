@@ -68,7 +68,8 @@ impl Flat {
                 ),
             });
         }
-        let chord_depth = wheel_radius_m * (1.0 - (1.0 - (length_m / (2.0 * wheel_radius_m)).powi(2)).sqrt());
+        let chord_depth =
+            wheel_radius_m * (1.0 - (1.0 - (length_m / (2.0 * wheel_radius_m)).powi(2)).sqrt());
         let depth_m = match (shape, depth_m) {
             (FlatShape::Haversine, None) => length_m * length_m / (16.0 * wheel_radius_m),
             (FlatShape::Haversine, Some(d)) => positive("flat.depth_mm", d)?,
@@ -89,9 +90,18 @@ impl Flat {
             }
         };
         if depth_m >= wheel_radius_m {
-            return Err(InputError::Invalid { field: "flat.depth_mm".into(), reason: "deeper than the wheel radius".into() });
+            return Err(InputError::Invalid {
+                field: "flat.depth_mm".into(),
+                reason: "deeper than the wheel radius".into(),
+            });
         }
-        Ok(Self { wheel, length_m, depth_m, phase_rad, shape })
+        Ok(Self {
+            wheel,
+            length_m,
+            depth_m,
+            phase_rad,
+            shape,
+        })
     }
 
     /// Radial reduction (m) at arc distance `u_m` from the flat centre (|u| ≤ half the circumference).
@@ -101,7 +111,9 @@ impl Flat {
             return 0.0;
         }
         match self.shape {
-            FlatShape::Haversine => 0.5 * self.depth_m * (1.0 + (2.0 * PI * u_m / self.length_m).cos()),
+            FlatShape::Haversine => {
+                0.5 * self.depth_m * (1.0 + (2.0 * PI * u_m / self.length_m).cos())
+            }
             FlatShape::Chord => {
                 let r = wheel_radius_m;
                 let cos0 = 1.0 - self.depth_m / r;
@@ -137,7 +149,12 @@ impl WheelProfile {
             .into_iter()
             .map(|f| ((radius_m * f.phase_rad).rem_euclid(circumference_m), f))
             .collect();
-        let mut p = Self { radius_m, circumference_m, flats, trajectory: None };
+        let mut p = Self {
+            radius_m,
+            circumference_m,
+            flats,
+            trajectory: None,
+        };
         if input == ContactInput::CentreTrajectory && !p.flats.is_empty() {
             p.trajectory = Some(p.centre_trajectory(5e-5));
         }
@@ -184,13 +201,18 @@ impl WheelProfile {
         let n = (self.circumference_m / step_m).round() as usize;
         let step_m = self.circumference_m / n as f64;
         let r = self.radius_m;
-        let window = self.flats.iter().map(|(_, f)| f.length_m).fold(0.0, f64::max);
+        let window = self
+            .flats
+            .iter()
+            .map(|(_, f)| f.length_m)
+            .fold(0.0, f64::max);
         let radius: Vec<f64> = (0..n).map(|i| r - self.raw(i as f64 * step_m)).collect();
         let w = (window / step_m).ceil() as isize;
         let mut drop_m = vec![0.0; n];
         for (i, d) in drop_m.iter_mut().enumerate() {
             // Only arcs within a window of a flat can lift off the nominal circle.
-            let near = (-w..=w).any(|j| radius[(i as isize + j).rem_euclid(n as isize) as usize] < r);
+            let near =
+                (-w..=w).any(|j| radius[(i as isize + j).rem_euclid(n as isize) as usize] < r);
             if !near {
                 continue;
             }
@@ -217,10 +239,16 @@ mod tests {
         assert!((f.depth_m - 0.05 * 0.05 / (16.0 * r)).abs() < 1e-15);
         let p = WheelProfile::new(r, vec![f.clone()], ContactInput::RawProfile);
         let c = 2.0 * PI * r;
-        assert!((p.raw(0.0) - f.depth_m).abs() < 1e-15, "full depth at the centre");
+        assert!(
+            (p.raw(0.0) - f.depth_m).abs() < 1e-15,
+            "full depth at the centre"
+        );
         assert_eq!(p.raw(0.026), 0.0);
         for n in [-2.0, 1.0, 3.0] {
-            assert!((p.raw(n * c + 0.01) - p.raw(0.01)).abs() < 1e-15, "recurs every revolution");
+            assert!(
+                (p.raw(n * c + 0.01) - p.raw(0.01)).abs() < 1e-15,
+                "recurs every revolution"
+            );
         }
         // Eq. 3.50 in its own coordinate x_f ∈ [0, L_f]:
         let xf = 0.0123;
@@ -244,10 +272,16 @@ mod tests {
         let raw = WheelProfile::new(r, vec![f.clone()], ContactInput::RawProfile);
         let traj = WheelProfile::new(r, vec![f.clone()], ContactInput::CentreTrajectory);
         let centre = traj.irregularity(0.0);
-        assert!(centre < f.depth_m && centre > 0.5 * f.depth_m, "centre drop {centre}");
+        assert!(
+            centre < f.depth_m && centre > 0.5 * f.depth_m,
+            "centre drop {centre}"
+        );
         for i in -400..400 {
             let u = i as f64 * 1e-4;
-            assert!(traj.irregularity(u) <= raw.raw(u) + 1e-8, "u={u}: the rigid wheel cannot sink below its profile");
+            assert!(
+                traj.irregularity(u) <= raw.raw(u) + 1e-8,
+                "u={u}: the rigid wheel cannot sink below its profile"
+            );
         }
     }
 
@@ -255,7 +289,10 @@ mod tests {
     fn chord_depth_and_bad_input() {
         let r = 0.475;
         let f = Flat::new(0, 0.1, None, 0.0, FlatShape::Chord, r).unwrap();
-        assert!((f.depth_m - 0.1 * 0.1 / (8.0 * r)).abs() < 1e-5, "close to L²/8R");
+        assert!(
+            (f.depth_m - 0.1 * 0.1 / (8.0 * r)).abs() < 1e-5,
+            "close to L²/8R"
+        );
         assert!((f.depth_m - r * (1.0 - (1.0 - (0.05 / r).powi(2)).sqrt())).abs() < 1e-15);
         assert!(Flat::new(0, 1.2, None, 0.0, FlatShape::Haversine, r).is_err());
         assert!(Flat::new(0, f64::NAN, None, 0.0, FlatShape::Haversine, r).is_err());

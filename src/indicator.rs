@@ -9,7 +9,9 @@
 //! Constraints on a grid over the calibrated range: A ≥ 0 and A non-decreasing in L_f.
 use crate::error::{finite, positive, InputError, Result};
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -30,7 +32,13 @@ impl Fits {
     }
 
     pub fn from_json(text: &str) -> Result<Fits> {
-        serde_json::from_str(text).map_err(|e| InputError::Invalid { field: "fit".into(), reason: e.to_string() }.into())
+        serde_json::from_str(text).map_err(|e| {
+            InputError::Invalid {
+                field: "fit".into(),
+                reason: e.to_string(),
+            }
+            .into()
+        })
     }
 
     pub fn for_load(&self, load: LoadCase) -> &Fit {
@@ -72,7 +80,10 @@ impl LoadCase {
         match s {
             "full" => Ok(LoadCase::Full),
             "empty" => Ok(LoadCase::Empty),
-            _ => Err(InputError::Invalid { field: "load".into(), reason: format!("`{s}`: expected `full` or `empty`") }),
+            _ => Err(InputError::Invalid {
+                field: "load".into(),
+                reason: format!("`{s}`: expected `full` or `empty`"),
+            }),
         }
     }
 }
@@ -118,7 +129,10 @@ pub struct Fit {
 /// Condition number of AᵀA for the samples in `basis`.
 fn normal_condition(basis: Basis, dv: usize, samples: &[Sample]) -> f64 {
     let n = dv * (FLAT_DEGREE + 1);
-    let rows: Vec<Vec<f64>> = samples.iter().map(|s| features(basis, dv, s.speed_kmh, s.flat_length_mm)).collect();
+    let rows: Vec<Vec<f64>> = samples
+        .iter()
+        .map(|s| features(basis, dv, s.speed_kmh, s.flat_length_mm))
+        .collect();
     let a = DMatrix::from_fn(samples.len(), n, |i, j| rows[i][j]);
     let eig = (a.transpose() * &a).symmetric_eigen().eigenvalues;
     eig.max() / eig.min().abs().max(f64::MIN_POSITIVE)
@@ -127,8 +141,15 @@ fn normal_condition(basis: Basis, dv: usize, samples: &[Sample]) -> f64 {
 /// Converts scaled-Legendre coefficients to monomials v^a L^j (km/h, mm), exactly.
 fn to_monomials(dv: usize, c: &[f64]) -> Vec<f64> {
     // Legendre P_b in powers of u, then u = L/25 − 2.2 expanded binomially.
-    const P: [[f64; 4]; 4] = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [-0.5, 0.0, 1.5, 0.0], [0.0, -1.5, 0.0, 2.5]];
-    let binom = |k: usize, j: usize| -> f64 { (0..j).fold(1.0, |acc, i| acc * (k - i) as f64 / (i + 1) as f64) };
+    const P: [[f64; 4]; 4] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [-0.5, 0.0, 1.5, 0.0],
+        [0.0, -1.5, 0.0, 2.5],
+    ];
+    let binom = |k: usize, j: usize| -> f64 {
+        (0..j).fold(1.0, |acc, i| acc * (k - i) as f64 / (i + 1) as f64)
+    };
     let w = FLAT_DEGREE + 1;
     let mut m = vec![0.0; dv * w];
     for a in 1..=dv {
@@ -136,7 +157,12 @@ fn to_monomials(dv: usize, c: &[f64]) -> Vec<f64> {
         for b in 0..w {
             for (k, &pbk) in P[b].iter().enumerate() {
                 for j in 0..=k {
-                    m[(a - 1) * w + j] += c[(a - 1) * w + b] * vs * pbk * binom(k, j) * 25f64.powi(-(j as i32)) * (-2.2f64).powi((k - j) as i32);
+                    m[(a - 1) * w + j] += c[(a - 1) * w + b]
+                        * vs
+                        * pbk
+                        * binom(k, j)
+                        * 25f64.powi(-(j as i32))
+                        * (-2.2f64).powi((k - j) as i32);
                 }
             }
         }
@@ -162,7 +188,9 @@ fn features(basis: Basis, dv: usize, v: f64, lf: f64) -> Vec<f64> {
         for b in 0..=FLAT_DEGREE {
             f.push(match basis {
                 Basis::ThesisMonomials => v.powi(a as i32) * lf.powi(b as i32),
-                Basis::ScaledLegendre => (v / 140.0).powi(a as i32) * legendre(b, (lf - 55.0) / 25.0),
+                Basis::ScaledLegendre => {
+                    (v / 140.0).powi(a as i32) * legendre(b, (lf - 55.0) / 25.0)
+                }
             });
         }
     }
@@ -192,24 +220,42 @@ impl Fit {
         let dv = load.speed_degree();
         let n = dv * (FLAT_DEGREE + 1);
         if samples.len() < 2 * n {
-            return Err(InputError::Invalid { field: "samples".into(), reason: format!("{} samples for {n} coefficients; need at least {}", samples.len(), 2 * n) }.into());
+            return Err(InputError::Invalid {
+                field: "samples".into(),
+                reason: format!(
+                    "{} samples for {n} coefficients; need at least {}",
+                    samples.len(),
+                    2 * n
+                ),
+            }
+            .into());
         }
         for s in samples {
             finite("peak_accel_g", s.peak_accel_g)?;
             positive("speed_kmh", s.speed_kmh)?;
             positive("flat_length_mm", s.flat_length_mm)?;
         }
-        let rows: Vec<Vec<f64>> = samples.iter().map(|s| features(basis, dv, s.speed_kmh, s.flat_length_mm)).collect();
+        let rows: Vec<Vec<f64>> = samples
+            .iter()
+            .map(|s| features(basis, dv, s.speed_kmh, s.flat_length_mm))
+            .collect();
         let a = DMatrix::from_fn(samples.len(), n, |i, j| rows[i][j]);
-        let y = nalgebra::DVector::from_iterator(samples.len(), samples.iter().map(|s| s.peak_accel_g));
-        let scale: Vec<f64> = (0..n).map(|j| a.column(j).norm().max(f64::MIN_POSITIVE)).collect();
+        let y =
+            nalgebra::DVector::from_iterator(samples.len(), samples.iter().map(|s| s.peak_accel_g));
+        let scale: Vec<f64> = (0..n)
+            .map(|j| a.column(j).norm().max(f64::MIN_POSITIVE))
+            .collect();
         let a_s = DMatrix::from_fn(samples.len(), n, |i, j| a[(i, j)] / scale[j]);
         let p = a_s.transpose() * &a_s;
         let q: Vec<f64> = (-(a_s.transpose() * &y)).iter().copied().collect();
         // Constraints −G c ≤ 0 on a grid: A ≥ 0 and A(L_{k+1}) − A(L_k) ≥ 0.
-        let (v0, v1) = samples.iter().fold((f64::MAX, f64::MIN), |(lo, hi), s| (lo.min(s.speed_kmh), hi.max(s.speed_kmh)));
+        let (v0, v1) = samples.iter().fold((f64::MAX, f64::MIN), |(lo, hi), s| {
+            (lo.min(s.speed_kmh), hi.max(s.speed_kmh))
+        });
         let speeds: Vec<f64> = (0..=28).map(|i| v0 + (v1 - v0) * i as f64 / 28.0).collect();
-        let lengths: Vec<f64> = (0..=20).map(|i| FLAT_RANGE_MM.0 + (FLAT_RANGE_MM.1 - FLAT_RANGE_MM.0) * i as f64 / 20.0).collect();
+        let lengths: Vec<f64> = (0..=20)
+            .map(|i| FLAT_RANGE_MM.0 + (FLAT_RANGE_MM.1 - FLAT_RANGE_MM.0) * i as f64 / 20.0)
+            .collect();
         let mut g: Vec<f64> = Vec::new();
         for &v in &speeds {
             let f: Vec<Vec<f64>> = lengths.iter().map(|&l| features(basis, dv, v, l)).collect();
@@ -230,15 +276,47 @@ impl Fit {
             .tol_ktratio(1e-10)
             .build()
             .expect("valid clarabel settings");
-        let pmat = csc(n, n, p.as_slice().chunks(n).flat_map(|c| c.to_vec()).collect::<Vec<_>>().as_slice(), true);
+        let pmat = csc(
+            n,
+            n,
+            p.as_slice()
+                .chunks(n)
+                .flat_map(|c| c.to_vec())
+                .collect::<Vec<_>>()
+                .as_slice(),
+            true,
+        );
         let gmat = csc(m, n, &g, false);
-        let mut solver = DefaultSolver::new(&pmat, &q, &gmat, &vec![0.0; m], &[NonnegativeConeT(m)], settings)
-            .map_err(|e| InputError::Invalid { field: "fit".into(), reason: format!("clarabel setup: {e:?}") })?;
+        let mut solver = DefaultSolver::new(
+            &pmat,
+            &q,
+            &gmat,
+            &vec![0.0; m],
+            &[NonnegativeConeT(m)],
+            settings,
+        )
+        .map_err(|e| InputError::Invalid {
+            field: "fit".into(),
+            reason: format!("clarabel setup: {e:?}"),
+        })?;
         solver.solve();
-        if !matches!(solver.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
-            return Err(InputError::Invalid { field: "fit".into(), reason: format!("clarabel: {:?}", solver.solution.status) }.into());
+        if !matches!(
+            solver.solution.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) {
+            return Err(InputError::Invalid {
+                field: "fit".into(),
+                reason: format!("clarabel: {:?}", solver.solution.status),
+            }
+            .into());
         }
-        let coefficients: Vec<f64> = solver.solution.x.iter().zip(&scale).map(|(x, s)| x / s).collect();
+        let coefficients: Vec<f64> = solver
+            .solution
+            .x
+            .iter()
+            .zip(&scale)
+            .map(|(x, s)| x / s)
+            .collect();
         let mut fit = Fit {
             load,
             speed_degree: dv,
@@ -253,7 +331,10 @@ impl Fit {
             condition_number_scaled: normal_condition(Basis::ScaledLegendre, dv, samples),
             condition_number_monomial: normal_condition(Basis::ThesisMonomials, dv, samples),
         };
-        let res: Vec<f64> = samples.iter().map(|s| fit.peak_g(s.speed_kmh, s.flat_length_mm) - s.peak_accel_g).collect();
+        let res: Vec<f64> = samples
+            .iter()
+            .map(|s| fit.peak_g(s.speed_kmh, s.flat_length_mm) - s.peak_accel_g)
+            .collect();
         let mean = y.mean();
         let ss_tot: f64 = y.iter().map(|v| (v - mean).powi(2)).sum();
         let ss_res: f64 = res.iter().map(|r| r * r).sum();
@@ -274,12 +355,21 @@ impl Fit {
             Basis::ScaledLegendre => &self.coefficients,
             Basis::ThesisMonomials => &self.monomial_coefficients,
         };
-        features(basis, self.speed_degree, v_kmh, lf_mm).iter().zip(c).map(|(f, c)| f * c).sum()
+        features(basis, self.speed_degree, v_kmh, lf_mm)
+            .iter()
+            .zip(c)
+            .map(|(f, c)| f * c)
+            .sum()
     }
 
     /// Flat length from a measured peak: the roots of A(v, L_f) = accel in the calibrated range.
     pub fn estimate(&self, accel_g: f64, v_kmh: f64) -> Result<Estimate> {
-        estimate_with(|l| self.peak_g(v_kmh, l), accel_g, v_kmh, self.speed_range_kmh)
+        estimate_with(
+            |l| self.peak_g(v_kmh, l),
+            accel_g,
+            v_kmh,
+            self.speed_range_kmh,
+        )
     }
 }
 
@@ -294,11 +384,23 @@ pub struct Estimate {
 }
 
 /// Roots in [30, 80] mm of `peak(L) = accel_g`, by scanning and bisection.
-pub fn estimate_with(peak: impl Fn(f64) -> f64, accel_g: f64, v_kmh: f64, speeds: (f64, f64)) -> Result<Estimate> {
+pub fn estimate_with(
+    peak: impl Fn(f64) -> f64,
+    accel_g: f64,
+    v_kmh: f64,
+    speeds: (f64, f64),
+) -> Result<Estimate> {
     finite("accel_g", accel_g)?;
     positive("speed_kmh", v_kmh)?;
     if v_kmh < speeds.0 - 1e-9 || v_kmh > speeds.1 + 1e-9 {
-        return Err(InputError::Invalid { field: "speed_kmh".into(), reason: format!("{v_kmh} km/h is outside the calibrated {}–{} km/h", speeds.0, speeds.1) }.into());
+        return Err(InputError::Invalid {
+            field: "speed_kmh".into(),
+            reason: format!(
+                "{v_kmh} km/h is outside the calibrated {}–{} km/h",
+                speeds.0, speeds.1
+            ),
+        }
+        .into());
     }
     let (l0, l1) = FLAT_RANGE_MM;
     let f = |l: f64| peak(l) - accel_g;
@@ -314,7 +416,11 @@ pub fn estimate_with(peak: impl Fn(f64) -> f64, accel_g: f64, v_kmh: f64, speeds
             let (mut a, mut b) = (prev.0, cur.0);
             for _ in 0..60 {
                 let m = 0.5 * (a + b);
-                if f(a) * f(m) <= 0.0 { b = m } else { a = m }
+                if f(a) * f(m) <= 0.0 {
+                    b = m
+                } else {
+                    a = m
+                }
             }
             roots.push(0.5 * (a + b));
         }
@@ -354,10 +460,14 @@ pub const REMOVAL_LIMITS: [RemovalLimit; 3] = [
 
 /// Looks up a removal limit by name.
 pub fn removal_limit(name: &str) -> Result<RemovalLimit, InputError> {
-    REMOVAL_LIMITS.iter().copied().find(|l| l.name == name).ok_or_else(|| InputError::Invalid {
-        field: "limit".into(),
-        reason: format!("unknown limit `{name}`; known: aar, transport-canada, swedish"),
-    })
+    REMOVAL_LIMITS
+        .iter()
+        .copied()
+        .find(|l| l.name == name)
+        .ok_or_else(|| InputError::Invalid {
+            field: "limit".into(),
+            reason: format!("unknown limit `{name}`; known: aar, transport-canada, swedish"),
+        })
 }
 
 /// The thesis' printed indicator equations (g, with v in km/h and L_f in mm).
@@ -400,8 +510,17 @@ mod tests {
         for l in [30.0, 40.0, 50.0, 60.0, 70.0, 80.0] {
             for i in 0..15 {
                 let v = 5.0 + 9.6 * i as f64;
-                let a = (0.2 + 0.004 * l) * v + 1e-3 * l * v * v / 60.0 - 2e-6 * v.powi(3) + if load == LoadCase::Empty { 1e-8 * v.powi(4) } else { 0.0 };
-                s.push(Sample { speed_kmh: v, flat_length_mm: l, peak_accel_g: a });
+                let a = (0.2 + 0.004 * l) * v + 1e-3 * l * v * v / 60.0 - 2e-6 * v.powi(3)
+                    + if load == LoadCase::Empty {
+                        1e-8 * v.powi(4)
+                    } else {
+                        0.0
+                    };
+                s.push(Sample {
+                    speed_kmh: v,
+                    flat_length_mm: l,
+                    peak_accel_g: a,
+                });
             }
         }
         s
@@ -418,7 +537,10 @@ mod tests {
             let again = Fit::calibrate(load, &data).unwrap();
             assert_eq!(f.coefficients, again.coefficients);
             for (v, l) in [(20.0, 35.0), (77.0, 57.0), (140.0, 80.0)] {
-                let (a, b) = (f.peak_in(Basis::ScaledLegendre, v, l), f.peak_in(Basis::ThesisMonomials, v, l));
+                let (a, b) = (
+                    f.peak_in(Basis::ScaledLegendre, v, l),
+                    f.peak_in(Basis::ThesisMonomials, v, l),
+                );
                 assert!((a - b).abs() < 1e-9 * a.abs().max(1.0), "{a} vs {b}");
             }
             let e = f.estimate(f.peak_g(77.0, 57.0), 77.0).unwrap();
@@ -430,8 +552,16 @@ mod tests {
     #[test]
     fn out_of_range_inputs_are_clear_errors() {
         let f = Fit::calibrate(LoadCase::Full, &synthetic(LoadCase::Full)).unwrap();
-        assert!(f.estimate(1e4, 80.0).unwrap_err().to_string().contains("no flat"));
-        assert!(f.estimate(10.0, 400.0).unwrap_err().to_string().contains("outside"));
+        assert!(f
+            .estimate(1e4, 80.0)
+            .unwrap_err()
+            .to_string()
+            .contains("no flat"));
+        assert!(f
+            .estimate(10.0, 400.0)
+            .unwrap_err()
+            .to_string()
+            .contains("outside"));
         assert!(f.estimate(f64::NAN, 80.0).is_err());
         assert!(removal_limit("nope").is_err());
     }

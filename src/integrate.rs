@@ -28,12 +28,22 @@ pub struct Rk4 {
 
 impl Rk4 {
     pub fn new(n: usize) -> Self {
-        Self { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n] }
+        Self {
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+        }
     }
 
     /// Advances `y` from `t` by `dt`. `first_stage` sees the system, y and ẏ at t right after the first
     /// evaluation, which is where outputs at `t` are recorded without an extra evaluation.
-    pub fn step<S: System>(&mut self, sys: &mut S, t: f64, y: &mut [f64], dt: f64, first_stage: impl FnOnce(&S, &[f64], &[f64])) {
+    pub fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64],
+        dt: f64,
+        first_stage: impl FnOnce(&S, &[f64], &[f64]),
+    ) {
         let [k1, k2, k3, k4] = &mut self.k;
         let tmp = &mut self.tmp;
         sys.rhs(t, y, k1);
@@ -79,7 +89,13 @@ mod tests {
         let mut yr = [1.0, 0.0];
         let fine = 1e-4;
         for n in 0..10_000 {
-            rk.step(&mut Oscillator, n as f64 * fine, &mut yr, fine, |_, _, _| {});
+            rk.step(
+                &mut Oscillator,
+                n as f64 * fine,
+                &mut yr,
+                fine,
+                |_, _, _| {},
+            );
         }
         (y[0] - yr[0]).abs()
     }

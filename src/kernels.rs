@@ -69,15 +69,28 @@ impl PadBasis {
         let n = x.len();
         let tol = 1e-9 * length_m;
         let mirrored = (0..n).all(|i| (x[i] + x[n - 1 - i] - length_m).abs() < tol);
-        let uniform = n > 0 && (0..n).all(|i| (x[i] - (i as f64 + 0.5) * length_m / n as f64).abs() < tol);
-        let sine_series = alpha.iter().enumerate().all(|(m, a)| (a * length_m / std::f64::consts::PI - (m + 1) as f64).abs() < 1e-9);
+        let uniform =
+            n > 0 && (0..n).all(|i| (x[i] - (i as f64 + 0.5) * length_m / n as f64).abs() < tol);
+        let sine_series = alpha
+            .iter()
+            .enumerate()
+            .all(|(m, a)| (a * length_m / std::f64::consts::PI - (m + 1) as f64).abs() < 1e-9);
         let row_of: Vec<(usize, f64)> = if uniform && sine_series {
             (1..=alpha.len()).map(|k| alias(k, n)).collect()
         } else {
             (0..alpha.len()).map(|m| (m, 1.0)).collect()
         };
-        let nrows = row_of.iter().map(|&(r, _)| r + 1).max().unwrap_or(0).min(alpha.len());
-        let (mirrored, cols) = if mirrored && sine_series { (true, n.div_ceil(2)) } else { (false, n) };
+        let nrows = row_of
+            .iter()
+            .map(|&(r, _)| r + 1)
+            .max()
+            .unwrap_or(0)
+            .min(alpha.len());
+        let (mirrored, cols) = if mirrored && sine_series {
+            (true, n.div_ceil(2))
+        } else {
+            (false, n)
+        };
         // Block of basis row r and its index inside the block.
         let nblocks = if mirrored { 2 } else { 1 };
         let place = |r: usize| (r % nblocks, r / nblocks);
@@ -96,7 +109,12 @@ impl PadBasis {
                     tmat[c * rows_pad + j] = s;
                 }
             }
-            blocks.push(Block { offset, rows, mat, tmat });
+            blocks.push(Block {
+                offset,
+                rows,
+                mat,
+                tmat,
+            });
             offset += rows_pad;
         }
         let slot_of = row_of
@@ -106,7 +124,10 @@ impl PadBasis {
                 (blocks[b].offset + j, sgn)
             })
             .collect();
-        let identity = row_of.iter().enumerate().all(|(m, &(r, sgn))| r == m && sgn == 1.0);
+        let identity = row_of
+            .iter()
+            .enumerate()
+            .all(|(m, &(r, sgn))| r == m && sgn == 1.0);
         let v = |len| vec![0.0; len];
         Self {
             pads: n,
@@ -146,10 +167,21 @@ impl PadBasis {
         // Basis row r sits in block r mod B at index r div B: the coefficients are read with stride B.
         let step = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
-            let src: [&[f64]; 4] = if self.identity { x } else { std::array::from_fn(|c| &self.folded[c][..]) };
+            let src: [&[f64]; 4] = if self.identity {
+                x
+            } else {
+                std::array::from_fn(|c| &self.folded[c][..])
+            };
             let coef = src.map(|s| &s[b..]);
             let [f0, f1, f2, f3] = &mut self.field;
-            axpy_multi::<4>(self.fma, &blk.mat, blk.rows, coef, step, [&mut f0[b], &mut f1[b], &mut f2[b], &mut f3[b]]);
+            axpy_multi::<4>(
+                self.fma,
+                &blk.mat,
+                blk.rows,
+                coef,
+                step,
+                [&mut f0[b], &mut f1[b], &mut f2[b], &mut f3[b]],
+            );
         }
         let n = self.pads;
         for (o, [odd, even]) in out.into_iter().zip(&self.field) {
@@ -190,7 +222,14 @@ impl PadBasis {
             let [s0, s1] = &self.sums;
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
-            axpy_multi::<2>(self.fma, &blk.tmat, s0[b].len(), [&s0[b], &s1[b]], 1, [&mut l0[range.clone()], &mut l1[range]]);
+            axpy_multi::<2>(
+                self.fma,
+                &blk.tmat,
+                s0[b].len(),
+                [&s0[b], &s1[b]],
+                1,
+                [&mut l0[range.clone()], &mut l1[range]],
+            );
         }
         for (o, load) in out.into_iter().zip(&self.block_load) {
             for (ok, &(slot, sgn)) in o.iter_mut().zip(&self.slot_of) {
@@ -236,12 +275,17 @@ fn alias(k: usize, n: usize) -> (usize, f64) {
     if r > n {
         r = 2 * n - r;
     }
-    if r == 0 || r == 2 * n { (0, 0.0) } else { (r - 1, sgn) }
+    if r == 0 || r == 2 * n {
+        (0, 0.0)
+    } else {
+        (r - 1, sgn)
+    }
 }
 
 fn fma_available() -> bool {
     #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+    return std::arch::is_x86_feature_detected!("avx2")
+        && std::arch::is_x86_feature_detected!("fma");
     #[cfg(not(target_arch = "x86_64"))]
     false
 }
@@ -249,7 +293,14 @@ fn fma_available() -> bool {
 /// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
 /// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
 /// are `out_v.len()` long, a multiple of 4.
-fn axpy_multi<const V: usize>(fma: bool, mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, out: [&mut [f64]; V]) {
+fn axpy_multi<const V: usize>(
+    fma: bool,
+    mat: &[f64],
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    out: [&mut [f64]; V],
+) {
     let coef = coef.map(|c| &c[..(rows * step).saturating_sub(step - 1)]);
     #[cfg(target_arch = "x86_64")]
     if fma {
@@ -262,17 +313,33 @@ fn axpy_multi<const V: usize>(fma: bool, mat: &[f64], rows: usize, coef: [&[f64]
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn axpy_multi_fma<const V: usize>(mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, out: [&mut [f64]; V]) {
+unsafe fn axpy_multi_fma<const V: usize>(
+    mat: &[f64],
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    out: [&mut [f64]; V],
+) {
     axpy_multi_generic::<V, true>(mat, rows, coef, step, out)
 }
 
 #[inline(always)]
 fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
-    if FMA { a.mul_add(b, c) } else { a * b + c }
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 #[inline(always)]
-fn axpy_multi_generic<const V: usize, const FMA: bool>(mat: &[f64], rows: usize, coef: [&[f64]; V], step: usize, mut out: [&mut [f64]; V]) {
+fn axpy_multi_generic<const V: usize, const FMA: bool>(
+    mat: &[f64],
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    mut out: [&mut [f64]; V],
+) {
     let stride = out[0].len();
     debug_assert!(stride % LANES == 0 && out.iter().all(|o| o.len() == stride));
     // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
@@ -341,16 +408,38 @@ mod tests {
         for x in &layouts {
             for modes in [7, 10, 23, 41] {
                 let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / l).collect();
-                let q: Vec<Vec<f64>> = (0..4).map(|c| (0..modes).map(|k| ((k * 7 + c * 3) % 11) as f64 - 5.0).collect()).collect();
-                let f: Vec<Vec<f64>> = (0..2).map(|c| (0..x.len()).map(|i| ((i * 5 + c) % 7) as f64 - 3.0).collect()).collect();
-                for mut b in [PadBasis::portable(&alpha, x, l), PadBasis::new(&alpha, x, l)] {
+                let q: Vec<Vec<f64>> = (0..4)
+                    .map(|c| {
+                        (0..modes)
+                            .map(|k| ((k * 7 + c * 3) % 11) as f64 - 5.0)
+                            .collect()
+                    })
+                    .collect();
+                let f: Vec<Vec<f64>> = (0..2)
+                    .map(|c| {
+                        (0..x.len())
+                            .map(|i| ((i * 5 + c) % 7) as f64 - 3.0)
+                            .collect()
+                    })
+                    .collect();
+                for mut b in [
+                    PadBasis::portable(&alpha, x, l),
+                    PadBasis::new(&alpha, x, l),
+                ] {
                     let mut z = vec![vec![9.0; x.len()]; 4];
-                    let [z0, z1, z2, z3] = &mut z[..] else { unreachable!() };
+                    let [z0, z1, z2, z3] = &mut z[..] else {
+                        unreachable!()
+                    };
                     b.gather4([&q[0], &q[1], &q[2], &q[3]], [z0, z1, z2, z3]);
                     for c in 0..4 {
                         for (i, xi) in x.iter().enumerate() {
-                            let want: f64 = (0..modes).map(|k| (alpha[k] * xi).sin() * q[c][k]).sum();
-                            assert!((z[c][i] - want).abs() < 1e-11, "gather {c} {i}: {} vs {want}", z[c][i]);
+                            let want: f64 =
+                                (0..modes).map(|k| (alpha[k] * xi).sin() * q[c][k]).sum();
+                            assert!(
+                                (z[c][i] - want).abs() < 1e-11,
+                                "gather {c} {i}: {} vs {want}",
+                                z[c][i]
+                            );
                         }
                     }
                     let mut g = vec![vec![9.0; modes]; 2];
@@ -358,8 +447,16 @@ mod tests {
                     b.scatter2([&f[0], &f[1]], [g0, g1]);
                     for c in 0..2 {
                         for k in 0..modes {
-                            let want: f64 = x.iter().zip(&f[c]).map(|(xi, fi)| (alpha[k] * xi).sin() * fi).sum();
-                            assert!((g[c][k] - want).abs() < 1e-11, "scatter {c} {k}: {} vs {want}", g[c][k]);
+                            let want: f64 = x
+                                .iter()
+                                .zip(&f[c])
+                                .map(|(xi, fi)| (alpha[k] * xi).sin() * fi)
+                                .sum();
+                            assert!(
+                                (g[c][k] - want).abs() < 1e-11,
+                                "scatter {c} {k}: {} vs {want}",
+                                g[c][k]
+                            );
                         }
                     }
                 }

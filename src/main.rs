@@ -15,7 +15,11 @@ mod commands;
 use commands::{io, write};
 
 #[derive(Parser)]
-#[command(name = "railfmu", version, about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)")]
+#[command(
+    name = "railfmu",
+    version,
+    about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -89,79 +93,175 @@ enum Command {
     },
 }
 
-
 fn simulate(path: &Path, out: &Path) -> Result<()> {
     let (cfg, opts) = Scenario::load(path)?.build()?;
     std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
     let mut model = Model::new(cfg);
-    eprintln!("simulating {} ({} states, {} steps)…", path.display(), model.nstate(), (opts.duration_s / opts.dt_s).round());
+    eprintln!(
+        "simulating {} ({} states, {} steps)…",
+        path.display(),
+        model.nstate(),
+        (opts.duration_s / opts.dt_s).round()
+    );
     let r = run(&mut model, &opts)?;
     write(&out.join("timeseries.csv"), &r.series.to_csv(1))?;
-    write(&out.join("summary.json"), &serde_json::to_string_pretty(&r.summary).expect("summary serialises"))?;
+    write(
+        &out.join("summary.json"),
+        &serde_json::to_string_pretty(&r.summary).expect("summary serialises"),
+    )?;
     let t_ms: Vec<f64> = r.series.col("t_s").iter().map(|t| t * 1e3).collect();
     let wheels = ["1L", "1R", "2L", "2R"];
-    let forces: Vec<(&str, Vec<f64>)> = wheels.iter().map(|w| (*w, r.series.col(&format!("contact_force_{w}_n")).iter().map(|p| p * 1e-3).collect())).collect();
-    railfmu::plot::lines(&out.join("contact_force.svg"), "Contact force", "t (ms)", "P (kN)", &t_ms, &forces)?;
-    let acc: Vec<(&str, Vec<f64>)> = wheels.iter().map(|w| (*w, r.series.col(&format!("wheel_acc_{w}_m_s2")).iter().map(|a| a / STANDARD_GRAVITY_M_S2).collect())).collect();
-    railfmu::plot::lines(&out.join("wheel_acceleration.svg"), "Wheel acceleration", "t (ms)", "a (g)", &t_ms, &acc)?;
-    println!("{}", serde_json::to_string_pretty(&r.summary).expect("summary serialises"));
+    let forces: Vec<(&str, Vec<f64>)> = wheels
+        .iter()
+        .map(|w| {
+            (
+                *w,
+                r.series
+                    .col(&format!("contact_force_{w}_n"))
+                    .iter()
+                    .map(|p| p * 1e-3)
+                    .collect(),
+            )
+        })
+        .collect();
+    railfmu::plot::lines(
+        &out.join("contact_force.svg"),
+        "Contact force",
+        "t (ms)",
+        "P (kN)",
+        &t_ms,
+        &forces,
+    )?;
+    let acc: Vec<(&str, Vec<f64>)> = wheels
+        .iter()
+        .map(|w| {
+            (
+                *w,
+                r.series
+                    .col(&format!("wheel_acc_{w}_m_s2"))
+                    .iter()
+                    .map(|a| a / STANDARD_GRAVITY_M_S2)
+                    .collect(),
+            )
+        })
+        .collect();
+    railfmu::plot::lines(
+        &out.join("wheel_acceleration.svg"),
+        "Wheel acceleration",
+        "t (ms)",
+        "a (g)",
+        &t_ms,
+        &acc,
+    )?;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&r.summary).expect("summary serialises")
+    );
     Ok(())
 }
 
 fn progress(n: usize) -> ProgressBar {
     let pb = ProgressBar::new(n as u64);
-    pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}").expect("valid template"));
+    pb.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
+            .expect("valid template"),
+    );
     pb
 }
 
-pub(crate) fn run_sweep(path: &Path, out: &Path, jobs: Option<usize>, shard: Option<&str>) -> Result<()> {
+pub(crate) fn run_sweep(
+    path: &Path,
+    out: &Path,
+    jobs: Option<usize>,
+    shard: Option<&str>,
+) -> Result<()> {
     let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
     let sw = Sweep::from_toml(&text, &path.display().to_string())?;
     let (i, n) = shard.map(sweep::parse_shard).transpose()?.unwrap_or((0, 1));
-    let points: Vec<_> = sw.points().into_iter().filter(|p| p.index % n == i).collect();
+    let points: Vec<_> = sw
+        .points()
+        .into_iter()
+        .filter(|p| p.index % n == i)
+        .collect();
     std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.unwrap_or(0)).build().expect("thread pool");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .expect("thread pool");
     let pb = progress(points.len());
     let rows: Vec<String> = pool.install(|| {
-        points.par_iter().map(|p| {
-            let row = sweep::run_point(p);
-            pb.inc(1);
-            row
-        }).collect()
+        points
+            .par_iter()
+            .map(|p| {
+                let row = sweep::run_point(p);
+                pb.inc(1);
+                row
+            })
+            .collect()
     });
     pb.finish();
-    let mut csv = if i == 0 { format!("{}\n", sweep::HEADER) } else { String::new() };
+    let mut csv = if i == 0 {
+        format!("{}\n", sweep::HEADER)
+    } else {
+        String::new()
+    };
     for r in &rows {
         csv.push_str(r);
         csv.push('\n');
     }
-    let name = if n == 1 { "sweep.csv".to_string() } else { format!("sweep-{i}-of-{n}.csv") };
+    let name = if n == 1 {
+        "sweep.csv".to_string()
+    } else {
+        format!("sweep-{i}-of-{n}.csv")
+    };
     write(&out.join(&name), &csv)?;
     let failed = rows.iter().filter(|r| !r.ends_with(',')).count();
-    eprintln!("{} runs written to {}{}", rows.len(), out.join(name).display(), if failed > 0 { format!(" ({failed} failed: see the error column)") } else { String::new() });
+    eprintln!(
+        "{} runs written to {}{}",
+        rows.len(),
+        out.join(name).display(),
+        if failed > 0 {
+            format!(" ({failed} failed: see the error column)")
+        } else {
+            String::new()
+        }
+    );
     Ok(())
 }
 
 fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
     let all = cases::registry();
-    let selected: Vec<_> = all.iter().filter(|c| case.is_none_or(|n| c.name == n)).collect();
+    let selected: Vec<_> = all
+        .iter()
+        .filter(|c| case.is_none_or(|n| c.name == n))
+        .collect();
     if selected.is_empty() {
         let names: Vec<_> = all.iter().map(|c| c.name).collect();
-        return Err(railfmu::InputError::Invalid { field: "--case".into(), reason: format!("unknown case; known: {}", names.join(", ")) }.into());
+        return Err(railfmu::InputError::Invalid {
+            field: "--case".into(),
+            reason: format!("unknown case; known: {}", names.join(", ")),
+        }
+        .into());
     }
     let pb = progress(selected.len());
-    let results: Vec<Result<Vec<Row>>> = selected.par_iter().map(|c| {
-        let r = cases::evaluate(c, !thesis_only).map(|e| e.rows);
-        pb.inc(1);
-        r
-    }).collect();
+    let results: Vec<Result<Vec<Row>>> = selected
+        .par_iter()
+        .map(|c| {
+            let r = cases::evaluate(c, !thesis_only).map(|e| e.rows);
+            pb.inc(1);
+            r
+        })
+        .collect();
     pb.finish_and_clear();
     let mut rows = Vec::new();
     for r in results {
         rows.extend(r?);
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).expect("rows serialise")
+        );
         return Ok(());
     }
     println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |");
@@ -174,8 +274,17 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
 
 fn convergence(case: &str, modes: &[usize], dts: &[f64], gs: &[f64], cutoff: f64) -> Result<()> {
     let all = cases::registry();
-    let c = all.iter().find(|c| c.name == case).ok_or_else(|| railfmu::InputError::Invalid { field: "--case".into(), reason: format!("unknown case `{case}`") })?;
-    let text = c.scenario().ok_or_else(|| railfmu::InputError::Invalid { field: "--case".into(), reason: format!("`{case}` is not a simulation case") })?;
+    let c = all
+        .iter()
+        .find(|c| c.name == case)
+        .ok_or_else(|| railfmu::InputError::Invalid {
+            field: "--case".into(),
+            reason: format!("unknown case `{case}`"),
+        })?;
+    let text = c.scenario().ok_or_else(|| railfmu::InputError::Invalid {
+        field: "--case".into(),
+        reason: format!("`{case}` is not a simulation case"),
+    })?;
     let base = Scenario::from_toml(text, c.name)?;
     let mut grid = Vec::new();
     for &g in gs {
@@ -220,15 +329,33 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate { scenario, out } => simulate(scenario, out),
-        Command::Sweep { sweep, out, jobs, shard } => run_sweep(sweep, out, *jobs, shard.as_deref()),
-        Command::Validate { report: Some(path), .. } => railfmu::report::write(path),
-        Command::Validate { case, json, thesis_only, report: None } => validate(case.as_deref(), *json, *thesis_only),
+        Command::Sweep {
+            sweep,
+            out,
+            jobs,
+            shard,
+        } => run_sweep(sweep, out, *jobs, shard.as_deref()),
+        Command::Validate {
+            report: Some(path), ..
+        } => railfmu::report::write(path),
+        Command::Validate {
+            case,
+            json,
+            thesis_only,
+            report: None,
+        } => validate(case.as_deref(), *json, *thesis_only),
         Command::Modes(m) => commands::modes::run(m),
         Command::Beam(b) => commands::beam::run(b),
         Command::Mems(m) => commands::mems::run(m),
         Command::Indicator(i) => commands::indicator::run(i),
         Command::Cosim(c) => commands::cosim::run(c),
-        Command::Convergence { case, modes, dt, shear_modulus, rotary_cutoff_hz } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
+        Command::Convergence {
+            case,
+            modes,
+            dt,
+            shear_modulus,
+            rotary_cutoff_hz,
+        } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

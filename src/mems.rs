@@ -153,14 +153,20 @@ impl MemsParams {
             positive(f, v)?;
         }
         if self.finger_overlap_m > self.finger_length_m {
-            return Err(InputError::Invalid { field: "finger_overlap_m".into(), reason: "the overlap cannot exceed the finger length".into() });
+            return Err(InputError::Invalid {
+                field: "finger_overlap_m".into(),
+                reason: "the overlap cannot exceed the finger length".into(),
+            });
         }
         Ok(())
     }
 
     /// Eq. 7.4: K_c = (π⁴/6) E W H³ / ((2L₁)³ + (2L₂)³) (N/m).
     pub fn spring_constant_single_n_m(&self) -> f64 {
-        PI.powi(4) / 6.0 * self.youngs_modulus_pa * self.beam_width_m * self.beam_thickness_m.powi(3)
+        PI.powi(4) / 6.0
+            * self.youngs_modulus_pa
+            * self.beam_width_m
+            * self.beam_thickness_m.powi(3)
             / ((2.0 * self.beam_length_1_m).powi(3) + (2.0 * self.beam_length_2_m).powi(3))
     }
 
@@ -170,9 +176,14 @@ impl MemsParams {
     }
 
     fn masses(&self) -> (f64, f64) {
-        let plate = self.plate_length_m * self.plate_width_m * self.layer_thickness_m * self.density_kg_m3;
+        let plate =
+            self.plate_length_m * self.plate_width_m * self.layer_thickness_m * self.density_kg_m3;
         let n = (self.sensing_fingers + self.selftest_fingers) as f64;
-        let fingers = n * self.finger_width_m * self.finger_length_m * self.finger_depth_m * self.density_kg_m3;
+        let fingers = n
+            * self.finger_width_m
+            * self.finger_length_m
+            * self.finger_depth_m
+            * self.density_kg_m3;
         (plate, fingers)
     }
 
@@ -192,7 +203,10 @@ impl MemsParams {
     /// every moving finger.
     pub fn damping_n_s_m(&self) -> f64 {
         let n = (self.sensing_fingers + self.selftest_fingers) as f64;
-        2.0 * n * self.gas_viscosity_pa_s * self.finger_overlap_m * (self.finger_depth_m / self.gap_m).powi(3)
+        2.0 * n
+            * self.gas_viscosity_pa_s
+            * self.finger_overlap_m
+            * (self.finger_depth_m / self.gap_m).powi(3)
     }
 
     /// The design calculation.
@@ -209,14 +223,21 @@ impl MemsParams {
         let a_sense = self.area_m2(self.sensing_fingers);
         let a_test = self.area_m2(self.selftest_fingers);
         // Eq. 7.9 solved for V: ε A V² / (2 g²) = m a.
-        let v_test = |a_g: f64| if a_test > 0.0 { (2.0 * self.gap_m.powi(2) * m * a_g * g / (eps * a_test)).sqrt() } else { f64::INFINITY };
+        let v_test = |a_g: f64| {
+            if a_test > 0.0 {
+                (2.0 * self.gap_m.powi(2) * m * a_g * g / (eps * a_test)).sqrt()
+            } else {
+                f64::INFINITY
+            }
+        };
         let pull_in = |area: f64| (8.0 * k * self.gap_m.powi(3) / (27.0 * eps * area)).sqrt();
         let per_g = g / (self.gap_m * w0 * w0); // eq. 7.15 per unit supply
         let c = self.damping_n_s_m();
         let noise = (4.0 * BOLTZMANN_J_K * self.temperature_k * c).sqrt() / m / g;
         // Each of the four beams of a folded spring takes half the travel as a guided-end beam:
         // σ = 3 E W δ / L² at its roots (W = in-plane width, bending direction).
-        let stress = 3.0 * self.youngs_modulus_pa * self.beam_width_m * 0.5 * x(150.0) / self.beam_length_1_m.min(self.beam_length_2_m).powi(2);
+        let stress = 3.0 * self.youngs_modulus_pa * self.beam_width_m * 0.5 * x(150.0)
+            / self.beam_length_1_m.min(self.beam_length_2_m).powi(2);
         Ok(Design {
             spring_constant_single_n_m: kc,
             spring_constant_total_n_m: k,
@@ -320,7 +341,12 @@ impl MemsSensor {
         let phi = match self.phi {
             Some((h, p)) if h == dt_s => p,
             _ => {
-                let a = Matrix2::new(0.0, 1.0, -self.omega0 * self.omega0, -2.0 * self.zeta * self.omega0);
+                let a = Matrix2::new(
+                    0.0,
+                    1.0,
+                    -self.omega0 * self.omega0,
+                    -2.0 * self.zeta * self.omega0,
+                );
                 let p = (a * dt_s).exp();
                 self.phi = Some((dt_s, p));
                 p
@@ -344,7 +370,13 @@ impl MemsSensor {
         let c1 = self.c0_f * self.gap_m / (self.gap_m - x);
         let c2 = self.c0_f * self.gap_m / (self.gap_m + x);
         let out = ((c1 - c2) / (c1 + c2) * self.supply_v).clamp(-self.supply_v, self.supply_v);
-        Reading { displacement_m: self.x, c1_f: c1, c2_f: c2, output_v: out, on_stop }
+        Reading {
+            displacement_m: self.x,
+            c1_f: c1,
+            c2_f: c2,
+            output_v: out,
+            on_stop,
+        }
     }
 
     /// Static stiffness and mass (N/m, kg).
@@ -361,16 +393,45 @@ mod tests {
     fn design_reproduces_the_printed_numbers() {
         let d = MemsParams::default().design().unwrap();
         let close = |a: f64, b: f64, tol: f64| (a / b - 1.0).abs() < tol;
-        assert!(close(d.spring_constant_total_n_m, 1.1545, 1e-3), "2Kc {}", d.spring_constant_total_n_m);
-        assert!(close(d.proof_mass_kg, 2.924e-10, 0.01), "m {}", d.proof_mass_kg);
+        assert!(
+            close(d.spring_constant_total_n_m, 1.1545, 1e-3),
+            "2Kc {}",
+            d.spring_constant_total_n_m
+        );
+        assert!(
+            close(d.proof_mass_kg, 2.924e-10, 0.01),
+            "m {}",
+            d.proof_mass_kg
+        );
         assert!(close(d.resonance_hz, 10e3, 0.01), "f0 {}", d.resonance_hz);
         assert!(close(d.displacement_50g_m, 1.242e-7, 0.01));
         assert!(close(d.displacement_150g_m, 3.73e-7, 0.01));
-        assert!(close(d.capacitance_f, 100e-15, 0.01), "C {}", d.capacitance_f);
-        assert!(close(d.selftest_voltage_50g_v, 4.37, 0.01), "{}", d.selftest_voltage_50g_v);
-        assert!(close(d.selftest_voltage_150g_v, 7.58, 0.01), "{}", d.selftest_voltage_150g_v);
-        assert!(close(d.pull_in_voltage_one_finger_v, 33.1, 0.01), "{}", d.pull_in_voltage_one_finger_v);
-        assert!(close(d.supply_for_thesis_sensitivity_v * d.sensitivity_v_per_g / MemsParams::default().supply_v, 7.2e-3, 1e-9));
+        assert!(
+            close(d.capacitance_f, 100e-15, 0.01),
+            "C {}",
+            d.capacitance_f
+        );
+        assert!(
+            close(d.selftest_voltage_50g_v, 4.37, 0.01),
+            "{}",
+            d.selftest_voltage_50g_v
+        );
+        assert!(
+            close(d.selftest_voltage_150g_v, 7.58, 0.01),
+            "{}",
+            d.selftest_voltage_150g_v
+        );
+        assert!(
+            close(d.pull_in_voltage_one_finger_v, 33.1, 0.01),
+            "{}",
+            d.pull_in_voltage_one_finger_v
+        );
+        assert!(close(
+            d.supply_for_thesis_sensitivity_v * d.sensitivity_v_per_g
+                / MemsParams::default().supply_v,
+            7.2e-3,
+            1e-9
+        ));
     }
 
     /// A step of 50 g settles on the static displacement, exactly at any step size, and the 10 kHz
@@ -386,8 +447,16 @@ mod tests {
             for _ in 0..((0.03 / dt) as usize).max(30) {
                 r = s.step(50.0 * STANDARD_GRAVITY_M_S2, dt).unwrap();
             }
-            assert!((r.displacement_m / d.displacement_50g_m - 1.0).abs() < 1e-6, "dt {dt}: {}", r.displacement_m);
-            assert!((r.output_v / (50.0 * d.sensitivity_v_per_g) - 1.0).abs() < 1e-6, "V {}", r.output_v);
+            assert!(
+                (r.displacement_m / d.displacement_50g_m - 1.0).abs() < 1e-6,
+                "dt {dt}: {}",
+                r.displacement_m
+            );
+            assert!(
+                (r.output_v / (50.0 * d.sensitivity_v_per_g) - 1.0).abs() < 1e-6,
+                "V {}",
+                r.output_v
+            );
         }
     }
 
@@ -407,9 +476,19 @@ mod tests {
 
     #[test]
     fn bad_geometry_is_refused() {
-        let p = MemsParams { finger_overlap_m: 1.0, ..MemsParams::default() };
+        let p = MemsParams {
+            finger_overlap_m: 1.0,
+            ..MemsParams::default()
+        };
         assert!(p.design().is_err());
-        let p = MemsParams { youngs_modulus_pa: -1.0, ..MemsParams::default() };
-        assert!(p.design().unwrap_err().to_string().contains("youngs_modulus_pa"));
+        let p = MemsParams {
+            youngs_modulus_pa: -1.0,
+            ..MemsParams::default()
+        };
+        assert!(p
+            .design()
+            .unwrap_err()
+            .to_string()
+            .contains("youngs_modulus_pa"));
     }
 }

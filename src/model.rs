@@ -61,12 +61,22 @@ pub struct Layout {
 }
 
 impl Layout {
-    pub fn q(&self, rail: usize) -> usize { NDOF + rail * self.modes }
-    pub fn p(&self, rail: usize) -> usize { NDOF + 2 * self.modes + rail * self.rot }
-    pub fn zs(&self) -> usize { NDOF + 2 * self.modes + 2 * self.rot }
-    pub fn phis(&self) -> usize { self.zs() + self.sleepers }
+    pub fn q(&self, rail: usize) -> usize {
+        NDOF + rail * self.modes
+    }
+    pub fn p(&self, rail: usize) -> usize {
+        NDOF + 2 * self.modes + rail * self.rot
+    }
+    pub fn zs(&self) -> usize {
+        NDOF + 2 * self.modes + 2 * self.rot
+    }
+    pub fn phis(&self) -> usize {
+        self.zs() + self.sleepers
+    }
     /// Number of displacement coordinates (half the state).
-    pub fn npos(&self) -> usize { self.phis() + self.sleepers }
+    pub fn npos(&self) -> usize {
+        self.phis() + self.sleepers
+    }
 }
 
 /// Per-mode constants of the rail (divided by ρA or ρI).
@@ -90,12 +100,25 @@ impl RailModes {
         let rho_i = t.rail_density_kg_m3() * t.rail_second_moment_m4;
         let m = t.rail_mass_kg_m;
         let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
-        let a_qq: Vec<f64> = alpha.iter().map(|a| (ka + t.foundation_shear_n) * a * a / m).collect();
+        let a_qq: Vec<f64> = alpha
+            .iter()
+            .map(|a| (ka + t.foundation_shear_n) * a * a / m)
+            .collect();
         let a_qp: Vec<f64> = alpha.iter().map(|a| ka * a / m).collect();
         let b_pp: Vec<f64> = alpha.iter().map(|a| (ka + ei * a * a) / rho_i).collect();
         let b_pq: Vec<f64> = alpha.iter().map(|a| ka * a / rho_i).collect();
-        let a_eff = (0..modes).map(|k| a_qq[k] - a_qp[k] * b_pq[k] / b_pp[k]).collect();
-        Self { alpha, a_qq, a_qp, b_pp, b_pq, a_eff, load_scale: 2.0 / (m * t.length_m) }
+        let a_eff = (0..modes)
+            .map(|k| a_qq[k] - a_qp[k] * b_pq[k] / b_pp[k])
+            .collect();
+        Self {
+            alpha,
+            a_qq,
+            a_qp,
+            b_pp,
+            b_pq,
+            a_eff,
+            load_scale: 2.0 / (m * t.length_m),
+        }
     }
 }
 
@@ -114,7 +137,12 @@ struct VehicleAccel {
 }
 
 impl VehicleAccel {
-    fn new(mass: &[f64; NDOF], k: &[[f64; NDOF]; NDOF], c: &[[f64; NDOF]; NDOF], gravity: &[f64; NDOF]) -> Self {
+    fn new(
+        mass: &[f64; NDOF],
+        k: &[[f64; NDOF]; NDOF],
+        c: &[[f64; NDOF]; NDOF],
+        gravity: &[f64; NDOF],
+    ) -> Self {
         let mut cols = [[0.0; NDOF_PAD]; 2 * NDOF];
         let mut g = [0.0; NDOF_PAD];
         for r in 0..NDOF {
@@ -124,7 +152,11 @@ impl VehicleAccel {
             }
             g[r] = gravity[r] / mass[r];
         }
-        Self { cols, gravity: g, inv_mass: mass.map(|m| 1.0 / m) }
+        Self {
+            cols,
+            gravity: g,
+            inv_mass: mass.map(|m| 1.0 / m),
+        }
     }
 
     /// Accelerations for displacements `x`, velocities `v` and contact loads `p` (N, on the wheelset
@@ -174,9 +206,24 @@ impl Sleepers {
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
         let n = s.bounce.len();
-        let (f_l, f_r, a_bounce, a_roll) = (&mut f_l[..n], &mut f_r[..n], &mut a_bounce[..n], &mut a_roll[..n]);
-        let (zl, zr, zld, zrd) = (&s.rail[0][..n], &s.rail[1][..n], &s.rail_rate[0][..n], &s.rail_rate[1][..n]);
-        let (zs, ph, zsd, phd) = (&s.bounce[..n], &s.roll[..n], &s.bounce_rate[..n], &s.roll_rate[..n]);
+        let (f_l, f_r, a_bounce, a_roll) = (
+            &mut f_l[..n],
+            &mut f_r[..n],
+            &mut a_bounce[..n],
+            &mut a_roll[..n],
+        );
+        let (zl, zr, zld, zrd) = (
+            &s.rail[0][..n],
+            &s.rail[1][..n],
+            &s.rail_rate[0][..n],
+            &s.rail_rate[1][..n],
+        );
+        let (zs, ph, zsd, phd) = (
+            &s.bounce[..n],
+            &s.roll[..n],
+            &s.bounce_rate[..n],
+            &s.roll_rate[..n],
+        );
         let ls = self.half_gauge_m;
         for i in 0..n {
             let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
@@ -218,7 +265,13 @@ pub enum Drive {
     /// Track unit: each wheel's contact-point displacement (wheel minus flat profile, m) is
     /// `z_m + zdot_m_s·(t − t0_s)`, the first-order extrapolation from the last exchange, and each
     /// wheelset rolls from `x_m` (m) at `speed_m_s`; the vehicle block is frozen (zero derivatives).
-    Wheels { z_m: [f64; NWHEELS], zdot_m_s: [f64; NWHEELS], t0_s: f64, x_m: [f64; 4], speed_m_s: f64 },
+    Wheels {
+        z_m: [f64; NWHEELS],
+        zdot_m_s: [f64; NWHEELS],
+        t0_s: f64,
+        x_m: [f64; 4],
+        speed_m_s: f64,
+    },
     /// Vehicle unit: the contact forces (N) are given; the track block is frozen.
     Forces([f64; NWHEELS]),
 }
@@ -259,14 +312,27 @@ impl Model {
         let modes_c = RailModes::new(t, cfg.modes);
         let rot = match cfg.rotary_cutoff_hz {
             None => cfg.modes,
-            Some(fc) => modes_c.b_pp.iter().take_while(|b| b.sqrt() / (2.0 * PI) <= fc).count(),
+            Some(fc) => modes_c
+                .b_pp
+                .iter()
+                .take_while(|b| b.sqrt() / (2.0 * PI) <= fc)
+                .count(),
         };
-        let layout = Layout { modes: cfg.modes, rot, sleepers: t.sleepers };
+        let layout = Layout {
+            modes: cfg.modes,
+            rot,
+            sleepers: t.sleepers,
+        };
         let (kd, cd) = v.stiffness_damping();
         let veh_k = std::array::from_fn(|i| std::array::from_fn(|j| kd[(i, j)]));
         let g_eff = NWHEELS as f64 * cfg.static_wheel_load_n / v.total_mass_kg();
         let gravity = v.gravity_load(g_eff);
-        let veh_accel = VehicleAccel::new(&v.mass_diagonal(), &veh_k, &std::array::from_fn(|i| std::array::from_fn(|j| cd[(i, j)])), &gravity);
+        let veh_accel = VehicleAccel::new(
+            &v.mass_diagonal(),
+            &veh_k,
+            &std::array::from_fn(|i| std::array::from_fn(|j| cd[(i, j)])),
+            &gravity,
+        );
         let ref_ws = cfg.reference_wheel / 2;
         let car_x0 = cfg.impact_position_m - cfg.lead_in_m - v.wheelset_offset_m(ref_ws);
         let x0 = [0, 1, 2, 3].map(|w| car_x0 + v.wheelset_offset_m(w));
@@ -386,7 +452,12 @@ impl Model {
         for k in 0..l.modes {
             if k < l.rot {
                 // Eigenvalues of the 2×2 block [[a_qq, −a_qp], [−b_pq, b_pp]].
-                let (a, b, c, d) = (self.modes_c.a_qq[k], self.modes_c.a_qp[k], self.modes_c.b_pq[k], self.modes_c.b_pp[k]);
+                let (a, b, c, d) = (
+                    self.modes_c.a_qq[k],
+                    self.modes_c.a_qp[k],
+                    self.modes_c.b_pq[k],
+                    self.modes_c.b_pp[k],
+                );
                 let tr = a + d;
                 let det = a * d - b * c;
                 w2 = w2.max(0.5 * (tr + (tr * tr - 4.0 * det).max(0.0).sqrt()));
@@ -436,7 +507,12 @@ impl Model {
             let [z0, z1] = &mut self.z;
             let [zd0, zd1] = &mut self.zd;
             self.basis.gather4(
-                [&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k], &v[l.q(0)..l.q(0) + k], &v[l.q(1)..l.q(1) + k]],
+                [
+                    &x[l.q(0)..l.q(0) + k],
+                    &x[l.q(1)..l.q(1) + k],
+                    &v[l.q(0)..l.q(0) + k],
+                    &v[l.q(1)..l.q(1) + k],
+                ],
                 [z0, z1, zd0, zd1],
             );
         }
@@ -477,7 +553,12 @@ impl Model {
         let mut xw = [0.0; 4];
         for (w, xw) in xw.iter_mut().enumerate() {
             *xw = match self.drive {
-                Drive::Wheels { t0_s, x_m, speed_m_s, .. } => x_m[w] + speed_m_s * (t_s - t0_s),
+                Drive::Wheels {
+                    t0_s,
+                    x_m,
+                    speed_m_s,
+                    ..
+                } => x_m[w] + speed_m_s * (t_s - t0_s),
                 _ => self.wheelset_x(w, t_s),
             };
         }
@@ -496,8 +577,16 @@ impl Model {
             let (w, rail) = (i / 2, i % 2);
             let zr = rail_under[w][rail];
             let (zw, irr) = match self.drive {
-                Drive::Wheels { z_m, zdot_m_s, t0_s, .. } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
-                _ => (x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)], self.irregularity(i, t_s)),
+                Drive::Wheels {
+                    z_m,
+                    zdot_m_s,
+                    t0_s,
+                    ..
+                } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
+                _ => (
+                    x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)],
+                    self.irregularity(i, t_s),
+                ),
             };
             let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);
             self.iface.contact_force_n[i] = p;
@@ -514,7 +603,9 @@ impl Model {
             let pw = [0, 1, 2, 3].map(|w| scale * self.iface.contact_force_n[2 * w + rail]);
             let g = &self.g[rail][..k];
             let (s0, s1, s2, s3) = (&s0[..k], &s1[..k], &s2[..k], &s3[..k]);
-            let load = |m: usize| pw[0] * s0[m] + pw[1] * s1[m] + pw[2] * s2[m] + pw[3] * s3[m] - scale * g[m];
+            let load = |m: usize| {
+                pw[0] * s0[m] + pw[1] * s1[m] + pw[2] * s2[m] + pw[3] * s3[m] - scale * g[m]
+            };
             let (q, p) = (&x[q0..q0 + k], &x[p0..p0 + l.rot]);
             let (dv_q, dv_rest) = dv[q0..].split_at_mut(k);
             let dv_p = &mut dv_rest[p0 - q0 - k..][..l.rot];
@@ -547,7 +638,8 @@ impl Model {
             p[dof::zw(w)] += f;
             p[dof::phi_w(w)] += vehicle::side_sign(i) * lp * f;
         }
-        self.veh_accel.eval(&x[..NDOF], &v[..NDOF], &p, &mut dv[..NDOF]);
+        self.veh_accel
+            .eval(&x[..NDOF], &v[..NDOF], &p, &mut dv[..NDOF]);
     }
 
     /// Pad forces (N) of the last evaluation, rail 0 = left.
@@ -594,8 +686,13 @@ mod tests {
         let exact = t.length_m.powi(3) / (48.0 * ei) + t.length_m / (4.0 * ka);
         let k = 40_000;
         let rm = RailModes::new(&t, k);
-        let w: f64 = (0..k).map(|m| (rm.alpha[m] * 0.5 * t.length_m).sin().powi(2) * rm.load_scale / rm.a_eff[m]).sum();
-        assert!((w / exact - 1.0).abs() < 1e-4, "modal {w:e} vs closed form {exact:e}");
+        let w: f64 = (0..k)
+            .map(|m| (rm.alpha[m] * 0.5 * t.length_m).sin().powi(2) * rm.load_scale / rm.a_eff[m])
+            .sum();
+        assert!(
+            (w / exact - 1.0).abs() < 1e-4,
+            "modal {w:e} vs closed form {exact:e}"
+        );
     }
 
     #[test]

@@ -34,14 +34,30 @@ pub fn sig4(v: f64) -> String {
 /// Evaluates every case (thesis and converged settings), in parallel.
 pub fn evaluate_all() -> Result<Vec<(&'static str, Evaluation)>> {
     let all = cases::registry();
-    all.par_iter().map(|c| Ok((c.name, cases::evaluate(c, true)?))).collect()
+    all.par_iter()
+        .map(|c| Ok((c.name, cases::evaluate(c, true)?)))
+        .collect()
 }
 
 /// One table row in markdown.
 pub fn row_line(r: &Row) -> String {
     let conv = r.ours_converged.map_or("–".into(), sig4);
-    let delta = if r.delta_pct.is_finite() { format!("{:+.1}", r.delta_pct) } else { "–".into() };
-    format!("| {} | {} | {} | {} | {} | {} | {} | {} |", r.quantity, r.unit, sig4(r.thesis), sig4(r.ours), conv, delta, r.status.label(), r.note)
+    let delta = if r.delta_pct.is_finite() {
+        format!("{:+.1}", r.delta_pct)
+    } else {
+        "–".into()
+    };
+    format!(
+        "| {} | {} | {} | {} | {} | {} | {} | {} |",
+        r.quantity,
+        r.unit,
+        sig4(r.thesis),
+        sig4(r.ours),
+        conv,
+        delta,
+        r.status.label(),
+        r.note
+    )
 }
 
 /// Contact force of the defective wheel over static load against time from the strike, both settings
@@ -61,9 +77,25 @@ fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
     let t = curves[0].1.clone();
     let ys: Vec<(&str, Vec<f64>)> = curves
         .iter()
-        .map(|(s, tc, y)| (if *s == Settings::Thesis { "thesis settings" } else { "converged" }, t.iter().map(|&x| interp(tc, y, x)).collect()))
+        .map(|(s, tc, y)| {
+            (
+                if *s == Settings::Thesis {
+                    "thesis settings"
+                } else {
+                    "converged"
+                },
+                t.iter().map(|&x| interp(tc, y, x)).collect(),
+            )
+        })
         .collect();
-    lines(&dir.join(&file), &format!("{name}: contact force / static load"), "t − t_strike (ms)", "P / P₀", &t, &ys)?;
+    lines(
+        &dir.join(&file),
+        &format!("{name}: contact force / static load"),
+        "t − t_strike (ms)",
+        "P / P₀",
+        &t,
+        &ys,
+    )?;
     Ok(file)
 }
 
@@ -78,8 +110,13 @@ fn window(r: &RunResult, channel: &str) -> (Vec<f64>, Vec<f64>) {
     let t = r.series.col("t_s");
     let y = r.series.col(channel);
     let t0 = r.summary.strike_time_s;
-    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= t0 - 2e-3 && t[i] <= t0 + 30e-3).collect();
-    (idx.iter().map(|&i| (t[i] - t0) * 1e3).collect(), idx.iter().map(|&i| y[i]).collect())
+    let idx: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= t0 - 2e-3 && t[i] <= t0 + 30e-3)
+        .collect();
+    (
+        idx.iter().map(|&i| (t[i] - t0) * 1e3).collect(),
+        idx.iter().map(|&i| y[i]).collect(),
+    )
 }
 
 /// Down-sampled history of the defective wheel (contact force in kN, wheel acceleration in g) around
@@ -95,7 +132,13 @@ pub fn history_csv(r: &RunResult, step_ms: f64) -> String {
     for i in 0..t.len() {
         let ms = (t[i] - t0) * 1e3;
         if ms + 1e-9 >= next && ms <= 30.0 {
-            let _ = writeln!(out, "{},{},{}", sig4(ms), sig4(p[i] * 1e-3), sig4(a[i] / crate::units::STANDARD_GRAVITY_M_S2));
+            let _ = writeln!(
+                out,
+                "{},{},{}",
+                sig4(ms),
+                sig4(p[i] * 1e-3),
+                sig4(a[i] / crate::units::STANDARD_GRAVITY_M_S2)
+            );
             next += step_ms;
         }
     }
@@ -115,13 +158,25 @@ fn fig42(dir: &Path) -> Result<String> {
     let ifs: Vec<f64> = jobs
         .par_iter()
         .map(|&(law, v)| {
-            let text = cases::sd_scenario(law, law).replace("speed_kmh = 117", &format!("speed_kmh = {v}")).replace("duration_s = 0.075\n", "");
+            let text = cases::sd_scenario(law, law)
+                .replace("speed_kmh = 117", &format!("speed_kmh = {v}"))
+                .replace("duration_s = 0.075\n", "");
             let (cfg, opts) = Scenario::from_toml(&text, "fig4.2")?.build()?;
             Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
         })
         .collect::<Result<_>>()?;
     let (lin, non) = ifs.split_at(speeds.len());
-    lines(&dir.join("fig4_2_speed_sweep.svg"), "Impact factor vs speed (150 mm flat, thesis settings)", "v (km/h)", "P_max / P₀", &speeds, &[("linear pad and ballast", lin.to_vec()), ("nonlinear", non.to_vec())])?;
+    lines(
+        &dir.join("fig4_2_speed_sweep.svg"),
+        "Impact factor vs speed (150 mm flat, thesis settings)",
+        "v (km/h)",
+        "P_max / P₀",
+        &speeds,
+        &[
+            ("linear pad and ballast", lin.to_vec()),
+            ("nonlinear", non.to_vec()),
+        ],
+    )?;
     let higher = lin.iter().zip(non).filter(|(l, n)| l > n).count();
     let mut s = String::from("| v (km/h) | linear | nonlinear |\n|---|---|---|\n");
     for i in 0..speeds.len() {
@@ -138,7 +193,10 @@ fn fig42(dir: &Path) -> Result<String> {
 /// Impact factor vs deflection modes per rail (Sun–Dhanasekar nonlinear, G as printed).
 fn convergence_plot(dir: &Path) -> Result<String> {
     let modes = [100usize, 200, 400, 800, 1600];
-    let case = cases::registry().into_iter().find(|c| c.name == "sun-dhanasekar/nonlinear").expect("registered");
+    let case = cases::registry()
+        .into_iter()
+        .find(|c| c.name == "sun-dhanasekar/nonlinear")
+        .expect("registered");
     let text = case.scenario().expect("simulation case").to_string();
     let ifs: Vec<f64> = modes
         .par_iter()
@@ -151,7 +209,17 @@ fn convergence_plot(dir: &Path) -> Result<String> {
         })
         .collect::<Result<_>>()?;
     let x: Vec<f64> = modes.iter().map(|&m| m as f64).collect();
-    lines(&dir.join("convergence_modes.svg"), "Sun–Dhanasekar nonlinear: impact factor vs modes per rail", "modes", "P_max / P₀", &x, &[("dt 2e-5 s, rotation condensed above 5 kHz", ifs.clone()), ("thesis 3.9", vec![3.9; x.len()])])?;
+    lines(
+        &dir.join("convergence_modes.svg"),
+        "Sun–Dhanasekar nonlinear: impact factor vs modes per rail",
+        "modes",
+        "P_max / P₀",
+        &x,
+        &[
+            ("dt 2e-5 s, rotation condensed above 5 kHz", ifs.clone()),
+            ("thesis 3.9", vec![3.9; x.len()]),
+        ],
+    )?;
     let mut s = String::from("| modes per rail | impact factor |\n|---|---|\n");
     for (m, f) in modes.iter().zip(&ifs) {
         let _ = writeln!(s, "| {m} | {} |", sig4(*f));
@@ -168,13 +236,22 @@ pub fn build(svg_dir: Option<&Path>) -> Result<String> {
 pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) -> Result<String> {
     let tmp = std::env::temp_dir().join(format!("railfmu-report-{}", std::process::id()));
     let dir = svg_dir.map(|d| d.join("report")).unwrap_or(tmp);
-    std::fs::create_dir_all(&dir).map_err(|source| crate::Error::Io { context: format!("creating {}", dir.display()), source })?;
+    std::fs::create_dir_all(&dir).map_err(|source| crate::Error::Io {
+        context: format!("creating {}", dir.display()),
+        source,
+    })?;
     let mut md = String::new();
     let _ = writeln!(md, "# railfmu validation report\n");
     let _ = writeln!(md, "Generated by `railfmu validate --report validation/REPORT.md`; do not edit (a test fails when it is stale).");
     let _ = writeln!(md, "Thesis settings reproduce what the thesis did (100 modes, dt 4.615e-5 s, printed matrices and readings where they differ); converged settings are our recommended model (1600 modes, dt 2e-5 s, consistent readings). Numbers to 4 significant digits.\n");
     let total = evals.iter().map(|(_, e)| e.rows.len()).sum::<usize>();
-    let count = |s: Status| evals.iter().flat_map(|(_, e)| &e.rows).filter(|r| r.status == s).count();
+    let count = |s: Status| {
+        evals
+            .iter()
+            .flat_map(|(_, e)| &e.rows)
+            .filter(|r| r.status == s)
+            .count()
+    };
     let _ = writeln!(
         md,
         "**{total} thesis values:** {} reproduced at thesis settings, {} only at converged settings, {} not reproduced (each with its reason).\n",
@@ -185,7 +262,11 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
     let reg = cases::registry();
     for (name, e) in evals {
         let c = reg.iter().find(|c| c.name == *name).expect("registered");
-        let _ = writeln!(md, "## {name}\n\nSource: {}. Tolerance ±{} %.\n", c.source, c.tolerance_pct);
+        let _ = writeln!(
+            md,
+            "## {name}\n\nSource: {}. Tolerance ±{} %.\n",
+            c.source, c.tolerance_pct
+        );
         if !e.runs.is_empty() && name.starts_with("sun-dhanasekar") {
             let _ = writeln!(md, "![{name}](report/{})\n", fig41(&dir, name, e)?);
         }
@@ -195,7 +276,11 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
         }
         md.push('\n');
     }
-    let _ = writeln!(md, "## Fig 4.2: speed sweep\n\n![speed sweep](report/fig4_2_speed_sweep.svg)\n\n{}", fig42(&dir)?);
+    let _ = writeln!(
+        md,
+        "## Fig 4.2: speed sweep\n\n![speed sweep](report/fig4_2_speed_sweep.svg)\n\n{}",
+        fig42(&dir)?
+    );
     let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir)?);
     let _ = writeln!(md, "## Newton–Clark and Sun–Dhanasekar\n");
     let _ = writeln!(
@@ -203,7 +288,11 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
         "The thesis compares with Newton & Clark (1979, measured) and Sun & Dhanasekar (2002, analysis) only through Fig 4.1: the impact factor of a 150 mm / 2.15 mm flat at 117 km/h on an 82 kN wheel, a dominant period of ≈4.1 ms and ≈2.7 ms loss of contact. Those three numbers are compared above (sun-dhanasekar/*). Newton & Clark's force records and Sun & Dhanasekar's time histories are not in the thesis: a comparison of waveforms, spectra or the measured scatter needs the original data.\n"
     );
     let _ = writeln!(md, "## Errata and interpretations\n");
-    md.push_str(INTERPRETATIONS.trim_start_matches("# Interpretations and errata").trim_start());
+    md.push_str(
+        INTERPRETATIONS
+            .trim_start_matches("# Interpretations and errata")
+            .trim_start(),
+    );
     if svg_dir.is_none() {
         let _ = std::fs::remove_dir_all(&dir);
     }
@@ -214,7 +303,10 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
 pub fn write(path: &Path) -> Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
     let md = build(Some(dir))?;
-    std::fs::write(path, md).map_err(|source| crate::Error::Io { context: format!("writing {}", path.display()), source })
+    std::fs::write(path, md).map_err(|source| crate::Error::Io {
+        context: format!("writing {}", path.display()),
+        source,
+    })
 }
 
 #[cfg(test)]

@@ -114,14 +114,30 @@ pub struct Scenario {
     pub flats: Vec<FlatSpec>,
 }
 
-fn default_vehicle() -> PresetOr { PresetOr::Name("freight".into()) }
-fn default_track() -> PresetOr { PresetOr::Name("thesis-4.3".into()) }
-fn nonlinear() -> Law { Law::Nonlinear }
-fn tangent() -> ForceLaw { ForceLaw::Tangent }
-fn default_lead_in() -> f64 { 1.0 }
-fn default_impact() -> f64 { 30.0 }
-fn default_obs() -> Vec<usize> { vec![50, 51] }
-fn one() -> usize { 1 }
+fn default_vehicle() -> PresetOr {
+    PresetOr::Name("freight".into())
+}
+fn default_track() -> PresetOr {
+    PresetOr::Name("thesis-4.3".into())
+}
+fn nonlinear() -> Law {
+    Law::Nonlinear
+}
+fn tangent() -> ForceLaw {
+    ForceLaw::Tangent
+}
+fn default_lead_in() -> f64 {
+    1.0
+}
+fn default_impact() -> f64 {
+    30.0
+}
+fn default_obs() -> Vec<usize> {
+    vec![50, 51]
+}
+fn one() -> usize {
+    1
+}
 
 fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
     spec: &PresetOr,
@@ -135,18 +151,32 @@ fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
             let mut t = t.clone();
             let name = match t.remove("preset") {
                 Some(toml::Value::String(s)) => s,
-                Some(_) => return Err(InputError::Invalid { field: format!("{field}.preset"), reason: "must be a string".into() }),
+                Some(_) => {
+                    return Err(InputError::Invalid {
+                        field: format!("{field}.preset"),
+                        reason: "must be a string".into(),
+                    })
+                }
                 None => default.to_string(),
             };
             let base = preset(&name)?;
-            let mut merged = toml::Table::try_from(&base).map_err(|e| InputError::Invalid { field: field.into(), reason: e.to_string() })?;
+            let mut merged = toml::Table::try_from(&base).map_err(|e| InputError::Invalid {
+                field: field.into(),
+                reason: e.to_string(),
+            })?;
             for (k, v) in t {
                 if !merged.contains_key(&k) {
-                    return Err(InputError::Invalid { field: format!("{field}.{k}"), reason: "unknown key".into() });
+                    return Err(InputError::Invalid {
+                        field: format!("{field}.{k}"),
+                        reason: "unknown key".into(),
+                    });
                 }
                 merged.insert(k, v);
             }
-            T::deserialize(toml::Value::Table(merged)).map_err(|e| InputError::Invalid { field: field.into(), reason: e.to_string() })
+            T::deserialize(toml::Value::Table(merged)).map_err(|e| InputError::Invalid {
+                field: field.into(),
+                reason: e.to_string(),
+            })
         }
     }
 }
@@ -154,12 +184,18 @@ fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
 impl Scenario {
     /// Parses TOML text; errors name the offending key.
     pub fn from_toml(text: &str, path: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Scenario { path: path.into(), message: e.to_string() })
+        toml::from_str(text).map_err(|e| Error::Scenario {
+            path: path.into(),
+            message: e.to_string(),
+        })
     }
 
     /// Reads a scenario file.
     pub fn load(path: &std::path::Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io { context: format!("reading {}", path.display()), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            context: format!("reading {}", path.display()),
+            source,
+        })?;
         Self::from_toml(&text, &path.display().to_string())
     }
 
@@ -170,11 +206,15 @@ impl Scenario {
         let track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
         track.validate()?;
         let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
-        let static_wheel_load_n = kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
+        let static_wheel_load_n =
+            kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
         let (modes0, dt0, cut0) = self.settings.numerics();
         let modes = self.modes.unwrap_or(modes0);
         if modes == 0 {
-            return Err(InputError::NotPositive { field: "modes".into(), value: 0.0 });
+            return Err(InputError::NotPositive {
+                field: "modes".into(),
+                value: 0.0,
+            });
         }
         let dt_s = positive("dt_s", self.dt_s.unwrap_or(dt0))?;
         let rotary_cutoff_hz = match self.rotary_cutoff_hz {
@@ -185,9 +225,19 @@ impl Scenario {
         let mut flats = Vec::with_capacity(self.flats.len());
         for (i, f) in self.flats.iter().enumerate() {
             let wheel = wheel_index(&f.wheel)?;
-            let depth = f.depth_mm.map(|d| finite(&format!("flat[{i}].depth_mm"), d).map(mm_to_m)).transpose()?;
-            let flat = Flat::new(wheel, mm_to_m(f.length_mm), depth, deg_to_rad(f.phase_deg), f.shape, r)
-                .map_err(|e| e.with_field_prefix("flat.", &format!("flat[{i}].")))?;
+            let depth = f
+                .depth_mm
+                .map(|d| finite(&format!("flat[{i}].depth_mm"), d).map(mm_to_m))
+                .transpose()?;
+            let flat = Flat::new(
+                wheel,
+                mm_to_m(f.length_mm),
+                depth,
+                deg_to_rad(f.phase_deg),
+                f.shape,
+                r,
+            )
+            .map_err(|e| e.with_field_prefix("flat.", &format!("flat[{i}].")))?;
             flats.push(flat);
         }
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);
@@ -199,12 +249,19 @@ impl Scenario {
         };
         for &s in &self.observe_sleepers {
             if s == 0 || s > track.sleepers {
-                return Err(InputError::Invalid { field: "observe_sleepers".into(), reason: format!("sleeper {s} is not in 1..={}", track.sleepers) });
+                return Err(InputError::Invalid {
+                    field: "observe_sleepers".into(),
+                    reason: format!("sleeper {s} is not in 1..={}", track.sleepers),
+                });
             }
         }
-        let observe_x_m = non_negative("observe_x_m", self.observe_x_m.unwrap_or(impact_position_m))?;
+        let observe_x_m =
+            non_negative("observe_x_m", self.observe_x_m.unwrap_or(impact_position_m))?;
         if self.record_every == 0 {
-            return Err(InputError::NotPositive { field: "record_every".into(), value: 0.0 });
+            return Err(InputError::NotPositive {
+                field: "record_every".into(),
+                value: 0.0,
+            });
         }
         let cfg = ModelConfig {
             vehicle,
@@ -243,13 +300,20 @@ mod tests {
     fn err(extra: &str) -> String {
         match Scenario::from_toml(&format!("{BASE}{extra}"), "t.toml") {
             Err(e) => e.to_string(),
-            Ok(s) => s.build().map(|_| String::from("ok")).unwrap_or_else(|e| e.to_string()),
+            Ok(s) => s
+                .build()
+                .map(|_| String::from("ok"))
+                .unwrap_or_else(|e| e.to_string()),
         }
     }
 
     #[test]
     fn good_scenario_builds() {
-        let s = Scenario::from_toml(&format!("{BASE}[[flat]]\nwheel = \"1L\"\nlength_mm = 150\ndepth_mm = 2.15\n"), "t").unwrap();
+        let s = Scenario::from_toml(
+            &format!("{BASE}[[flat]]\nwheel = \"1L\"\nlength_mm = 150\ndepth_mm = 2.15\n"),
+            "t",
+        )
+        .unwrap();
         let (cfg, opts) = s.build().unwrap();
         assert_eq!(cfg.modes, 100);
         assert!((opts.dt_s - 4.615e-5).abs() < 1e-18);
@@ -262,7 +326,11 @@ mod tests {
         assert!(err("[[flat]]\nwheel = \"1L\"\nlength_mm = 3000\n").contains("flat[0].length_mm"));
         assert!(err("[[flat]]\nwheel = \"1L\"\nlength_mm = nan\n").contains("flat[0].length_mm"));
         assert!(err("colour = 3\n").contains("colour"));
-        let neg = Scenario::from_toml("speed_kmh = -5\nstatic_wheel_load_kn = 82\n", "t").unwrap().build().unwrap_err().to_string();
+        let neg = Scenario::from_toml("speed_kmh = -5\nstatic_wheel_load_kn = 82\n", "t")
+            .unwrap()
+            .build()
+            .unwrap_err()
+            .to_string();
         assert!(neg.contains("speed_kmh"), "{neg}");
     }
 
@@ -270,7 +338,15 @@ mod tests {
     fn overrides_apply_and_unknown_overrides_fail() {
         let s = Scenario::from_toml("speed_kmh = 100\nstatic_wheel_load_kn = 103\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e10\n", "t").unwrap();
         assert_eq!(s.build().unwrap().0.track.rail_shear_modulus_pa, 8.1e10);
-        let s = Scenario::from_toml("speed_kmh = 100\nstatic_wheel_load_kn = 103\n[vehicle]\ncar_mas = 1\n", "t").unwrap();
-        assert!(s.build().unwrap_err().to_string().contains("vehicle.car_mas"));
+        let s = Scenario::from_toml(
+            "speed_kmh = 100\nstatic_wheel_load_kn = 103\n[vehicle]\ncar_mas = 1\n",
+            "t",
+        )
+        .unwrap();
+        assert!(s
+            .build()
+            .unwrap_err()
+            .to_string()
+            .contains("vehicle.car_mas"));
     }
 }

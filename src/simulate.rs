@@ -44,12 +44,16 @@ impl Series {
 
     /// Column by name.
     pub fn get(&self, name: &str) -> Option<&[f64]> {
-        self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
     }
 
     /// Column by name; panics with the name if absent (for channels this module always records).
     pub fn col(&self, name: &str) -> &[f64] {
-        self.get(name).unwrap_or_else(|| panic!("channel {name} is always recorded"))
+        self.get(name)
+            .unwrap_or_else(|| panic!("channel {name} is always recorded"))
     }
 
     /// Number of recorded rows.
@@ -66,7 +70,11 @@ impl Series {
         let mut s = self.names.join(",");
         s.push('\n');
         for r in (0..self.len()).step_by(every.max(1)) {
-            let row: Vec<String> = self.columns.iter().map(|c| format!("{:.9e}", c[r])).collect();
+            let row: Vec<String> = self
+                .columns
+                .iter()
+                .map(|c| format!("{:.9e}", c[r]))
+                .collect();
             s.push_str(&row.join(","));
             s.push('\n');
         }
@@ -116,7 +124,9 @@ pub fn highest_omega(model: &mut Model, t_s: f64, y0: &[f64]) -> f64 {
     let mut ym = vec![0.0; 2 * np];
     let mut ap = vec![0.0; 2 * np];
     let mut am = vec![0.0; 2 * np];
-    let mut d: Vec<f64> = (0..np).map(|i| 1.0 + 0.37 * ((i * 7919) % 13) as f64).collect();
+    let mut d: Vec<f64> = (0..np)
+        .map(|i| 1.0 + 0.37 * ((i * 7919) % 13) as f64)
+        .collect();
     let mut lambda = 0.0;
     for _ in 0..300 {
         let norm = d.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -175,7 +185,11 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
         if i >= tp.sleepers {
             return Err(crate::error::InputError::Invalid {
                 field: "observe_sleepers".into(),
-                reason: format!("sleeper {} does not exist (track has {})", i + 1, tp.sleepers),
+                reason: format!(
+                    "sleeper {} does not exist (track has {})",
+                    i + 1,
+                    tp.sleepers
+                ),
             }
             .into());
         }
@@ -224,7 +238,13 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
         }
         for i in 0..NWHEELS {
             let qa = m.rail_q(a, i % 2);
-            push(m.wheelset_shape(i / 2).iter().zip(qa).map(|(s, q)| s * q).sum());
+            push(
+                m.wheelset_shape(i / 2)
+                    .iter()
+                    .zip(qa)
+                    .map(|(s, q)| s * q)
+                    .sum(),
+            );
         }
         for d in x.iter().take(NDOF) {
             push(*d);
@@ -254,7 +274,9 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
             }
         });
         if !y[0].is_finite() || !y[l.q(0)].is_finite() {
-            return Err(Error::NonFinite { time_s: t + opts.dt_s });
+            return Err(Error::NonFinite {
+                time_s: t + opts.dt_s,
+            });
         }
     }
     let t_end = steps as f64 * opts.dt_s;
@@ -262,7 +284,15 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
     model.rhs(t_end, &y, &mut dy);
     record(model, t_end, &y, &dy, &mut series);
 
-    let summary = summarise(model, &series, &init, omega, opts, steps, wall.elapsed().as_secs_f64());
+    let summary = summarise(
+        model,
+        &series,
+        &init,
+        omega,
+        opts,
+        steps,
+        wall.elapsed().as_secs_f64(),
+    );
     Ok(RunResult { summary, series })
 }
 
@@ -273,7 +303,12 @@ fn check_on_track(model: &Model, duration_s: f64) -> Result<()> {
         for t in [0.0, duration_s] {
             let x = model.wheelset_x(w, t);
             if x < margin || x > len - margin {
-                return Err(Error::OffTrack { wheel: format!("wheelset {}", w + 1), x_m: x, min_m: margin, max_m: len - margin });
+                return Err(Error::OffTrack {
+                    wheel: format!("wheelset {}", w + 1),
+                    x_m: x,
+                    min_m: margin,
+                    max_m: len - margin,
+                });
             }
         }
     }
@@ -285,8 +320,17 @@ fn peak_abs(v: &[f64]) -> f64 {
 }
 
 /// Period (ms) of the strongest spectral line of `signal` between `f_lo` and `f_hi` Hz.
-pub fn dominant_period_ms(t: &[f64], signal: &[f64], from_s: f64, window_s: f64, f_lo: f64, f_hi: f64) -> f64 {
-    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= from_s && t[i] <= from_s + window_s).collect();
+pub fn dominant_period_ms(
+    t: &[f64],
+    signal: &[f64],
+    from_s: f64,
+    window_s: f64,
+    f_lo: f64,
+    f_hi: f64,
+) -> f64 {
+    let idx: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= from_s && t[i] <= from_s + window_s)
+        .collect();
     if idx.len() < 8 {
         return f64::NAN;
     }
@@ -311,7 +355,15 @@ pub fn dominant_period_ms(t: &[f64], signal: &[f64], from_s: f64, window_s: f64,
     1e3 / best_f
 }
 
-fn summarise(model: &Model, s: &Series, init: &crate::statics::InitialState, omega: f64, opts: &RunOptions, steps: usize, wall: f64) -> Summary {
+fn summarise(
+    model: &Model,
+    s: &Series,
+    init: &crate::statics::InitialState,
+    omega: f64,
+    opts: &RunOptions,
+    steps: usize,
+    wall: f64,
+) -> Summary {
     let p0 = model.cfg.static_wheel_load_n;
     let defective = model.cfg.reference_wheel;
     let dname = WHEEL_NAMES[defective];
@@ -324,21 +376,41 @@ fn summarise(model: &Model, s: &Series, init: &crate::statics::InitialState, ome
         longest = longest.max(run);
     }
     let dt_rec = opts.dt_s * opts.record_every.max(1) as f64;
-    let peak_contact_force_n = WHEEL_NAMES.iter().map(|w| (w.to_string(), peak_abs(s.col(&format!("contact_force_{w}_n"))))).collect();
+    let peak_contact_force_n = WHEEL_NAMES
+        .iter()
+        .map(|w| {
+            (
+                w.to_string(),
+                peak_abs(s.col(&format!("contact_force_{w}_n"))),
+            )
+        })
+        .collect();
     let static_acc = |w: &str| s.col(&format!("wheel_acc_{w}_m_s2"))[0];
     let peak_wheel_accel_g = WHEEL_NAMES
         .iter()
         .map(|w| {
             let a = s.col(&format!("wheel_acc_{w}_m_s2"));
             let a0 = static_acc(w);
-            (w.to_string(), a.iter().fold(0.0_f64, |m, x| m.max((x - a0).abs())) / STANDARD_GRAVITY_M_S2)
+            (
+                w.to_string(),
+                a.iter().fold(0.0_f64, |m, x| m.max((x - a0).abs())) / STANDARD_GRAVITY_M_S2,
+            )
         })
         .collect();
-    let peak_rail_accel_g = ["L", "R"].iter().map(|r| (r.to_string(), peak_abs(s.col(&format!("rail_acc_obs_{r}_m_s2"))) / STANDARD_GRAVITY_M_S2)).collect();
+    let peak_rail_accel_g = ["L", "R"]
+        .iter()
+        .map(|r| {
+            (
+                r.to_string(),
+                peak_abs(s.col(&format!("rail_acc_obs_{r}_m_s2"))) / STANDARD_GRAVITY_M_S2,
+            )
+        })
+        .collect();
     let strike = model.strike_time_s();
     let w = defective / 2;
     let lp = model.cfg.vehicle.half_primary_gauge_m;
-    let static_wheel = init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
+    let static_wheel =
+        init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
     Summary {
         impact_factor: peak_abs(force) / p0,
         defective_wheel: dname.to_string(),

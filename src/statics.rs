@@ -45,7 +45,10 @@ impl<'a> Problem<'a> {
         let tp = &model.cfg.track;
         let n = tp.sleepers;
         let k = model.layout.modes;
-        let pts: Vec<f64> = (0..n).map(|i| tp.sleeper_position_m(i)).chain((0..4).map(|w| model.wheelset_x(w, t_s))).collect();
+        let pts: Vec<f64> = (0..n)
+            .map(|i| tp.sleeper_position_m(i))
+            .chain((0..4).map(|w| model.wheelset_x(w, t_s)))
+            .collect();
         let np = pts.len();
         let (a_eff, scale) = model.static_modal_stiffness();
         let mut shapes = DMatrix::zeros(k, np);
@@ -83,7 +86,10 @@ impl<'a> Problem<'a> {
         let n = self.n;
         let fp = &u[NDOF + 2 * n + rail * n..NDOF + 2 * n + (rail + 1) * n];
         let pc = &u[NDOF + 4 * n..];
-        fp.iter().map(|f| -f).chain((0..4).map(|w| pc[2 * w + rail])).collect()
+        fp.iter()
+            .map(|f| -f)
+            .chain((0..4).map(|w| pc[2 * w + rail]))
+            .collect()
     }
 
     /// Out-of-balance forces; `linear` replaces every law by its tangent at the unloaded/static state.
@@ -95,11 +101,26 @@ impl<'a> Problem<'a> {
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let c_h = m.cfg.hertz_n_m15;
         let p0 = m.cfg.static_wheel_load_n;
-        let pad_f = |z: f64| if linear { pad.stiffness(0.0) * z } else { pad.elastic_force(z) };
-        let bal_f = |z: f64| if linear { ballast.stiffness(0.0) * z } else { ballast.elastic_force(z) };
+        let pad_f = |z: f64| {
+            if linear {
+                pad.stiffness(0.0) * z
+            } else {
+                pad.elastic_force(z)
+            }
+        };
+        let bal_f = |z: f64| {
+            if linear {
+                ballast.stiffness(0.0) * z
+            } else {
+                ballast.elastic_force(z)
+            }
+        };
         let xv = &u[..NDOF];
         let (zs, ph) = (&u[NDOF..NDOF + n], &u[NDOF + n..NDOF + 2 * n]);
-        let fpad = [&u[NDOF + 2 * n..NDOF + 3 * n], &u[NDOF + 3 * n..NDOF + 4 * n]];
+        let fpad = [
+            &u[NDOF + 2 * n..NDOF + 3 * n],
+            &u[NDOF + 3 * n..NDOF + 4 * n],
+        ];
         let pc = &u[NDOF + 4 * n..];
         // Vehicle.
         let kv = m.vehicle_stiffness();
@@ -110,7 +131,10 @@ impl<'a> Problem<'a> {
             r[dof::zw(i / 2)] -= pc[i];
             r[dof::phi_w(i / 2)] -= vehicle::side_sign(i) * lp * pc[i];
         }
-        let zrail = [&self.g * DVector::from_vec(self.rail_forces(u, 0)), &self.g * DVector::from_vec(self.rail_forces(u, 1))];
+        let zrail = [
+            &self.g * DVector::from_vec(self.rail_forces(u, 0)),
+            &self.g * DVector::from_vec(self.rail_forces(u, 1)),
+        ];
         for i in 0..n {
             let seat = [zs[i] - ls * ph[i], zs[i] + ls * ph[i]];
             let b = [bal_f(seat[0]), bal_f(seat[1])];
@@ -123,7 +147,11 @@ impl<'a> Problem<'a> {
         for i in 0..NWHEELS {
             let zw = xv[dof::zw(i / 2)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(i / 2)];
             let overlap = zw - zrail[i % 2][n + i / 2] - self.irr[i];
-            let p = if linear { p0 + self.kh * (overlap - self.d0) } else { hertz_force(c_h, overlap) };
+            let p = if linear {
+                p0 + self.kh * (overlap - self.d0)
+            } else {
+                hertz_force(c_h, overlap)
+            };
             r[NDOF + 4 * n + i] = pc[i] - p;
         }
     }
@@ -155,11 +183,18 @@ impl<'a> Problem<'a> {
                 }
             }
             let Some(du) = jac.lu().solve(&DVector::from_column_slice(&r)) else {
-                return Err(Error::StaticNotConverged { iterations: it, residual_n: rn });
+                return Err(Error::StaticNotConverged {
+                    iterations: it,
+                    residual_n: rn,
+                });
             };
             let mut lambda = 1.0;
             loop {
-                let trial: Vec<f64> = u.iter().zip(du.iter()).map(|(a, d)| a - lambda * d).collect();
+                let trial: Vec<f64> = u
+                    .iter()
+                    .zip(du.iter())
+                    .map(|(a, d)| a - lambda * d)
+                    .collect();
                 self.residual(&trial, linear, &mut rp);
                 if norm(&rp) < rn || lambda < 1e-4 {
                     u = trial;
@@ -169,7 +204,10 @@ impl<'a> Problem<'a> {
                 lambda *= 0.5;
             }
         }
-        Err(Error::StaticNotConverged { iterations: 60, residual_n: norm(&r) })
+        Err(Error::StaticNotConverged {
+            iterations: 60,
+            residual_n: norm(&r),
+        })
     }
 
     /// Positions of every model coordinate from the solved unknowns.
@@ -248,7 +286,11 @@ pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
         (prob.positions(&u), it0 + it1)
     };
     let residual_n = dynamic_residual(model, t_s, &positions);
-    Ok(StaticState { positions, residual_n, iterations })
+    Ok(StaticState {
+        positions,
+        residual_n,
+        iterations,
+    })
 }
 
 /// The initial state at t = 0: static positions, and velocities `v · ∂x_static/∂s` of the quasi-static
@@ -264,7 +306,11 @@ pub fn initial_state(model: &mut Model) -> Result<InitialState> {
     for i in 0..np {
         y[np + i] = (plus.positions[i] - minus.positions[i]) / (2.0 * h);
     }
-    Ok(InitialState { y, static_residual_n: st.residual_n, newton_iterations: st.iterations })
+    Ok(InitialState {
+        y,
+        static_residual_n: st.residual_n,
+        newton_iterations: st.iterations,
+    })
 }
 
 #[cfg(test)]
@@ -282,7 +328,14 @@ mod tests {
         m.rhs(0.0, &y, &mut dy);
         let total: f64 = m.iface.contact_force_n.iter().sum();
         let weight = 8.0 * m.cfg.static_wheel_load_n;
-        assert!((total / weight - 1.0).abs() < 1e-9, "sum of contact forces {total} vs weight {weight}");
-        assert!(st.residual_n < 1e-6 * weight, "dynamic residual {} N", st.residual_n);
+        assert!(
+            (total / weight - 1.0).abs() < 1e-9,
+            "sum of contact forces {total} vs weight {weight}"
+        );
+        assert!(
+            st.residual_n < 1e-6 * weight,
+            "dynamic residual {} N",
+            st.residual_n
+        );
     }
 }

@@ -65,7 +65,10 @@ impl Support {
     /// Railpad law of the track.
     pub fn pad(t: &TrackParams, law: Law, force: ForceLaw) -> Self {
         match law {
-            Law::Linear => Support::Linear(LinearLaw { k_n_m: t.pad_stiffness_n_m, c_n_s_m: t.pad_damping_n_s_m }),
+            Law::Linear => Support::Linear(LinearLaw {
+                k_n_m: t.pad_stiffness_n_m,
+                c_n_s_m: t.pad_damping_n_s_m,
+            }),
             Law::Nonlinear => {
                 let (ms, mr) = (t.sleeper_mass_kg, t.bay_rail_mass_kg());
                 let mass_kg = ms * mr / (ms + mr); // eq. 3.42
@@ -75,7 +78,11 @@ impl Support {
                     eta: t.pad_loss_factor,
                     mass_kg,
                     c0_n_s_m: t.pad_loss_factor * (mass_kg * t.pad_k0_n_m).sqrt(),
-                    k0_over_b_n: if t.pad_exponent_1_m == 0.0 { 0.0 } else { t.pad_k0_n_m / t.pad_exponent_1_m },
+                    k0_over_b_n: if t.pad_exponent_1_m == 0.0 {
+                        0.0
+                    } else {
+                        t.pad_k0_n_m / t.pad_exponent_1_m
+                    },
                     law: force,
                 })
             }
@@ -85,7 +92,10 @@ impl Support {
     /// Ballast law of the track (one spring–damper under each rail seat).
     pub fn ballast(t: &TrackParams, law: Law, force: ForceLaw) -> Self {
         match law {
-            Law::Linear => Support::Linear(LinearLaw { k_n_m: t.ballast_stiffness_n_m, c_n_s_m: t.ballast_damping_n_s_m }),
+            Law::Linear => Support::Linear(LinearLaw {
+                k_n_m: t.ballast_stiffness_n_m,
+                c_n_s_m: t.ballast_damping_n_s_m,
+            }),
             Law::Nonlinear => Support::Ballast(BallastLaw {
                 k0_n_m: t.ballast_k0_n_m,
                 k2_n_m3: t.ballast_k2_n_m3,
@@ -139,9 +149,19 @@ impl SupportLaw for PadLaw {
         let e2 = e * e;
         // Tangent: (k₀/b)(e^{bz} − 1), by its series where the difference cancels (|bz| ≤ 1e-3:
         // truncation < 2e-18, cancellation above < 1e-12 relative).
-        let series = self.k0_n_m * z_m * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))));
-        let tangent = if bz.abs() > 1e-3 { self.k0_over_b_n * (e2 - 1.0) } else { series };
-        let elastic = if self.law == ForceLaw::Tangent { tangent } else { self.k0_n_m * e2 * z_m };
+        let series = self.k0_n_m
+            * z_m
+            * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))));
+        let tangent = if bz.abs() > 1e-3 {
+            self.k0_over_b_n * (e2 - 1.0)
+        } else {
+            series
+        };
+        let elastic = if self.law == ForceLaw::Tangent {
+            tangent
+        } else {
+            self.k0_n_m * e2 * z_m
+        };
         elastic + self.c0_n_s_m * e * zdot_m_s
     }
 }
@@ -163,7 +183,11 @@ impl SupportLaw for BallastLaw {
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         let z2 = z_m * z_m;
         let k = self.k0_n_m + self.k2_n_m3 * z2;
-        let elastic = if self.law == ForceLaw::Tangent { (self.k0_n_m + self.k2_over_3_n_m3 * z2) * z_m } else { k * z_m };
+        let elastic = if self.law == ForceLaw::Tangent {
+            (self.k0_n_m + self.k2_over_3_n_m3 * z2) * z_m
+        } else {
+            k * z_m
+        };
         elastic + self.eta * (self.mass_kg * k).sqrt() * zdot_m_s
     }
 }
@@ -200,11 +224,18 @@ mod tests {
     #[test]
     fn tangent_law_derivative_is_printed_stiffness() {
         let t = TrackParams::thesis_4_1();
-        for s in [Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent), Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent)] {
+        for s in [
+            Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent),
+            Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent),
+        ] {
             for z in [-2e-4, 0.0, 1e-4, 5e-4, 1.5e-3] {
                 let h = 1e-8;
                 let d = (s.elastic_force(z + h) - s.elastic_force(z - h)) / (2.0 * h);
-                assert!((d / s.stiffness(z) - 1.0).abs() < 1e-6, "z={z}: dF/dz={d}, K={}", s.stiffness(z));
+                assert!(
+                    (d / s.stiffness(z) - 1.0).abs() < 1e-6,
+                    "z={z}: dF/dz={d}, K={}",
+                    s.stiffness(z)
+                );
             }
         }
     }
@@ -215,11 +246,20 @@ mod tests {
     fn fused_force_equals_elastic_plus_viscous() {
         let t = TrackParams::thesis_4_1();
         for law in [ForceLaw::Tangent, ForceLaw::Secant] {
-            for s in [Support::pad(&t, Law::Nonlinear, law), Support::ballast(&t, Law::Nonlinear, law), Support::pad(&t, Law::Linear, law)] {
-                for z in [-3e-4, -1.3e-7, -1e-9, 0.0, 2e-9, 1.33e-7, 1.34e-7, 1e-4, 8e-4] {
+            for s in [
+                Support::pad(&t, Law::Nonlinear, law),
+                Support::ballast(&t, Law::Nonlinear, law),
+                Support::pad(&t, Law::Linear, law),
+            ] {
+                for z in [
+                    -3e-4, -1.3e-7, -1e-9, 0.0, 2e-9, 1.33e-7, 1.34e-7, 1e-4, 8e-4,
+                ] {
                     let want = s.elastic_force(z) + s.damping(z) * 0.37;
                     let got = s.force(z, 0.37);
-                    assert!((got - want).abs() <= 1e-12 * want.abs().max(1e-3), "z={z}: {got} vs {want}");
+                    assert!(
+                        (got - want).abs() <= 1e-12 * want.abs().max(1e-3),
+                        "z={z}: {got} vs {want}"
+                    );
                 }
             }
         }

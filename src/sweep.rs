@@ -42,17 +42,37 @@ pub struct Sweep {
 impl Sweep {
     /// Parses a sweep file: scenario keys plus a `[grid]` table.
     pub fn from_toml(text: &str, path: &str) -> Result<Self> {
-        let mut table: toml::Table = toml::from_str(text).map_err(|e| Error::Scenario { path: path.into(), message: e.to_string() })?;
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| Error::Scenario {
+            path: path.into(),
+            message: e.to_string(),
+        })?;
         let grid = match table.remove("grid") {
-            Some(g) => Grid::deserialize(g).map_err(|e| Error::Scenario { path: path.into(), message: format!("[grid]: {e}") })?,
+            Some(g) => Grid::deserialize(g).map_err(|e| Error::Scenario {
+                path: path.into(),
+                message: format!("[grid]: {e}"),
+            })?,
             None => Grid::default(),
         };
-        let base = Scenario::deserialize(toml::Value::Table(table)).map_err(|e| Error::Scenario { path: path.into(), message: e.to_string() })?;
-        if !grid.flat_depths_mm.is_empty() && grid.flat_depths_mm.len() != grid.flat_lengths_mm.len() {
-            return Err(InputError::Invalid { field: "grid.flat_depths_mm".into(), reason: "must pair one to one with grid.flat_lengths_mm".into() }.into());
+        let base =
+            Scenario::deserialize(toml::Value::Table(table)).map_err(|e| Error::Scenario {
+                path: path.into(),
+                message: e.to_string(),
+            })?;
+        if !grid.flat_depths_mm.is_empty()
+            && grid.flat_depths_mm.len() != grid.flat_lengths_mm.len()
+        {
+            return Err(InputError::Invalid {
+                field: "grid.flat_depths_mm".into(),
+                reason: "must pair one to one with grid.flat_lengths_mm".into(),
+            }
+            .into());
         }
         if !grid.flat_lengths_mm.is_empty() && base.flats.is_empty() {
-            return Err(InputError::Invalid { field: "grid.flat_lengths_mm".into(), reason: "the base scenario needs a [[flat]] to vary".into() }.into());
+            return Err(InputError::Invalid {
+                field: "grid.flat_lengths_mm".into(),
+                reason: "the base scenario needs a [[flat]] to vary".into(),
+            }
+            .into());
         }
         Ok(Self { base, grid })
     }
@@ -65,10 +85,19 @@ impl Sweep {
         let flats: Vec<(Option<f64>, Option<f64>)> = if self.grid.flat_lengths_mm.is_empty() {
             vec![(None, None)]
         } else {
-            self.grid.flat_lengths_mm.iter().enumerate().map(|(i, l)| (Some(*l), self.grid.flat_depths_mm.get(i).copied())).collect()
+            self.grid
+                .flat_lengths_mm
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (Some(*l), self.grid.flat_depths_mm.get(i).copied()))
+                .collect()
         };
         let loads = or(&self.grid.loads_kn, b.static_wheel_load_kn);
-        let laws: Vec<Option<Law>> = if self.grid.laws.is_empty() { vec![None] } else { self.grid.laws.iter().map(|l| Some(*l)).collect() };
+        let laws: Vec<Option<Law>> = if self.grid.laws.is_empty() {
+            vec![None]
+        } else {
+            self.grid.laws.iter().map(|l| Some(*l)).collect()
+        };
         let mut out = Vec::new();
         for &v in &speeds {
             for &(len, depth) in &flats {
@@ -85,7 +114,10 @@ impl Sweep {
                             s.pad = l;
                             s.ballast = l;
                         }
-                        out.push(Point { index: out.len(), scenario: s });
+                        out.push(Point {
+                            index: out.len(),
+                            scenario: s,
+                        });
                     }
                 }
             }
@@ -102,11 +134,29 @@ pub fn run_point(p: &Point) -> String {
     let s = &p.scenario;
     let built = s.build();
     let (len, depth) = match &built {
-        Ok((cfg, _)) => cfg.flats.first().map_or((0.0, 0.0), |f| (f.length_m * 1e3, f.depth_m * 1e3)),
+        Ok((cfg, _)) => cfg
+            .flats
+            .first()
+            .map_or((0.0, 0.0), |f| (f.length_m * 1e3, f.depth_m * 1e3)),
         Err(_) => (f64::NAN, f64::NAN),
     };
-    let law = |l: Law| if l == Law::Linear { "linear" } else { "nonlinear" };
-    let prefix = format!("{},{},{:.4},{:.5},{},{},{}", p.index, s.speed_kmh, len, depth, s.static_wheel_load_kn, law(s.pad), law(s.ballast));
+    let law = |l: Law| {
+        if l == Law::Linear {
+            "linear"
+        } else {
+            "nonlinear"
+        }
+    };
+    let prefix = format!(
+        "{},{},{:.4},{:.5},{},{},{}",
+        p.index,
+        s.speed_kmh,
+        len,
+        depth,
+        s.static_wheel_load_kn,
+        law(s.pad),
+        law(s.ballast)
+    );
     let result = built.map_err(Error::from).and_then(|(cfg, opts)| {
         let mut m = Model::new(cfg);
         run(&mut m, &opts)
@@ -115,7 +165,11 @@ pub fn run_point(p: &Point) -> String {
         Ok(r) => {
             let sm = &r.summary;
             let w = &sm.defective_wheel;
-            let cross = if w.ends_with('L') { w.replace('L', "R") } else { w.replace('R', "L") };
+            let cross = if w.ends_with('L') {
+                w.replace('L', "R")
+            } else {
+                w.replace('R', "L")
+            };
             format!(
                 "{prefix},{:.6},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},",
                 sm.impact_factor,
@@ -134,9 +188,15 @@ pub fn run_point(p: &Point) -> String {
 
 /// Parses `I/N` (0-based shard I of N).
 pub fn parse_shard(s: &str) -> Result<(usize, usize), InputError> {
-    let bad = || InputError::Invalid { field: "--shard".into(), reason: format!("`{s}` is not I/N with 0 <= I < N") };
+    let bad = || InputError::Invalid {
+        field: "--shard".into(),
+        reason: format!("`{s}` is not I/N with 0 <= I < N"),
+    };
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
-    let (i, n): (usize, usize) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
     if n == 0 || i >= n {
         return Err(bad());
     }
@@ -154,7 +214,11 @@ mod tests {
         let pts = sw.points();
         assert_eq!(pts.len(), 12);
         let (i, n) = parse_shard("1/3").unwrap();
-        let shard: Vec<usize> = pts.iter().filter(|p| p.index % n == i).map(|p| p.index).collect();
+        let shard: Vec<usize> = pts
+            .iter()
+            .filter(|p| p.index % n == i)
+            .map(|p| p.index)
+            .collect();
         assert_eq!(shard, vec![1, 4, 7, 10]);
         assert!(parse_shard("3/3").is_err());
     }

@@ -7,7 +7,15 @@ use crate::vehicle::VehicleParams;
 /// The Sun–Dhanasekar validation configuration (Table 4.1, Fig. 4.1 d) with `modes` modes per field.
 pub fn sun_dhanasekar_config(modes: usize) -> ModelConfig {
     let vehicle = VehicleParams::sun_dhanasekar();
-    let flat = Flat::new(0, 0.150, Some(2.15e-3), 0.0, FlatShape::Haversine, vehicle.wheel_radius_m).expect("valid flat");
+    let flat = Flat::new(
+        0,
+        0.150,
+        Some(2.15e-3),
+        0.0,
+        FlatShape::Haversine,
+        vehicle.wheel_radius_m,
+    )
+    .expect("valid flat");
     ModelConfig {
         vehicle,
         track: TrackParams::thesis_4_1(),

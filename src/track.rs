@@ -109,7 +109,10 @@ impl TrackParams {
     /// Table 4.3 (sec. 4.3 response track): Table 4.1 with a 250 kg sleeper. Table 4.3 gives no sleeper
     /// roll inertia, L_s or linear pad/ballast values; those of Table 4.1 are used.
     pub fn thesis_4_3() -> Self {
-        Self { sleeper_mass_kg: 250.0, ..Self::thesis_4_1() }
+        Self {
+            sleeper_mass_kg: 250.0,
+            ..Self::thesis_4_1()
+        }
     }
 
     /// Preset names accepted by [`TrackParams::preset`].
@@ -138,7 +141,10 @@ impl TrackParams {
             ("track.rail_shear_modulus_pa", self.rail_shear_modulus_pa),
             ("track.rail_shear_coefficient", self.rail_shear_coefficient),
             ("track.sleeper_mass_kg", self.sleeper_mass_kg),
-            ("track.sleeper_roll_inertia_kg_m2", self.sleeper_roll_inertia_kg_m2),
+            (
+                "track.sleeper_roll_inertia_kg_m2",
+                self.sleeper_roll_inertia_kg_m2,
+            ),
             ("track.pad_stiffness_n_m", self.pad_stiffness_n_m),
             ("track.ballast_stiffness_n_m", self.ballast_stiffness_n_m),
             ("track.pad_k0_n_m", self.pad_k0_n_m),
@@ -162,7 +168,10 @@ impl TrackParams {
             non_negative(name, v)?;
         }
         if self.sleepers == 0 {
-            return Err(InputError::NotPositive { field: "track.sleepers".into(), value: 0.0 });
+            return Err(InputError::NotPositive {
+                field: "track.sleepers".into(),
+                value: 0.0,
+            });
         }
         let last = self.sleeper_position_m(self.sleepers - 1);
         if last >= self.length_m || self.first_sleeper_m <= 0.0 {
@@ -202,6 +211,9 @@ mod tests {
         let t = TrackParams::thesis_4_1();
         t.validate().unwrap();
         assert!((t.sleeper_position_m(99) - 59.7).abs() < 1e-12);
-        assert!((t.sleeper_position_m(49) - 29.7).abs() < 1e-12 && (t.sleeper_position_m(50) - 30.3).abs() < 1e-12);
+        assert!(
+            (t.sleeper_position_m(49) - 29.7).abs() < 1e-12
+                && (t.sleeper_position_m(50) - 30.3).abs() < 1e-12
+        );
     }
 }

@@ -76,9 +76,23 @@ impl TrackEigenModel {
             rho_i: t.rail_density_kg_m3() * t.rail_second_moment_m4,
         };
         let (supports_m, length_m, ends) = match spans {
-            None => ((0..t.sleepers).map(|i| t.sleeper_position_m(i)).collect(), t.length_m, Ends::Pinned),
-            Some(0) => return Err(InputError::NotPositive { field: "spans".into(), value: 0.0 }.into()),
-            Some(n) => ((0..=n).map(|i| i as f64 * t.sleeper_spacing_m).collect(), n as f64 * t.sleeper_spacing_m, Ends::Free),
+            None => (
+                (0..t.sleepers).map(|i| t.sleeper_position_m(i)).collect(),
+                t.length_m,
+                Ends::Pinned,
+            ),
+            Some(0) => {
+                return Err(InputError::NotPositive {
+                    field: "spans".into(),
+                    value: 0.0,
+                }
+                .into())
+            }
+            Some(n) => (
+                (0..=n).map(|i| i as f64 * t.sleeper_spacing_m).collect(),
+                n as f64 * t.sleeper_spacing_m,
+                Ends::Free,
+            ),
         };
         Ok(Self {
             rail,
@@ -96,7 +110,9 @@ impl TrackEigenModel {
     fn under_sleeper_n_m(&self) -> f64 {
         match self.reading {
             SupportReading::Ballast => self.ballast_n_m,
-            SupportReading::PrintedKs => self.pad_n_m * self.ballast_n_m / (self.pad_n_m + self.ballast_n_m), // eq. 3.130
+            SupportReading::PrintedKs => {
+                self.pad_n_m * self.ballast_n_m / (self.pad_n_m + self.ballast_n_m)
+            } // eq. 3.130
         }
     }
 
@@ -125,7 +141,10 @@ impl TrackEigenModel {
             }
         }
         let tol = 1e-9 * self.length_m;
-        let support = x.iter().map(|xi| self.supports_m.iter().any(|s| (s - xi).abs() < tol)).collect();
+        let support = x
+            .iter()
+            .map(|xi| self.supports_m.iter().any(|s| (s - xi).abs() < tol))
+            .collect();
         (x, support)
     }
 
@@ -164,7 +183,10 @@ pub fn span_dynamic_stiffness(r: &RailSection, l: f64, omega: f64) -> [[f64; 4];
     for j in 0..4 {
         let v = -(q1 / lam[j]) * r.kga; // V = κGA (λ − s) C = −κGA q1/λ C
         let m = s[j] * lam[j] * r.ei;
-        p.set_column(j, &Vector4::new(Complex::new(1.0, 0.0), s[j], e[j], s[j] * e[j]));
+        p.set_column(
+            j,
+            &Vector4::new(Complex::new(1.0, 0.0), s[j], e[j], s[j] * e[j]),
+        );
         lm.set_column(j, &Vector4::new(-v, -m, v * e[j], m * e[j]));
     }
     let k = lm * p.try_inverse().unwrap_or_else(Matrix4::zeros);
@@ -215,7 +237,11 @@ pub fn dsm_count(t: &TrackEigenModel, omega: f64) -> Option<usize> {
             }
         }
     }
-    let j0 = if omega > t.support_pole_rad_s() { t.supports_m.len() } else { 0 };
+    let j0 = if omega > t.support_pole_rad_s() {
+        t.supports_m.len()
+    } else {
+        0
+    };
     Some(j0 + k.negative_eigenvalues())
 }
 
@@ -247,7 +273,12 @@ fn fe_matrices(t: &TrackEigenModel, per_gap: usize) -> (SymBand, SymBand) {
         next += usize::from(!pinned);
         let p = next;
         next += 1;
-        let sl = if s { next += 1; Some(next - 1) } else { None };
+        let sl = if s {
+            next += 1;
+            Some(next - 1)
+        } else {
+            None
+        };
         idx.push((w, p, sl));
     }
     let (mut k, mut m) = (SymBand::zeros(next, 4), SymBand::zeros(next, 4));
@@ -291,9 +322,11 @@ fn fe_matrices(t: &TrackEigenModel, per_gap: usize) -> (SymBand, SymBand) {
 /// The first `count` natural frequencies (Hz) by bisection on a frequency counter (`None` = beyond the
 /// counter's range).
 fn bisect_frequencies(count: usize, counter: impl Fn(f64) -> Option<usize>) -> Result<Vec<f64>> {
-    let beyond = || InputError::Invalid {
+    let beyond = || {
+        InputError::Invalid {
         field: "count".into(),
         reason: format!("fewer than {count} natural frequencies lie below half the rail's shear cut-off (eq. 3.109)"),
+    }
     };
     let mut hi = 2.0 * PI * 10.0;
     while counter(hi).ok_or_else(beyond)? < count {
@@ -304,7 +337,11 @@ fn bisect_frequencies(count: usize, counter: impl Fn(f64) -> Option<usize>) -> R
             let (mut lo, mut up) = (0.0, hi);
             while up - lo > 1e-11 * up {
                 let mid = 0.5 * (lo + up);
-                if counter(mid).ok_or_else(beyond)? >= i { up = mid } else { lo = mid }
+                if counter(mid).ok_or_else(beyond)? >= i {
+                    up = mid
+                } else {
+                    lo = mid
+                }
             }
             Ok(0.5 * (lo + up) / (2.0 * PI))
         })
@@ -324,7 +361,11 @@ pub fn fe_frequencies(t: &TrackEigenModel, count: usize, per_gap: usize) -> Resu
     positive("per_gap", per_gap as f64)?;
     let coarse = bisect_frequencies(count, |w| fe_count(t, w, per_gap))?;
     let fine = bisect_frequencies(count, |w| fe_count(t, w, 2 * per_gap))?;
-    Ok(coarse.iter().zip(&fine).map(|(c, f)| (4.0 * f - c) / 3.0).collect())
+    Ok(coarse
+        .iter()
+        .zip(&fine)
+        .map(|(c, f)| (4.0 * f - c) / 3.0)
+        .collect())
 }
 
 #[cfg(test)]
@@ -333,7 +374,9 @@ mod tests {
 
     fn rail() -> RailSection {
         let t = TrackParams::thesis_4_3();
-        TrackEigenModel::new(&t, None, SupportReading::Ballast).unwrap().rail
+        TrackEigenModel::new(&t, None, SupportReading::Ballast)
+            .unwrap()
+            .rail
     }
 
     /// At low frequency the dynamic stiffness tends to the static Timoshenko element stiffness.
@@ -349,14 +392,29 @@ mod tests {
         // Standard Timoshenko element with ψ ≈ w′ (Przemieniecki).
         let want = [
             [12.0 * c, 6.0 * l * c, -12.0 * c, 6.0 * l * c],
-            [6.0 * l * c, (4.0 + phi) * l * l * c, -6.0 * l * c, (2.0 - phi) * l * l * c],
+            [
+                6.0 * l * c,
+                (4.0 + phi) * l * l * c,
+                -6.0 * l * c,
+                (2.0 - phi) * l * l * c,
+            ],
             [-12.0 * c, -6.0 * l * c, 12.0 * c, -6.0 * l * c],
-            [6.0 * l * c, (2.0 - phi) * l * l * c, -6.0 * l * c, (4.0 + phi) * l * l * c],
+            [
+                6.0 * l * c,
+                (2.0 - phi) * l * l * c,
+                -6.0 * l * c,
+                (4.0 + phi) * l * l * c,
+            ],
         ];
         for a in 0..4 {
             for b in 0..4 {
                 let scale = want[0][0] * l * l;
-                assert!((k[a][b] - want[a][b]).abs() < 1e-5 * scale, "K{a}{b}: {} vs {}", k[a][b], want[a][b]);
+                assert!(
+                    (k[a][b] - want[a][b]).abs() < 1e-5 * scale,
+                    "K{a}{b}: {} vs {}",
+                    k[a][b],
+                    want[a][b]
+                );
             }
         }
     }
@@ -385,14 +443,23 @@ mod tests {
             let (aa, bb, cc) = (m * j, -(p * j + q * m), p * q - r.kga * r.kga * a * a);
             let w2 = (-bb - (bb * bb - 4.0 * aa * cc).sqrt()) / (2.0 * aa);
             let want = w2.sqrt() / (2.0 * PI);
-            assert!((f / want - 1.0).abs() < 1e-8, "mode {}: {f} vs {want}", k + 1);
+            assert!(
+                (f / want - 1.0).abs() < 1e-8,
+                "mode {}: {f} vs {want}",
+                k + 1
+            );
         }
     }
 
     /// The two independent methods agree on a small supported track.
     #[test]
     fn dynamic_stiffness_and_finite_elements_agree() {
-        let t = TrackEigenModel::new(&TrackParams::thesis_4_3(), Some(12), SupportReading::Ballast).unwrap();
+        let t = TrackEigenModel::new(
+            &TrackParams::thesis_4_3(),
+            Some(12),
+            SupportReading::Ballast,
+        )
+        .unwrap();
         let dsm = dsm_frequencies(&t, 10).unwrap();
         let fe = fe_frequencies(&t, 10, 8).unwrap();
         for (a, b) in dsm.iter().zip(&fe) {
@@ -416,7 +483,8 @@ mod tests {
 
     #[test]
     fn too_many_frequencies_is_a_clear_error() {
-        let t = TrackEigenModel::new(&TrackParams::thesis_4_3(), Some(1), SupportReading::Ballast).unwrap();
+        let t = TrackEigenModel::new(&TrackParams::thesis_4_3(), Some(1), SupportReading::Ballast)
+            .unwrap();
         let e = dsm_frequencies(&t, 50).unwrap_err().to_string();
         assert!(e.contains("cut-off"), "{e}");
     }

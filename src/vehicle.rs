@@ -26,17 +26,40 @@ pub mod dof {
     pub const THETA_C: usize = 1;
     pub const PHI_C: usize = 2;
     /// Bogie bounce, bogie `b` = 0 (front) or 1 (rear).
-    pub const fn zb(b: usize) -> usize { 3 + b }
-    pub const fn theta_b(b: usize) -> usize { 5 + b }
-    pub const fn phi_b(b: usize) -> usize { 7 + b }
+    pub const fn zb(b: usize) -> usize {
+        3 + b
+    }
+    pub const fn theta_b(b: usize) -> usize {
+        5 + b
+    }
+    pub const fn phi_b(b: usize) -> usize {
+        7 + b
+    }
     /// Wheelset bounce, wheelset `w` = 0..4 (0 leads the front bogie).
-    pub const fn zw(w: usize) -> usize { 9 + w }
-    pub const fn phi_w(w: usize) -> usize { 13 + w }
+    pub const fn zw(w: usize) -> usize {
+        9 + w
+    }
+    pub const fn phi_w(w: usize) -> usize {
+        13 + w
+    }
     /// Names of the 17 coordinates, for tables and CSV headers.
     pub const NAMES: [&str; 17] = [
-        "car_bounce", "car_pitch", "car_roll", "bogie1_bounce", "bogie2_bounce", "bogie1_pitch",
-        "bogie2_pitch", "bogie1_roll", "bogie2_roll", "wheelset1_bounce", "wheelset2_bounce",
-        "wheelset3_bounce", "wheelset4_bounce", "wheelset1_roll", "wheelset2_roll", "wheelset3_roll",
+        "car_bounce",
+        "car_pitch",
+        "car_roll",
+        "bogie1_bounce",
+        "bogie2_bounce",
+        "bogie1_pitch",
+        "bogie2_pitch",
+        "bogie1_roll",
+        "bogie2_roll",
+        "wheelset1_bounce",
+        "wheelset2_bounce",
+        "wheelset3_bounce",
+        "wheelset4_bounce",
+        "wheelset1_roll",
+        "wheelset2_roll",
+        "wheelset3_roll",
         "wheelset4_roll",
     ];
 }
@@ -54,7 +77,11 @@ pub fn wheel_index(name: &str) -> Result<usize, InputError> {
 
 /// Lateral sign of a wheel: −1 left, +1 right (eq. 3.62, 3.68).
 pub fn side_sign(wheel: usize) -> f64 {
-    if wheel % 2 == 0 { -1.0 } else { 1.0 }
+    if wheel % 2 == 0 {
+        -1.0
+    } else {
+        1.0
+    }
 }
 
 /// Vehicle parameters, SI units.
@@ -154,16 +181,37 @@ impl VehicleParams {
             ("vehicle.car_mass_kg", self.car_mass_kg),
             ("vehicle.bogie_mass_kg", self.bogie_mass_kg),
             ("vehicle.wheelset_mass_kg", self.wheelset_mass_kg),
-            ("vehicle.car_roll_inertia_kg_m2", self.car_roll_inertia_kg_m2),
-            ("vehicle.car_pitch_inertia_kg_m2", self.car_pitch_inertia_kg_m2),
-            ("vehicle.bogie_roll_inertia_kg_m2", self.bogie_roll_inertia_kg_m2),
-            ("vehicle.bogie_pitch_inertia_kg_m2", self.bogie_pitch_inertia_kg_m2),
-            ("vehicle.wheelset_roll_inertia_kg_m2", self.wheelset_roll_inertia_kg_m2),
+            (
+                "vehicle.car_roll_inertia_kg_m2",
+                self.car_roll_inertia_kg_m2,
+            ),
+            (
+                "vehicle.car_pitch_inertia_kg_m2",
+                self.car_pitch_inertia_kg_m2,
+            ),
+            (
+                "vehicle.bogie_roll_inertia_kg_m2",
+                self.bogie_roll_inertia_kg_m2,
+            ),
+            (
+                "vehicle.bogie_pitch_inertia_kg_m2",
+                self.bogie_pitch_inertia_kg_m2,
+            ),
+            (
+                "vehicle.wheelset_roll_inertia_kg_m2",
+                self.wheelset_roll_inertia_kg_m2,
+            ),
             ("vehicle.primary_stiffness_n_m", self.primary_stiffness_n_m),
-            ("vehicle.secondary_stiffness_n_m", self.secondary_stiffness_n_m),
+            (
+                "vehicle.secondary_stiffness_n_m",
+                self.secondary_stiffness_n_m,
+            ),
             ("vehicle.half_bogie_spacing_m", self.half_bogie_spacing_m),
             ("vehicle.half_wheelbase_m", self.half_wheelbase_m),
-            ("vehicle.half_secondary_gauge_m", self.half_secondary_gauge_m),
+            (
+                "vehicle.half_secondary_gauge_m",
+                self.half_secondary_gauge_m,
+            ),
             ("vehicle.half_primary_gauge_m", self.half_primary_gauge_m),
             ("vehicle.wheel_radius_m", self.wheel_radius_m),
         ];
@@ -171,11 +219,16 @@ impl VehicleParams {
             positive(name, v)?;
         }
         crate::error::non_negative("vehicle.primary_damping_n_s_m", self.primary_damping_n_s_m)?;
-        crate::error::non_negative("vehicle.secondary_damping_n_s_m", self.secondary_damping_n_s_m)?;
+        crate::error::non_negative(
+            "vehicle.secondary_damping_n_s_m",
+            self.secondary_damping_n_s_m,
+        )?;
         if self.half_wheelbase_m >= self.half_bogie_spacing_m {
             return Err(InputError::Invalid {
                 field: "vehicle.half_wheelbase_m".into(),
-                reason: "the bogies overlap: half wheelbase must be smaller than half bogie spacing".into(),
+                reason:
+                    "the bogies overlap: half wheelbase must be smaller than half bogie spacing"
+                        .into(),
             });
         }
         Ok(())
@@ -188,8 +241,16 @@ impl VehicleParams {
 
     /// Longitudinal offset of wheelset `w` from the car centre (m), positive forwards.
     pub fn wheelset_offset_m(&self, w: usize) -> f64 {
-        let bogie = if w < 2 { self.half_bogie_spacing_m } else { -self.half_bogie_spacing_m };
-        let axle = if w % 2 == 0 { self.half_wheelbase_m } else { -self.half_wheelbase_m };
+        let bogie = if w < 2 {
+            self.half_bogie_spacing_m
+        } else {
+            -self.half_bogie_spacing_m
+        };
+        let axle = if w % 2 == 0 {
+            self.half_wheelbase_m
+        } else {
+            -self.half_wheelbase_m
+        };
         bogie + axle
     }
 
@@ -197,7 +258,11 @@ impl VehicleParams {
     fn springs(&self) -> Vec<(f64, f64, [f64; NDOF])> {
         let mut out = Vec::with_capacity(12);
         for b in 0..2 {
-            let xb = if b == 0 { self.half_bogie_spacing_m } else { -self.half_bogie_spacing_m };
+            let xb = if b == 0 {
+                self.half_bogie_spacing_m
+            } else {
+                -self.half_bogie_spacing_m
+            };
             for s in [-1.0, 1.0] {
                 // Secondary: car point above bogie b, side s, minus bogie point (eq. 3.1, 3.3, 3.5).
                 let mut a = [0.0; NDOF];
@@ -206,12 +271,20 @@ impl VehicleParams {
                 a[dof::PHI_C] = s * self.half_secondary_gauge_m;
                 a[dof::zb(b)] = -1.0;
                 a[dof::phi_b(b)] = -s * self.half_secondary_gauge_m;
-                out.push((self.secondary_stiffness_n_m, self.secondary_damping_n_s_m, a));
+                out.push((
+                    self.secondary_stiffness_n_m,
+                    self.secondary_damping_n_s_m,
+                    a,
+                ));
             }
         }
         for w in 0..4 {
             let b = w / 2;
-            let xw = if w % 2 == 0 { self.half_wheelbase_m } else { -self.half_wheelbase_m };
+            let xw = if w % 2 == 0 {
+                self.half_wheelbase_m
+            } else {
+                -self.half_wheelbase_m
+            };
             for s in [-1.0, 1.0] {
                 // Primary: bogie point above wheelset w, side s, minus axle-box point (eq. 3.7, 3.11, 3.15).
                 let mut a = [0.0; NDOF];
@@ -260,7 +333,15 @@ impl VehicleParams {
     pub fn gravity_load(&self, g_m_s2: f64) -> [f64; NDOF] {
         let m = self.mass_diagonal();
         let mut f = [0.0; NDOF];
-        for i in [dof::ZC, dof::zb(0), dof::zb(1), dof::zw(0), dof::zw(1), dof::zw(2), dof::zw(3)] {
+        for i in [
+            dof::ZC,
+            dof::zb(0),
+            dof::zb(1),
+            dof::zw(0),
+            dof::zw(1),
+            dof::zw(2),
+            dof::zw(3),
+        ] {
             f[i] = m[i] * g_m_s2;
         }
         f
@@ -269,7 +350,10 @@ impl VehicleParams {
     /// Contact-point kinematics: vertical displacement of wheel `i` = Σ_d B[i][d] q_d (eq. 3.62, 3.68).
     pub fn contact_row(&self, wheel: usize) -> [(usize, f64); 2] {
         let w = wheel / 2;
-        [(dof::zw(w), 1.0), (dof::phi_w(w), side_sign(wheel) * self.half_primary_gauge_m)]
+        [
+            (dof::zw(w), 1.0),
+            (dof::phi_w(w), side_sign(wheel) * self.half_primary_gauge_m),
+        ]
     }
 }
 
@@ -284,14 +368,21 @@ mod tests {
             for m in [&k, &c] {
                 assert!((m - m.transpose()).amax() <= 1e-9 * m.amax());
                 let eig = m.clone().symmetric_eigen().eigenvalues;
-                assert!(eig.min() >= -1e-6 * eig.max(), "min eigenvalue {}", eig.min());
+                assert!(
+                    eig.min() >= -1e-6 * eig.max(),
+                    "min eigenvalue {}",
+                    eig.min()
+                );
             }
             // Without the contact springs the suspension alone leaves 5 mechanisms: bounce, pitch and
             // roll of the whole car, and each bogie pitching with its two wheelsets (the secondary acts
             // at the bogie centre).
             let eig = k.symmetric_eigen().eigenvalues;
             let zero = eig.iter().filter(|e| e.abs() < 1e-6 * eig.max()).count();
-            assert_eq!(zero, 5, "mechanisms of the unsupported car; eigenvalues {eig:?}");
+            assert_eq!(
+                zero, 5,
+                "mechanisms of the unsupported car; eigenvalues {eig:?}"
+            );
         }
     }
 
@@ -299,7 +390,12 @@ mod tests {
     fn corrected_couplings_match_spring_derivation() {
         let p = VehicleParams::freight();
         let (k, _) = p.stiffness_damping();
-        let (kp, ks, lb, lc) = (p.primary_stiffness_n_m, p.secondary_stiffness_n_m, p.half_wheelbase_m, p.half_bogie_spacing_m);
+        let (kp, ks, lb, lc) = (
+            p.primary_stiffness_n_m,
+            p.secondary_stiffness_n_m,
+            p.half_wheelbase_m,
+            p.half_bogie_spacing_m,
+        );
         // Eq. 3.19 expanded: leading wheelset couples to bogie pitch with −2 K_p l_b (eq. 3.20 prints +).
         assert!((k[(dof::zw(0), dof::theta_b(0))] + 2.0 * kp * lb).abs() < 1e-3);
         assert!((k[(dof::zw(1), dof::theta_b(0))] - 2.0 * kp * lb).abs() < 1e-3);
@@ -314,7 +410,10 @@ mod tests {
         for (i, n) in WHEEL_NAMES.iter().enumerate() {
             assert_eq!(wheel_index(n).unwrap(), i);
         }
-        assert!(matches!(wheel_index("5L"), Err(InputError::UnknownWheel(_))));
+        assert!(matches!(
+            wheel_index("5L"),
+            Err(InputError::UnknownWheel(_))
+        ));
     }
 
     #[test]

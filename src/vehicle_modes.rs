@@ -40,7 +40,11 @@ pub struct VehicleMode {
 }
 
 /// (M, C, K) of the vehicle with the linearised contact stiffness `kh_n_m` (eq. 3.72) at each wheel.
-pub fn matrices(v: &VehicleParams, kh_n_m: f64, source: MatrixSource) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+pub fn matrices(
+    v: &VehicleParams,
+    kh_n_m: f64,
+    source: MatrixSource,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let m = DMatrix::from_diagonal(&DVector::from_row_slice(&v.mass_diagonal()));
     match source {
         MatrixSource::Consistent => {
@@ -55,7 +59,12 @@ pub fn matrices(v: &VehicleParams, kh_n_m: f64, source: MatrixSource) -> (DMatri
             (m, c, k)
         }
         MatrixSource::Printed => {
-            let k = -printed(v, v.primary_stiffness_n_m, v.secondary_stiffness_n_m, kh_n_m);
+            let k = -printed(
+                v,
+                v.primary_stiffness_n_m,
+                v.secondary_stiffness_n_m,
+                kh_n_m,
+            );
             let c = -printed(v, v.primary_damping_n_s_m, v.secondary_damping_n_s_m, 0.0);
             (m, c, k)
         }
@@ -66,7 +75,12 @@ pub fn matrices(v: &VehicleParams, kh_n_m: f64, source: MatrixSource) -> (DMatri
 /// (K_v with (K_p, K_s, K_H); C_v with (C_p, C_s, 0)). Entries copied as printed, including the sign
 /// flip and the errors listed in INTERPRETATIONS.md (V9).
 fn printed(v: &VehicleParams, p: f64, s: f64, h: f64) -> DMatrix<f64> {
-    let (lc, lb, ls, lp) = (v.half_bogie_spacing_m, v.half_wheelbase_m, v.half_secondary_gauge_m, v.half_primary_gauge_m);
+    let (lc, lb, ls, lp) = (
+        v.half_bogie_spacing_m,
+        v.half_wheelbase_m,
+        v.half_secondary_gauge_m,
+        v.half_primary_gauge_m,
+    );
     let mut k = DMatrix::zeros(NDOF, NDOF);
     let mut set = |r: usize, c: usize, val: f64| k[(r - 1, c - 1)] = val;
     set(1, 1, -4.0 * s);
@@ -104,7 +118,12 @@ fn printed(v: &VehicleParams, p: f64, s: f64, h: f64) -> DMatrix<f64> {
 }
 
 /// All 17 modes, sorted by natural frequency, for static wheel load `p0_n` and Hertz constant `c_h`.
-pub fn vehicle_modes(v: &VehicleParams, p0_n: f64, c_h: f64, source: MatrixSource) -> Result<Vec<VehicleMode>> {
+pub fn vehicle_modes(
+    v: &VehicleParams,
+    p0_n: f64,
+    c_h: f64,
+    source: MatrixSource,
+) -> Result<Vec<VehicleMode>> {
     v.validate()?;
     positive("static_wheel_load_n", p0_n)?;
     positive("hertz_n_m15", c_h)?;
@@ -115,7 +134,10 @@ pub fn vehicle_modes(v: &VehicleParams, p0_n: f64, c_h: f64, source: MatrixSourc
 /// Modes of M z̈ + C ż + K z = 0 (eq. 3.69) by the first-order form of eq. 3.70.
 pub fn solve(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> Vec<VehicleMode> {
     let n = m.nrows();
-    let minv = m.clone().try_inverse().expect("diagonal mass matrix with positive entries");
+    let minv = m
+        .clone()
+        .try_inverse()
+        .expect("diagonal mass matrix with positive entries");
     let mut a = DMatrix::zeros(2 * n, 2 * n);
     a.view_mut((0, 0), (n, n)).copy_from(&(-(&minv * c)));
     a.view_mut((0, n), (n, n)).copy_from(&(-(&minv * k)));
@@ -125,10 +147,17 @@ pub fn solve(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> Vec<Vehicl
     let is_real = |l: &Complex<f64>| l.im.abs() <= 1e-9 * l.norm();
     // One root of each conjugate pair; real roots (overdamped, or the ±ε of a rigid-body mode) in pairs
     // of adjacent magnitude, one mode per pair with frequency √|λ₁λ₂|.
-    let mut roots: Vec<(Complex<f64>, f64)> = eig.iter().filter(|l| !is_real(l) && l.im > 0.0).map(|&l| (l, l.norm())).collect();
+    let mut roots: Vec<(Complex<f64>, f64)> = eig
+        .iter()
+        .filter(|l| !is_real(l) && l.im > 0.0)
+        .map(|&l| (l, l.norm()))
+        .collect();
     let mut real: Vec<Complex<f64>> = eig.iter().filter(|l| is_real(l)).copied().collect();
     real.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
-    roots.extend(real.chunks(2).map(|p| (p[0], p.iter().map(|l| l.norm()).product::<f64>().sqrt())));
+    roots.extend(
+        real.chunks(2)
+            .map(|p| (p[0], p.iter().map(|l| l.norm()).product::<f64>().sqrt())),
+    );
     let mut modes: Vec<VehicleMode> = roots
         .into_iter()
         .map(|(l, omega)| {
@@ -177,7 +206,9 @@ fn energy_share(x: &[Complex<f64>], mass: &[f64]) -> [f64; NDOF] {
 /// Table 3.2 style name of the dominant motion. Wheelsets whose share of the same motion is at least a
 /// quarter of the largest are listed together, e.g. "axle bounce (1, 2)".
 fn name(share: &[f64; NDOF]) -> String {
-    let d = (0..NDOF).max_by(|&a, &b| share[a].total_cmp(&share[b])).unwrap_or(0);
+    let d = (0..NDOF)
+        .max_by(|&a, &b| share[a].total_cmp(&share[b]))
+        .unwrap_or(0);
     let bogie = |b: usize| if b == 0 { "front" } else { "rear" };
     match d {
         dof::ZC => "car body bounce".into(),
@@ -192,9 +223,16 @@ fn name(share: &[f64; NDOF]) -> String {
             format!("{} bogie {motion}", bogie(b))
         }
         _ => {
-            let (first, motion) = if d < dof::phi_w(0) { (dof::zw(0), "bounce") } else { (dof::phi_w(0), "roll") };
+            let (first, motion) = if d < dof::phi_w(0) {
+                (dof::zw(0), "bounce")
+            } else {
+                (dof::phi_w(0), "roll")
+            };
             let top = share[d];
-            let axles: Vec<String> = (0..4).filter(|w| share[first + w] >= 0.25 * top).map(|w| (w + 1).to_string()).collect();
+            let axles: Vec<String> = (0..4)
+                .filter(|w| share[first + w] >= 0.25 * top)
+                .map(|w| (w + 1).to_string())
+                .collect();
             format!("axle {motion} ({})", axles.join(", "))
         }
     }
@@ -207,7 +245,11 @@ mod tests {
 
     fn freight_consistent() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let v = VehicleParams::freight();
-        matrices(&v, linearised_stiffness(HERTZ_CONSTANT_N_M15, 103e3), MatrixSource::Consistent)
+        matrices(
+            &v,
+            linearised_stiffness(HERTZ_CONSTANT_N_M15, 103e3),
+            MatrixSource::Consistent,
+        )
     }
 
     /// Undamped: the state-space route against the symmetric generalised eigensolver on the same M, K.
@@ -217,7 +259,12 @@ mod tests {
         let modes = solve(&m, &(c * 0.0), &k);
         let mh = m.map_diagonal(|x| 1.0 / x.sqrt());
         let mh = DMatrix::from_diagonal(&mh);
-        let mut w2: Vec<f64> = (&mh * &k * &mh).symmetric_eigen().eigenvalues.iter().copied().collect();
+        let mut w2: Vec<f64> = (&mh * &k * &mh)
+            .symmetric_eigen()
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
         w2.sort_by(f64::total_cmp);
         assert_eq!(modes.len(), NDOF);
         for (md, w2) in modes.iter().zip(w2) {
@@ -245,7 +292,11 @@ mod tests {
             let x = eigenvector(&a, l);
             let v = x.rows(n, n).into_owned();
             let r = (&mc * (l * l) + &cc * l + &kc) * &v;
-            assert!(r.norm() < 1e-9 * k.norm() * v.norm(), "residual {} at {l}", r.norm());
+            assert!(
+                r.norm() < 1e-9 * k.norm() * v.norm(),
+                "residual {} at {l}",
+                r.norm()
+            );
         }
     }
 
@@ -257,12 +308,23 @@ mod tests {
         let (m, c, k) = matrices(&v, 0.0, MatrixSource::Consistent);
         let modes = solve(&m, &(c * 0.0), &k);
         let zero = modes.iter().filter(|md| md.hz < 1e-3).count();
-        assert_eq!(zero, 5, "{:?}", modes.iter().map(|m| m.hz).collect::<Vec<_>>());
+        assert_eq!(
+            zero,
+            5,
+            "{:?}",
+            modes.iter().map(|m| m.hz).collect::<Vec<_>>()
+        );
     }
 
     #[test]
     fn names_follow_the_kinetic_energy() {
-        let modes = vehicle_modes(&VehicleParams::freight(), 103e3, HERTZ_CONSTANT_N_M15, MatrixSource::Consistent).unwrap();
+        let modes = vehicle_modes(
+            &VehicleParams::freight(),
+            103e3,
+            HERTZ_CONSTANT_N_M15,
+            MatrixSource::Consistent,
+        )
+        .unwrap();
         assert_eq!(modes[0].mode, "car body roll");
         assert!(modes.iter().any(|m| m.mode == "car body bounce"));
         assert!(modes.iter().any(|m| m.mode.starts_with("axle roll")));
@@ -273,8 +335,17 @@ mod tests {
 
     #[test]
     fn bad_input_is_refused() {
-        assert!(vehicle_modes(&VehicleParams::freight(), -1.0, HERTZ_CONSTANT_N_M15, MatrixSource::Consistent).is_err());
-        let v = VehicleParams { car_mass_kg: f64::NAN, ..VehicleParams::freight() };
+        assert!(vehicle_modes(
+            &VehicleParams::freight(),
+            -1.0,
+            HERTZ_CONSTANT_N_M15,
+            MatrixSource::Consistent
+        )
+        .is_err());
+        let v = VehicleParams {
+            car_mass_kg: f64::NAN,
+            ..VehicleParams::freight()
+        };
         assert!(vehicle_modes(&v, 103e3, HERTZ_CONSTANT_N_M15, MatrixSource::Consistent).is_err());
     }
 }

@@ -19,41 +19,104 @@ const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nmodes 
 
 fn fails_naming(name: &str, extra: &str, field: &str) {
     let p = scenario(name, &format!("{BASE}{extra}"));
-    let out = bin().args(["simulate", p.to_str().unwrap(), "--out"]).arg(p.with_extension("out")).output().unwrap();
+    let out = bin()
+        .args(["simulate", p.to_str().unwrap(), "--out"])
+        .arg(p.with_extension("out"))
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{name} should fail");
-    assert!(err.contains(field), "{name}: stderr does not name `{field}`: {err}");
+    assert!(
+        err.contains(field),
+        "{name}: stderr does not name `{field}`: {err}"
+    );
     assert!(!err.contains("panicked"), "{name}: {err}");
 }
 
 #[test]
 fn bad_scenarios_fail_with_the_field_named() {
-    fails_naming("wheel.toml", "[[flat]]\nwheel = \"9R\"\nlength_mm = 50\n", "9R");
-    fails_naming("long.toml", "[[flat]]\nwheel = \"1L\"\nlength_mm = 5000\n", "flat[0].length_mm");
-    fails_naming("nan.toml", "[[flat]]\nwheel = \"1L\"\nlength_mm = nan\n", "flat[0].length_mm");
+    fails_naming(
+        "wheel.toml",
+        "[[flat]]\nwheel = \"9R\"\nlength_mm = 50\n",
+        "9R",
+    );
+    fails_naming(
+        "long.toml",
+        "[[flat]]\nwheel = \"1L\"\nlength_mm = 5000\n",
+        "flat[0].length_mm",
+    );
+    fails_naming(
+        "nan.toml",
+        "[[flat]]\nwheel = \"1L\"\nlength_mm = nan\n",
+        "flat[0].length_mm",
+    );
     fails_naming("key.toml", "colour = \"red\"\n", "colour");
-    let p = scenario("neg.toml", &BASE.replace("speed_kmh = 117", "speed_kmh = -117"));
-    let out = bin().args(["simulate", p.to_str().unwrap()]).output().unwrap();
+    let p = scenario(
+        "neg.toml",
+        &BASE.replace("speed_kmh = 117", "speed_kmh = -117"),
+    );
+    let out = bin()
+        .args(["simulate", p.to_str().unwrap()])
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("speed_kmh"));
 }
 
 #[test]
 fn unstable_step_is_refused_with_a_suggestion() {
-    let p = scenario("dt.toml", &format!("{}[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n", BASE.replace("modes = 24", "modes = 24\ndt_s = 1e-3")));
-    let out = bin().args(["simulate", p.to_str().unwrap()]).output().unwrap();
+    let p = scenario(
+        "dt.toml",
+        &format!(
+            "{}[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n",
+            BASE.replace("modes = 24", "modes = 24\ndt_s = 1e-3")
+        ),
+    );
+    let out = bin()
+        .args(["simulate", p.to_str().unwrap()])
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("unstable") && err.contains("use dt <="), "{err}");
+    assert!(
+        !out.status.success() && err.contains("unstable") && err.contains("use dt <="),
+        "{err}"
+    );
 }
 
 #[test]
 fn simulate_writes_timeseries_summary_and_plots() {
-    let p = scenario("ok.toml", &format!("{BASE}[[flat]]\nwheel = \"2R\"\nlength_mm = 60\n"));
+    let p = scenario(
+        "ok.toml",
+        &format!("{BASE}[[flat]]\nwheel = \"2R\"\nlength_mm = 60\n"),
+    );
     let out_dir = p.with_extension("dir");
-    let out = bin().args(["simulate", p.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap()).unwrap();
-    for key in ["impact_factor", "peak_contact_force_n", "peak_wheel_accel_g", "peak_rail_accel_g", "loss_of_contact_ms", "static_wheel_deflection_mm", "steps", "wall_time_s"] {
+    let out = bin()
+        .args([
+            "simulate",
+            p.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap())
+            .unwrap();
+    for key in [
+        "impact_factor",
+        "peak_contact_force_n",
+        "peak_wheel_accel_g",
+        "peak_rail_accel_g",
+        "loss_of_contact_ms",
+        "static_wheel_deflection_mm",
+        "steps",
+        "wall_time_s",
+    ] {
         assert!(summary.get(key).is_some(), "summary lacks {key}");
     }
     assert_eq!(summary["defective_wheel"], "2R");
@@ -61,19 +124,43 @@ fn simulate_writes_timeseries_summary_and_plots() {
     assert!(summary["peak_contact_force_n"]["4L"].as_f64().unwrap() > 0.0);
     let csv = std::fs::read_to_string(out_dir.join("timeseries.csv")).unwrap();
     assert!(csv.lines().next().unwrap().contains("contact_force_2R_n"));
-    assert!(out_dir.join("contact_force.svg").exists() && out_dir.join("wheel_acceleration.svg").exists());
+    assert!(
+        out_dir.join("contact_force.svg").exists()
+            && out_dir.join("wheel_acceleration.svg").exists()
+    );
 }
 
 #[test]
 fn validate_lists_every_case_as_json() {
-    let out = bin().args(["validate", "--thesis-only", "--json"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .args(["validate", "--thesis-only", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
-    for case in ["sun-dhanasekar/linear", "sun-dhanasekar/lpad-nlballast", "sun-dhanasekar/nlpad-lballast", "sun-dhanasekar/nonlinear", "single-flat-100kmh"] {
+    for case in [
+        "sun-dhanasekar/linear",
+        "sun-dhanasekar/lpad-nlballast",
+        "sun-dhanasekar/nlpad-lballast",
+        "sun-dhanasekar/nonlinear",
+        "single-flat-100kmh",
+    ] {
         assert!(rows.iter().any(|r| r["case"] == case), "missing {case}");
     }
     for r in &rows {
-        for k in ["case", "quantity", "unit", "thesis", "ours", "ours_converged", "note"] {
+        for k in [
+            "case",
+            "quantity",
+            "unit",
+            "thesis",
+            "ours",
+            "ours_converged",
+            "note",
+        ] {
             assert!(r.get(k).is_some(), "row lacks {k}");
         }
     }

@@ -17,13 +17,37 @@ const SPEEDS_KMH: [f64; 4] = [44.12, 88.25, 132.38, 176.50];
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "beam/infinite", source: "Sec. 2.3, 2.6.1, Table 2.1, Figs 2.9-2.10", compute: Compute::Direct(infinite), tolerance_pct: 20.0, quantities: infinite_q() },
-        Case { name: "beam/modal", source: "Sec. 2.4, 2.6.2, Table 2.1, Figs 2.20-2.25", compute: Compute::Direct(modal), tolerance_pct: 5.0, quantities: modal_q() },
+        Case {
+            name: "beam/infinite",
+            source: "Sec. 2.3, 2.6.1, Table 2.1, Figs 2.9-2.10",
+            compute: Compute::Direct(infinite),
+            tolerance_pct: 20.0,
+            quantities: infinite_q(),
+        },
+        Case {
+            name: "beam/modal",
+            source: "Sec. 2.4, 2.6.2, Table 2.1, Figs 2.20-2.25",
+            compute: Compute::Direct(modal),
+            tolerance_pct: 5.0,
+            quantities: modal_q(),
+        },
     ]
 }
 
-fn q(name: &'static str, unit: &'static str, thesis: f64, i: usize, note: &'static str) -> Quantity {
-    Quantity { name, unit, thesis, read: Read::Value(i), note }
+fn q(
+    name: &'static str,
+    unit: &'static str,
+    thesis: f64,
+    i: usize,
+    note: &'static str,
+) -> Quantity {
+    Quantity {
+        name,
+        unit,
+        thesis,
+        read: Read::Value(i),
+        note,
+    }
 }
 
 fn infinite_q() -> Vec<Quantity> {
@@ -39,9 +63,19 @@ fn infinite(_: Settings) -> Result<Vec<f64>> {
     let w = p.winkler();
     let diff = |a: f64, b: f64| 100.0 * (a - b) / a;
     let ((wst_w, mst_w, _), (wst_p, mst_p, _)) = (static_maxima(&w)?, static_maxima(&p)?);
-    let (m_w, m_p) = (dmf(&w, 0.99, 0.0)?.moment * mst_w, dmf(&p, 0.99, 0.0)?.moment * mst_p);
-    let (d_w, d_p) = (dmf(&w, 1.0, 0.3)?.deflection * wst_w, dmf(&p, 1.0, 0.3)?.deflection * wst_p);
-    Ok(vec![m_s_to_kmh(p.critical_speed_m_s()), diff(m_w, m_p), diff(d_w, d_p)])
+    let (m_w, m_p) = (
+        dmf(&w, 0.99, 0.0)?.moment * mst_w,
+        dmf(&p, 0.99, 0.0)?.moment * mst_p,
+    );
+    let (d_w, d_p) = (
+        dmf(&w, 1.0, 0.3)?.deflection * wst_w,
+        dmf(&p, 1.0, 0.3)?.deflection * wst_p,
+    );
+    Ok(vec![
+        m_s_to_kmh(p.critical_speed_m_s()),
+        diff(m_w, m_p),
+        diff(d_w, d_p),
+    ])
 }
 
 fn modal_q() -> Vec<Quantity> {
@@ -73,10 +107,34 @@ fn modal_q() -> Vec<Quantity> {
         q("moving load max M, 0.5 k_f", "-", 0.8907, 21, F),
         q("moving mass max M, 2.0 k_f", "-", 0.8545, 22, F),
         q("moving mass max M, 0.5 k_f", "-", 1.362, 23, F),
-        q("moving load max w increase, k₁ 3.0 → 0.1", "%", 17.71, 24, S),
-        q("moving mass max w increase, k₁ 3.0 → 0.1", "%", 15.22, 25, S),
-        q("moving load max M increase, k₁ 3.0 → 0.1", "%", 26.44, 26, S),
-        q("moving mass max M increase, k₁ 3.0 → 0.1", "%", 25.40, 27, S),
+        q(
+            "moving load max w increase, k₁ 3.0 → 0.1",
+            "%",
+            17.71,
+            24,
+            S,
+        ),
+        q(
+            "moving mass max w increase, k₁ 3.0 → 0.1",
+            "%",
+            15.22,
+            25,
+            S,
+        ),
+        q(
+            "moving load max M increase, k₁ 3.0 → 0.1",
+            "%",
+            26.44,
+            26,
+            S,
+        ),
+        q(
+            "moving mass max M increase, k₁ 3.0 → 0.1",
+            "%",
+            25.40,
+            27,
+            S,
+        ),
     ]
 }
 
@@ -93,15 +151,28 @@ fn peaks(beam: BeamParams, speed_kmh: f64, mover: Mover, modes: usize) -> Result
         mover,
     };
     let r = t.run(1)?;
-    Ok((r.max_deflection_under_m / w_st, r.max_moment_under_n_m / m_st))
+    Ok((
+        r.max_deflection_under_m / w_st,
+        r.max_moment_under_n_m / m_st,
+    ))
 }
 
 fn modal(settings: Settings) -> Result<Vec<f64>> {
     use rayon::prelude::*;
-    let modes = if settings == Settings::Thesis { 60 } else { 120 };
+    let modes = if settings == Settings::Thesis {
+        60
+    } else {
+        120
+    };
     let b = BeamParams::table_2_1();
-    let kf = |s: f64| BeamParams { foundation_n_m2: s * b.foundation_n_m2, ..b };
-    let k1 = |s: f64| BeamParams { shear_n: s * b.shear_n, ..b };
+    let kf = |s: f64| BeamParams {
+        foundation_n_m2: s * b.foundation_n_m2,
+        ..b
+    };
+    let k1 = |s: f64| BeamParams {
+        shear_n: s * b.shear_n,
+        ..b
+    };
     // Jobs: the four speeds (mass, load), then per mover k_f × {2, 0.5} and k₁ × {3, 0.1} at 88.25 km/h.
     let mut jobs: Vec<(BeamParams, f64, Mover)> = Vec::new();
     for &v in &SPEEDS_KMH {
@@ -111,7 +182,10 @@ fn modal(settings: Settings) -> Result<Vec<f64>> {
     for mover in [Mover::Load, Mover::Mass] {
         jobs.extend([kf(2.0), kf(0.5), k1(3.0), k1(0.1)].map(|p| (p, 88.25, mover)));
     }
-    let r: Vec<(f64, f64)> = jobs.par_iter().map(|&(p, v, m)| peaks(p, v, m, modes)).collect::<Result<_>>()?;
+    let r: Vec<(f64, f64)> = jobs
+        .par_iter()
+        .map(|&(p, v, m)| peaks(p, v, m, modes))
+        .collect::<Result<_>>()?;
     let mut out = vec![0.0; 28];
     for i in 0..4 {
         let ((wm, mm), (wl, ml)) = (r[2 * i], r[2 * i + 1]);
@@ -119,7 +193,12 @@ fn modal(settings: Settings) -> Result<Vec<f64>> {
     }
     for j in 0..2 {
         let [(w2, m2), (w05, m05), (w3, m3), (w01, m01)] = [0, 1, 2, 3].map(|k| r[8 + 4 * j + k]);
-        (out[16 + 2 * j], out[17 + 2 * j], out[20 + 2 * j], out[21 + 2 * j]) = (w2, w05, m2, m05);
+        (
+            out[16 + 2 * j],
+            out[17 + 2 * j],
+            out[20 + 2 * j],
+            out[21 + 2 * j],
+        ) = (w2, w05, m2, m05);
         out[24 + j] = 100.0 * (w01 / w3 - 1.0);
         out[26 + j] = 100.0 * (m01 / m3 - 1.0);
     }

@@ -8,23 +8,89 @@ use crate::scenario::{Scenario, Settings};
 use crate::simulate::run;
 
 pub fn case() -> Case {
-    let q = |name, unit, thesis, i, note| Quantity { name, unit, thesis, read: Read::Value(i), note };
+    let q = |name, unit, thesis, i, note| Quantity {
+        name,
+        unit,
+        thesis,
+        read: Read::Value(i),
+        note,
+    };
     Case {
         name: "indicator",
         source: "Sec. 6.2-6.4, eq. 6.1-6.7",
         compute: Compute::Direct(values),
         tolerance_pct: 5.0,
         quantities: vec![
-            q("eq. 6.1 (L_f = 60 mm) at 80 km/h", "g", 40.3, 0, "the full-load worked example (40.3 g ↔ 60 mm) follows from the single-length fit"),
-            q("eq. 6.7 at 80 km/h, L_f = 60 mm", "g", 40.3, 1, "the printed compound polynomial does not reproduce its own example (I1)"),
-            q("eq. 6.7 inverted at 40.3 g, 80 km/h", "mm", 60.0, 2, "positive root of the printed eq. 6.7 (I1)"),
-            q("eq. 6.4 (L_f = 60 mm) at 80 km/h", "g", 7.9, 3, "the empty worked example"),
-            q("eq. 6.6 at 80 km/h, L_f = 60 mm", "g", 7.9, 4, "the printed v³ coefficient (4.13e-3) makes it ~1900 g (I2)"),
-            q("eq. 6.6 inverted at 7.9 g, 80 km/h", "mm", 60.0, 5, "no root in 1-200 mm: NaN (I2)"),
-            q("eq. 6.2 v² coefficient at L_f = 60 mm", "-", 0.0039, 6, "against eq. 6.1's 0.0039: 3-digit coefficients cancel (I1)"),
-            q("eq. 6.2 v coefficient at L_f = 60 mm", "-", 0.324, 7, "against eq. 6.1's 0.324 (I1)"),
-            q("simulated peak axle-box accel., full, 80 km/h, 60 mm", "g", 40.3, 8, "our core model, single flat on 1L, depth L²/16R"),
-            q("simulated peak axle-box accel., empty, 80 km/h, 60 mm", "g", 7.9, 9, "as above at 5 kN"),
+            q(
+                "eq. 6.1 (L_f = 60 mm) at 80 km/h",
+                "g",
+                40.3,
+                0,
+                "the full-load worked example (40.3 g ↔ 60 mm) follows from the single-length fit",
+            ),
+            q(
+                "eq. 6.7 at 80 km/h, L_f = 60 mm",
+                "g",
+                40.3,
+                1,
+                "the printed compound polynomial does not reproduce its own example (I1)",
+            ),
+            q(
+                "eq. 6.7 inverted at 40.3 g, 80 km/h",
+                "mm",
+                60.0,
+                2,
+                "positive root of the printed eq. 6.7 (I1)",
+            ),
+            q(
+                "eq. 6.4 (L_f = 60 mm) at 80 km/h",
+                "g",
+                7.9,
+                3,
+                "the empty worked example",
+            ),
+            q(
+                "eq. 6.6 at 80 km/h, L_f = 60 mm",
+                "g",
+                7.9,
+                4,
+                "the printed v³ coefficient (4.13e-3) makes it ~1900 g (I2)",
+            ),
+            q(
+                "eq. 6.6 inverted at 7.9 g, 80 km/h",
+                "mm",
+                60.0,
+                5,
+                "no root in 1-200 mm: NaN (I2)",
+            ),
+            q(
+                "eq. 6.2 v² coefficient at L_f = 60 mm",
+                "-",
+                0.0039,
+                6,
+                "against eq. 6.1's 0.0039: 3-digit coefficients cancel (I1)",
+            ),
+            q(
+                "eq. 6.2 v coefficient at L_f = 60 mm",
+                "-",
+                0.324,
+                7,
+                "against eq. 6.1's 0.324 (I1)",
+            ),
+            q(
+                "simulated peak axle-box accel., full, 80 km/h, 60 mm",
+                "g",
+                40.3,
+                8,
+                "our core model, single flat on 1L, depth L²/16R",
+            ),
+            q(
+                "simulated peak axle-box accel., empty, 80 km/h, 60 mm",
+                "g",
+                7.9,
+                9,
+                "as above at 5 kN",
+            ),
         ],
     }
 }
@@ -39,7 +105,11 @@ fn root(f: impl Fn(f64) -> f64, target: f64) -> f64 {
             let (mut a, mut b) = (prev, l);
             for _ in 0..60 {
                 let m = 0.5 * (a + b);
-                if g(a) * g(m) <= 0.0 { b = m } else { a = m }
+                if g(a) * g(m) <= 0.0 {
+                    b = m
+                } else {
+                    a = m
+                }
             }
             return 0.5 * (a + b);
         }

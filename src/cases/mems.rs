@@ -5,7 +5,13 @@ use crate::mems::MemsParams;
 use crate::scenario::Settings;
 
 pub fn case() -> Case {
-    let q = |name, unit, thesis, i, note| Quantity { name, unit, thesis, read: Read::Value(i), note };
+    let q = |name, unit, thesis, i, note| Quantity {
+        name,
+        unit,
+        thesis,
+        read: Read::Value(i),
+        note,
+    };
     Case {
         name: "mems-design",
         source: "Sec. 7.4-7.6, Table 7.3, eq. 7.4-7.17",
@@ -34,7 +40,11 @@ pub fn case() -> Case {
 
 fn design(settings: Settings) -> Result<Vec<f64>> {
     let d = MemsParams::default().design()?;
-    let pull_in = if settings == Settings::Thesis { d.pull_in_voltage_one_finger_v } else { d.pull_in_voltage_v };
+    let pull_in = if settings == Settings::Thesis {
+        d.pull_in_voltage_one_finger_v
+    } else {
+        d.pull_in_voltage_v
+    };
     Ok(vec![
         d.spring_constant_total_n_m,
         d.proof_mass_kg,

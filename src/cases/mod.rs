@@ -115,28 +115,60 @@ pub fn sd_scenario(pad: &str, ballast: &str) -> String {
     )
 }
 
-fn impact_factor(r: &RunResult) -> f64 { r.summary.impact_factor }
-fn period_ms(r: &RunResult) -> f64 { r.summary.dominant_period_ms }
-fn loss_ms(r: &RunResult) -> f64 { r.summary.loss_of_contact_ms }
-fn peak_abs(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max(b.abs())) }
-fn peak_dev(v: &[f64]) -> f64 { v.iter().fold(0.0_f64, |a, b| a.max((b - v[0]).abs())) }
-fn mm(v: f64) -> f64 { v * 1e3 }
+fn impact_factor(r: &RunResult) -> f64 {
+    r.summary.impact_factor
+}
+fn period_ms(r: &RunResult) -> f64 {
+    r.summary.dominant_period_ms
+}
+fn loss_ms(r: &RunResult) -> f64 {
+    r.summary.loss_of_contact_ms
+}
+fn peak_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0_f64, |a, b| a.max(b.abs()))
+}
+fn peak_dev(v: &[f64]) -> f64 {
+    v.iter().fold(0.0_f64, |a, b| a.max((b - v[0]).abs()))
+}
+fn mm(v: f64) -> f64 {
+    v * 1e3
+}
 
 /// Settling time (ms after the strike) of the flat's effect: the last time the difference between the
 /// run and the same run without flats exceeds 5 % of its largest value (N9). The reference removes
 /// the moving-load and sleeper-passing response, which never settles.
 fn settling_ms(r: &RunResult, reference: &RunResult, channel: &str) -> f64 {
-    let (t, y, y0) = (r.series.col("t_s"), r.series.col(channel), reference.series.col(channel));
+    let (t, y, y0) = (
+        r.series.col("t_s"),
+        r.series.col(channel),
+        reference.series.col(channel),
+    );
     let t0 = r.summary.strike_time_s;
     let d: Vec<f64> = y.iter().zip(y0).map(|(a, b)| a - b).collect();
     let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= t0).collect();
     let peak = after.iter().fold(0.0_f64, |m, &i| m.max(d[i].abs()));
-    after.iter().rev().find(|&&i| d[i].abs() > 0.05 * peak).map_or(0.0, |&i| (t[i] - t0) * 1e3)
+    after
+        .iter()
+        .rev()
+        .find(|&&i| d[i].abs() > 0.05 * peak)
+        .map_or(0.0, |&i| (t[i] - t0) * 1e3)
 }
 
 fn sec43() -> Vec<Quantity> {
-    let q = |name, unit, thesis, extract: Extract, note| Quantity { name, unit, thesis, read: Read::Run(extract), note };
-    let qr = |name, unit, thesis, extract: fn(&RunResult, &RunResult) -> f64, note| Quantity { name, unit, thesis, read: Read::RunAndReference(extract), note };
+    let q = |name, unit, thesis, extract: Extract, note| Quantity {
+        name,
+        unit,
+        thesis,
+        read: Read::Run(extract),
+        note,
+    };
+    let qr = |name, unit, thesis, extract: fn(&RunResult, &RunResult) -> f64, note| Quantity {
+        name,
+        unit,
+        thesis,
+        read: Read::RunAndReference(extract),
+        note,
+    };
     vec![
         q("static wheel 1L displacement", "mm", 1.15, |r| mm(r.series.col("wheel_disp_1L_m")[0]), "Fig 4.4a steady deflection"),
         q("max wheel 1L displacement", "mm", 1.24, |r| mm(r.series.col("wheel_disp_1L_m").iter().cloned().fold(f64::MIN, f64::max)), "Fig 4.4a"),
@@ -175,12 +207,36 @@ fn sec43() -> Vec<Quantity> {
 /// All built-in cases.
 pub fn registry() -> Vec<Case> {
     let sd = |name, pad, ballast, thesis_if: f64, fig| {
-        let mut quantities = vec![Quantity { name: "impact factor", unit: "-", thesis: thesis_if, read: Read::Run(impact_factor), note: fig }];
+        let mut quantities = vec![Quantity {
+            name: "impact factor",
+            unit: "-",
+            thesis: thesis_if,
+            read: Read::Run(impact_factor),
+            note: fig,
+        }];
         if pad == "nonlinear" && ballast == "nonlinear" {
-            quantities.push(Quantity { name: "dominant period", unit: "ms", thesis: 4.1, read: Read::Run(period_ms), note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike" });
-            quantities.push(Quantity { name: "loss of contact", unit: "ms", thesis: 2.7, read: Read::Run(loss_ms), note: "Fig 4.1" });
+            quantities.push(Quantity {
+                name: "dominant period",
+                unit: "ms",
+                thesis: 4.1,
+                read: Read::Run(period_ms),
+                note: "Fig 4.1: spectral peak (100–3000 Hz) of P(t) in 30 ms after the strike",
+            });
+            quantities.push(Quantity {
+                name: "loss of contact",
+                unit: "ms",
+                thesis: 2.7,
+                read: Read::Run(loss_ms),
+                note: "Fig 4.1",
+            });
         }
-        Case { name, source: "Sec. 4.2, Table 4.1, Fig 4.1", compute: Compute::Run(sd_scenario(pad, ballast)), quantities, tolerance_pct: 10.0 }
+        Case {
+            name,
+            source: "Sec. 4.2, Table 4.1, Fig 4.1",
+            compute: Compute::Run(sd_scenario(pad, ballast)),
+            quantities,
+            tolerance_pct: 10.0,
+        }
     };
     let mut cases = beam::cases();
     cases.extend([
@@ -211,13 +267,25 @@ pub fn registry() -> Vec<Case> {
 /// A chapter 5 multiple-flat case at 100 km/h and 103 kN on the sec. 4.3 vehicle and track.
 fn multi_flat(name: &'static str, flats: &str, quantities: Vec<Quantity>) -> Case {
     let scenario = format!("vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\nduration_s = 0.09\n{flats}");
-    Case { name, source: "Ch. 5, Figs 5.1-5.20", compute: Compute::Run(scenario), quantities, tolerance_pct: 10.0 }
+    Case {
+        name,
+        source: "Ch. 5, Figs 5.1-5.20",
+        compute: Compute::Run(scenario),
+        quantities,
+        tolerance_pct: 10.0,
+    }
 }
 
 /// Peak |acceleration| of a wheel in [t₁, t₂] s.
 fn peak_accel_g(r: &RunResult, wheel: &str, t1: f64, t2: f64) -> f64 {
-    let (t, a) = (r.series.col("t_s"), r.series.col(&format!("wheel_acc_{wheel}_m_s2")));
-    (0..t.len()).filter(|&i| t[i] >= t1 && t[i] < t2).fold(0.0_f64, |m, i| m.max(a[i].abs())) / crate::units::STANDARD_GRAVITY_M_S2
+    let (t, a) = (
+        r.series.col("t_s"),
+        r.series.col(&format!("wheel_acc_{wheel}_m_s2")),
+    );
+    (0..t.len())
+        .filter(|&i| t[i] >= t1 && t[i] < t2)
+        .fold(0.0_f64, |m, i| m.max(a[i].abs()))
+        / crate::units::STANDARD_GRAVITY_M_S2
 }
 
 /// Second strike of the 45° flat: R φ / v after the first (R = 0.475 m, v = 100 km/h).
@@ -234,22 +302,69 @@ fn two_flats_45() -> Vec<Quantity> {
         peak_accel_g(r, "1L", t0 - 0.4 * SECOND_STRIKE_S, t0 + SECOND_STRIKE_S)
     }
     vec![
-        Quantity { name: "leading flat peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(lead), note: N },
-        Quantity { name: "trailing flat peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(trail), note: N },
-        Quantity { name: "trailing / leading peak", unit: "-", thesis: f64::NAN, read: Read::Run(|r| trail(r) / lead(r)), note: N },
+        Quantity {
+            name: "leading flat peak 1L acceleration",
+            unit: "g",
+            thesis: f64::NAN,
+            read: Read::Run(lead),
+            note: N,
+        },
+        Quantity {
+            name: "trailing flat peak 1L acceleration",
+            unit: "g",
+            thesis: f64::NAN,
+            read: Read::Run(trail),
+            note: N,
+        },
+        Quantity {
+            name: "trailing / leading peak",
+            unit: "-",
+            thesis: f64::NAN,
+            read: Read::Run(|r| trail(r) / lead(r)),
+            note: N,
+        },
     ]
 }
 
 fn pair(a: &'static str, b: &'static str) -> Vec<Quantity> {
-    const N: &str = "Ch. 5 prints no value for this case ('[withheld]' in the text): regression row";
+    const N: &str =
+        "Ch. 5 prints no value for this case ('[withheld]' in the text): regression row";
     let (fa, fb): (Extract, Extract) = match (a, b) {
-        ("1L", "1R") => (|r| r.summary.peak_wheel_accel_g["1L"], |r| r.summary.peak_wheel_accel_g["1R"]),
-        _ => (|r| r.summary.peak_wheel_accel_g["1L"], |r| r.summary.peak_wheel_accel_g["2L"]),
+        ("1L", "1R") => (
+            |r| r.summary.peak_wheel_accel_g["1L"],
+            |r| r.summary.peak_wheel_accel_g["1R"],
+        ),
+        _ => (
+            |r| r.summary.peak_wheel_accel_g["1L"],
+            |r| r.summary.peak_wheel_accel_g["2L"],
+        ),
     };
     vec![
-        Quantity { name: "peak 1L acceleration", unit: "g", thesis: f64::NAN, read: Read::Run(fa), note: N },
-        Quantity { name: if b == "1R" { "peak 1R acceleration" } else { "peak 2L acceleration" }, unit: "g", thesis: f64::NAN, read: Read::Run(fb), note: N },
-        Quantity { name: "impact factor", unit: "-", thesis: f64::NAN, read: Read::Run(impact_factor), note: N },
+        Quantity {
+            name: "peak 1L acceleration",
+            unit: "g",
+            thesis: f64::NAN,
+            read: Read::Run(fa),
+            note: N,
+        },
+        Quantity {
+            name: if b == "1R" {
+                "peak 1R acceleration"
+            } else {
+                "peak 2L acceleration"
+            },
+            unit: "g",
+            thesis: f64::NAN,
+            read: Read::Run(fb),
+            note: N,
+        },
+        Quantity {
+            name: "impact factor",
+            unit: "-",
+            thesis: f64::NAN,
+            read: Read::Run(impact_factor),
+            note: N,
+        },
     ]
 }
 
@@ -269,8 +384,16 @@ pub fn values(case: &Case, settings: Settings) -> Result<(Vec<f64>, Option<RunRe
         Compute::Run(_) => None,
         Compute::Direct(f) => Some(f(settings)?),
     };
-    let sim = if direct.is_none() { Some(run_case(case, settings)?) } else { None };
-    let reference = if case.quantities.iter().any(|q| matches!(q.read, Read::RunAndReference(_))) {
+    let sim = if direct.is_none() {
+        Some(run_case(case, settings)?)
+    } else {
+        None
+    };
+    let reference = if case
+        .quantities
+        .iter()
+        .any(|q| matches!(q.read, Read::RunAndReference(_)))
+    {
         let mut sc = Scenario::from_toml(case.scenario().expect("simulation case"), case.name)?;
         sc.settings = settings;
         // Same timeline without the flats: keep the reference wheel and the duration.
@@ -285,7 +408,9 @@ pub fn values(case: &Case, settings: Settings) -> Result<(Vec<f64>, Option<RunRe
         .iter()
         .map(|q| match (&q.read, &sim, &direct) {
             (Read::Run(f), Some(r), _) => f(r),
-            (Read::RunAndReference(f), Some(r), _) => f(r, reference.as_ref().expect("reference run")),
+            (Read::RunAndReference(f), Some(r), _) => {
+                f(r, reference.as_ref().expect("reference run"))
+            }
             (Read::Value(i), _, Some(v)) => v[*i],
             _ => unreachable!("case `{}` mixes run and value quantities", case.name),
         })
@@ -333,6 +458,9 @@ pub fn evaluate(case: &Case, converged: bool) -> Result<Evaluation> {
             }
         })
         .collect();
-    let runs = [(Settings::Thesis, run_t), (Settings::Converged, run_c)].into_iter().filter_map(|(s, r)| r.map(|r| (s, r))).collect();
+    let runs = [(Settings::Thesis, run_t), (Settings::Converged, run_c)]
+        .into_iter()
+        .filter_map(|(s, r)| r.map(|r| (s, r)))
+        .collect();
     Ok(Evaluation { rows, runs })
 }

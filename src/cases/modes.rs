@@ -9,11 +9,23 @@ use crate::vehicle::VehicleParams;
 use crate::vehicle_modes::{vehicle_modes, MatrixSource};
 
 pub fn vehicle() -> Case {
-    Case { name: "vehicle-modes", source: "Sec. 3.6.1, Table 3.1, Table 3.2", compute: Compute::Direct(vehicle_table_3_2), tolerance_pct: 1.0, quantities: table_3_2() }
+    Case {
+        name: "vehicle-modes",
+        source: "Sec. 3.6.1, Table 3.1, Table 3.2",
+        compute: Compute::Direct(vehicle_table_3_2),
+        tolerance_pct: 1.0,
+        quantities: table_3_2(),
+    }
 }
 
 pub fn track() -> Case {
-    Case { name: "track-modes", source: "Sec. 3.6.2, Table 3.3, Fig 3.6", compute: Compute::Direct(track_fig_3_6), tolerance_pct: 1.0, quantities: fig_3_6() }
+    Case {
+        name: "track-modes",
+        source: "Sec. 3.6.2, Table 3.3, Fig 3.6",
+        compute: Compute::Direct(track_fig_3_6),
+        tolerance_pct: 1.0,
+        quantities: fig_3_6(),
+    }
 }
 
 /// Table 3.2: (natural Hz, damped Hz, dominant mode as printed).
@@ -37,35 +49,89 @@ fn table_3_2() -> Vec<Quantity> {
     const NOTE: &str = "Table 3.2; our mode nearest in natural frequency. Thesis settings = K_v, C_v as printed (sign-flipped); converged = consistent matrices (V9)";
     let mut q: Vec<Quantity> = Vec::new();
     for (i, (hz, damped, name)) in TABLE_3_2.iter().enumerate() {
-        q.push(Quantity { name, unit: "Hz", thesis: *hz, read: Read::Value(2 * i), note: NOTE });
-        q.push(Quantity { name: "  damped", unit: "Hz", thesis: *damped, read: Read::Value(2 * i + 1), note: NOTE });
+        q.push(Quantity {
+            name,
+            unit: "Hz",
+            thesis: *hz,
+            read: Read::Value(2 * i),
+            note: NOTE,
+        });
+        q.push(Quantity {
+            name: "  damped",
+            unit: "Hz",
+            thesis: *damped,
+            read: Read::Value(2 * i + 1),
+            note: NOTE,
+        });
     }
     q
 }
 
 fn vehicle_table_3_2(settings: Settings) -> Result<Vec<f64>> {
-    let source = if settings == Settings::Thesis { MatrixSource::Printed } else { MatrixSource::Consistent };
-    let modes = vehicle_modes(&VehicleParams::freight(), 103e3, HERTZ_CONSTANT_N_M15, source)?;
+    let source = if settings == Settings::Thesis {
+        MatrixSource::Printed
+    } else {
+        MatrixSource::Consistent
+    };
+    let modes = vehicle_modes(
+        &VehicleParams::freight(),
+        103e3,
+        HERTZ_CONSTANT_N_M15,
+        source,
+    )?;
     Ok(TABLE_3_2
         .iter()
         .flat_map(|(hz, _, _)| {
-            let m = modes.iter().min_by(|a, b| (a.hz - hz).abs().total_cmp(&(b.hz - hz).abs())).expect("17 modes");
+            let m = modes
+                .iter()
+                .min_by(|a, b| (a.hz - hz).abs().total_cmp(&(b.hz - hz).abs()))
+                .expect("17 modes");
             [m.hz, m.damped_hz]
         })
         .collect())
 }
 
 /// Fig 3.6: the first 10 track frequencies (Hz).
-const FIG_3_6: [f64; 10] = [161.54, 165.68, 175.86, 179.84, 187.80, 193.53, 201.49, 206.10, 213.26, 218.52];
+const FIG_3_6: [f64; 10] = [
+    161.54, 165.68, 175.86, 179.84, 187.80, 193.53, 201.49, 206.10, 213.26, 218.52,
+];
 
 fn fig_3_6() -> Vec<Quantity> {
-    const NAMES: [&str; 10] = ["track mode 1", "track mode 2", "track mode 3", "track mode 4", "track mode 5", "track mode 6", "track mode 7", "track mode 8", "track mode 9", "track mode 10"];
+    const NAMES: [&str; 10] = [
+        "track mode 1",
+        "track mode 2",
+        "track mode 3",
+        "track mode 4",
+        "track mode 5",
+        "track mode 6",
+        "track mode 7",
+        "track mode 8",
+        "track mode 9",
+        "track mode 10",
+    ];
     const NOTE: &str = "Fig 3.6; dynamic stiffness + Wittrick–Williams, pinned 60 m rail on 100 sleepers. Thesis settings = K_s of eq. 3.130 under the sleeper, converged = K_b. No reading tried reproduces it (T14)";
-    FIG_3_6.iter().zip(NAMES).enumerate().map(|(i, (hz, name))| Quantity { name, unit: "Hz", thesis: *hz, read: Read::Value(i), note: NOTE }).collect()
+    FIG_3_6
+        .iter()
+        .zip(NAMES)
+        .enumerate()
+        .map(|(i, (hz, name))| Quantity {
+            name,
+            unit: "Hz",
+            thesis: *hz,
+            read: Read::Value(i),
+            note: NOTE,
+        })
+        .collect()
 }
 
 fn track_fig_3_6(settings: Settings) -> Result<Vec<f64>> {
-    let reading = if settings == Settings::Thesis { SupportReading::PrintedKs } else { SupportReading::Ballast };
-    dsm_frequencies(&TrackEigenModel::new(&TrackParams::thesis_4_3(), None, reading)?, FIG_3_6.len())
+    let reading = if settings == Settings::Thesis {
+        SupportReading::PrintedKs
+    } else {
+        SupportReading::Ballast
+    };
+    dsm_frequencies(
+        &TrackEigenModel::new(&TrackParams::thesis_4_3(), None, reading)?,
+        FIG_3_6.len(),
+    )
 }
-

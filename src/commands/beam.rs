@@ -25,8 +25,16 @@ pub struct Foundation {
 impl Foundation {
     fn beam(&self) -> BeamParams {
         let b = BeamParams::table_2_1();
-        let b = BeamParams { foundation_n_m2: self.kf_scale * b.foundation_n_m2, shear_n: self.k1_scale * b.shear_n, ..b };
-        if self.winkler { b.winkler() } else { b }
+        let b = BeamParams {
+            foundation_n_m2: self.kf_scale * b.foundation_n_m2,
+            shear_n: self.k1_scale * b.shear_n,
+            ..b
+        };
+        if self.winkler {
+            b.winkler()
+        } else {
+            b
+        }
     }
 }
 
@@ -77,10 +85,36 @@ pub enum Beam {
 
 pub fn run(cmd: &Beam) -> Result<()> {
     match cmd {
-        Beam::Load { speed_ratio, damping_ratio, foundation, json, out } => load(foundation.beam(), *speed_ratio, *damping_ratio, *json, out.as_ref()),
-        Beam::Mass { speed_kmh, length_m, modes, damping_ratio, foundation, json, out } => {
-            mass(foundation.beam(), *speed_kmh, *length_m, *modes, *damping_ratio, *json, out.as_ref())
-        }
+        Beam::Load {
+            speed_ratio,
+            damping_ratio,
+            foundation,
+            json,
+            out,
+        } => load(
+            foundation.beam(),
+            *speed_ratio,
+            *damping_ratio,
+            *json,
+            out.as_ref(),
+        ),
+        Beam::Mass {
+            speed_kmh,
+            length_m,
+            modes,
+            damping_ratio,
+            foundation,
+            json,
+            out,
+        } => mass(
+            foundation.beam(),
+            *speed_kmh,
+            *length_m,
+            *modes,
+            *damping_ratio,
+            *json,
+            out.as_ref(),
+        ),
         Beam::Dmf { out, foundation } => dmf_curves(foundation.beam(), out),
     }
 }
@@ -100,26 +134,70 @@ fn load(b: BeamParams, r: f64, z: f64, as_json: bool, out: Option<&PathBuf>) -> 
         let s = SteadyState::new(&b, v, z * b.critical_damping_n_s_m2())?;
         let lam = b.lambda();
         let xl: Vec<f64> = (0..=2000).map(|i| -10.0 + 0.01 * i as f64).collect();
-        let rows: Vec<[f64; 4]> = xl.iter().map(|&x| [x, s.deflection_m(x / lam) / w_st, s.moment_n_m(x / lam) / m_st, s.shear_n(x / lam) / t_st]).collect();
-        let mut csv = String::from("xi_lambda,w_over_w_static,moment_over_static,shear_over_static\n");
+        let rows: Vec<[f64; 4]> = xl
+            .iter()
+            .map(|&x| {
+                [
+                    x,
+                    s.deflection_m(x / lam) / w_st,
+                    s.moment_n_m(x / lam) / m_st,
+                    s.shear_n(x / lam) / t_st,
+                ]
+            })
+            .collect();
+        let mut csv =
+            String::from("xi_lambda,w_over_w_static,moment_over_static,shear_over_static\n");
         for r in &rows {
             csv.push_str(&format!("{},{},{},{}\n", r[0], r[1], r[2], r[3]));
         }
         write(&dir.join("curves.csv"), &csv)?;
-        for (i, (name, label)) in [("deflection", "w / w_st (down +)"), ("moment", "M / M_st"), ("shear", "T / T_st")].iter().enumerate() {
+        for (i, (name, label)) in [
+            ("deflection", "w / w_st (down +)"),
+            ("moment", "M / M_st"),
+            ("shear", "T / T_st"),
+        ]
+        .iter()
+        .enumerate()
+        {
             let ys = vec![(*name, rows.iter().map(|r| r[i + 1]).collect())];
-            lines(&dir.join(format!("{name}.svg")), &format!("v/v_cr = {r}, c/c_cr = {z}"), "ξλ", label, &xl, &ys)?;
+            lines(
+                &dir.join(format!("{name}.svg")),
+                &format!("v/v_cr = {r}, c/c_cr = {z}"),
+                "ξλ",
+                label,
+                &xl,
+                &ys,
+            )?;
         }
     }
     print_summary(&summary, as_json);
     Ok(())
 }
 
-fn mass(b: BeamParams, v_kmh: f64, l: f64, modes: usize, z: f64, as_json: bool, out: Option<&PathBuf>) -> Result<()> {
+fn mass(
+    b: BeamParams,
+    v_kmh: f64,
+    l: f64,
+    modes: usize,
+    z: f64,
+    as_json: bool,
+    out: Option<&PathBuf>,
+) -> Result<()> {
     let (w_st, m_st, _) = static_maxima(&b)?;
-    let base = Traverse { beam: b, length_m: l, modes, damping_n_s_m2: z * b.critical_damping_n_s_m2(), speed_m_s: kmh_to_m_s(v_kmh), mover: Mover::Load };
+    let base = Traverse {
+        beam: b,
+        length_m: l,
+        modes,
+        damping_n_s_m2: z * b.critical_damping_n_s_m2(),
+        speed_m_s: kmh_to_m_s(v_kmh),
+        mover: Mover::Load,
+    };
     let load = base.run(2000)?;
-    let mass = Traverse { mover: Mover::Mass, ..base }.run(2000)?;
+    let mass = Traverse {
+        mover: Mover::Mass,
+        ..base
+    }
+    .run(2000)?;
     let summary = json!({
         "speed_kmh": v_kmh, "speed_ratio": kmh_to_m_s(v_kmh) / b.critical_speed_m_s(), "v_cr_kmh": m_s_to_kmh(b.critical_speed_m_s()),
         "length_m": l, "modes": modes,
@@ -130,14 +208,38 @@ fn mass(b: BeamParams, v_kmh: f64, l: f64, modes: usize, z: f64, as_json: bool, 
         create_dir(dir)?;
         let mut csv = String::from("t_s,x_m,load_w_over_static,load_moment_over_static,mass_w_over_static,mass_moment_over_static\n");
         for (a, m) in load.history.iter().zip(&mass.history) {
-            csv.push_str(&format!("{},{},{},{},{},{}\n", a[0], a[1], a[2] / w_st, a[3] / m_st, m[2] / w_st, m[3] / m_st));
+            csv.push_str(&format!(
+                "{},{},{},{},{},{}\n",
+                a[0],
+                a[1],
+                a[2] / w_st,
+                a[3] / m_st,
+                m[2] / w_st,
+                m[3] / m_st
+            ));
         }
         write(&dir.join("history.csv"), &csv)?;
         let x: Vec<f64> = load.history.iter().map(|h| h[1]).collect();
         for (i, name) in [(2, "deflection"), (3, "moment")] {
             let st = if i == 2 { w_st } else { m_st };
-            let ys = vec![("moving load", load.history.iter().map(|h| h[i] / st).collect()), ("moving mass", mass.history.iter().map(|h| h[i] / st).collect())];
-            lines(&dir.join(format!("{name}.svg")), &format!("{v_kmh} km/h, l = {l} m, {modes} modes"), "load position (m)", &format!("{name} under the load / static"), &x, &ys)?;
+            let ys = vec![
+                (
+                    "moving load",
+                    load.history.iter().map(|h| h[i] / st).collect(),
+                ),
+                (
+                    "moving mass",
+                    mass.history.iter().map(|h| h[i] / st).collect(),
+                ),
+            ];
+            lines(
+                &dir.join(format!("{name}.svg")),
+                &format!("{v_kmh} km/h, l = {l} m, {modes} modes"),
+                "load position (m)",
+                &format!("{name} under the load / static"),
+                &x,
+                &ys,
+            )?;
         }
     }
     print_summary(&summary, as_json);
@@ -155,17 +257,49 @@ fn dmf_curves(b: BeamParams, dir: &PathBuf) -> Result<()> {
         let mut c = Vec::new();
         for &r in &ratios {
             let d = dmf(&b, r, z)?;
-            csv.push_str(&format!("{r},{z},{},{},{},{},{},{}\n", d.deflection, d.deflection_under, d.settlement_behind, d.uplift_ahead, d.moment, d.moment_under));
-            c.push([d.deflection_under, d.moment_under, d.settlement_behind, d.uplift_ahead]);
+            csv.push_str(&format!(
+                "{r},{z},{},{},{},{},{},{}\n",
+                d.deflection,
+                d.deflection_under,
+                d.settlement_behind,
+                d.uplift_ahead,
+                d.moment,
+                d.moment_under
+            ));
+            c.push([
+                d.deflection_under,
+                d.moment_under,
+                d.settlement_behind,
+                d.uplift_ahead,
+            ]);
         }
         curves.push(c);
     }
     write(&dir.join("dmf.csv"), &csv)?;
-    let figs = [("fig2_16_deflection_under", "deflection under the load"), ("fig2_17_moment_under", "moment under the load"), ("fig2_18_settlement_behind", "settlement behind the load"), ("fig2_19_uplift_ahead", "uplift ahead of the load")];
-    let labels: Vec<String> = DMF_DAMPING.iter().map(|z| format!("c/c_cr = {z}")).collect();
+    let figs = [
+        ("fig2_16_deflection_under", "deflection under the load"),
+        ("fig2_17_moment_under", "moment under the load"),
+        ("fig2_18_settlement_behind", "settlement behind the load"),
+        ("fig2_19_uplift_ahead", "uplift ahead of the load"),
+    ];
+    let labels: Vec<String> = DMF_DAMPING
+        .iter()
+        .map(|z| format!("c/c_cr = {z}"))
+        .collect();
     for (k, (file, title)) in figs.iter().enumerate() {
-        let ys: Vec<(&str, Vec<f64>)> = labels.iter().zip(&curves).map(|(l, c)| (l.as_str(), c.iter().map(|v| v[k].min(20.0)).collect())).collect();
-        lines(&dir.join(format!("{file}.svg")), &format!("DMF: {title}"), "v / v_cr", "DMF (clipped at 20)", &ratios, &ys)?;
+        let ys: Vec<(&str, Vec<f64>)> = labels
+            .iter()
+            .zip(&curves)
+            .map(|(l, c)| (l.as_str(), c.iter().map(|v| v[k].min(20.0)).collect()))
+            .collect();
+        lines(
+            &dir.join(format!("{file}.svg")),
+            &format!("DMF: {title}"),
+            "v / v_cr",
+            "DMF (clipped at 20)",
+            &ratios,
+            &ys,
+        )?;
     }
     eprintln!("DMF curves written to {}", dir.display());
     Ok(())
@@ -173,7 +307,10 @@ fn dmf_curves(b: BeamParams, dir: &PathBuf) -> Result<()> {
 
 fn print_summary(v: &serde_json::Value, as_json: bool) {
     if as_json {
-        println!("{}", serde_json::to_string_pretty(v).expect("summary serialises"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(v).expect("summary serialises")
+        );
     } else {
         for (k, x) in v.as_object().expect("object") {
             println!("{k:32} {x}");

@@ -17,10 +17,22 @@ pub struct Cosim {
 
 pub fn run(c: &Cosim) -> Result<()> {
     let all = cases::registry();
-    let case = all.iter().find(|k| k.name == c.case).ok_or_else(|| InputError::Invalid { field: "--case".into(), reason: format!("unknown case `{}`", c.case) })?;
-    let text = case.scenario().ok_or_else(|| InputError::Invalid { field: "--case".into(), reason: "not a simulation case".into() })?;
+    let case = all
+        .iter()
+        .find(|k| k.name == c.case)
+        .ok_or_else(|| InputError::Invalid {
+            field: "--case".into(),
+            reason: format!("unknown case `{}`", c.case),
+        })?;
+    let text = case.scenario().ok_or_else(|| InputError::Invalid {
+        field: "--case".into(),
+        reason: "not a simulation case".into(),
+    })?;
     let (cfg, opts) = Scenario::from_toml(text, case.name)?.build()?;
-    println!("case {} (thesis settings; errors against the monolithic run at the same internal step)\n", case.name);
+    println!(
+        "case {} (thesis settings; errors against the monolithic run at the same internal step)\n",
+        case.name
+    );
     print!("{}", error_table(&cfg, &opts, &c.steps)?);
     Ok(())
 }

@@ -7,7 +7,6 @@ use railfmu::plot::lines;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
-
 #[derive(Subcommand)]
 pub enum Indicator {
     /// Run the calibration sweep (speed × flat length × load) in parallel: DIR/sweep.csv.
@@ -44,7 +43,14 @@ pub fn run(cmd: &Indicator) -> Result<()> {
     match cmd {
         Indicator::Calibrate { sweep, out, jobs } => crate::run_sweep(sweep, out, *jobs, None),
         Indicator::Fit { dir } => fit(dir),
-        Indicator::Estimate { accel_g, speed_kmh, load, fit, limit, json } => estimate(*accel_g, *speed_kmh, load, fit.as_deref(), limit, *json),
+        Indicator::Estimate {
+            accel_g,
+            speed_kmh,
+            load,
+            fit,
+            limit,
+            json,
+        } => estimate(*accel_g, *speed_kmh, load, fit.as_deref(), limit, *json),
     }
 }
 
@@ -53,24 +59,50 @@ pub fn read_samples(path: &Path) -> Result<(Vec<Sample>, Vec<Sample>)> {
     let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).ok_or_else(|| InputError::Invalid { field: path.display().to_string(), reason: format!("no `{name}` column") });
-    let (iv, il, ip, ia, ie) = (col("speed_kmh")?, col("flat_length_mm")?, col("load_kn")?, col("peak_wheel_accel_g")?, col("error")?);
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .ok_or_else(|| InputError::Invalid {
+                field: path.display().to_string(),
+                reason: format!("no `{name}` column"),
+            })
+    };
+    let (iv, il, ip, ia, ie) = (
+        col("speed_kmh")?,
+        col("flat_length_mm")?,
+        col("load_kn")?,
+        col("peak_wheel_accel_g")?,
+        col("error")?,
+    );
     let (mut full, mut empty) = (Vec::new(), Vec::new());
     for (n, line) in lines.enumerate() {
         let f: Vec<&str> = line.split(',').collect();
-        let bad = |reason: String| InputError::Invalid { field: format!("{}:{}", path.display(), n + 2), reason };
+        let bad = |reason: String| InputError::Invalid {
+            field: format!("{}:{}", path.display(), n + 2),
+            reason,
+        };
         if f.len() <= ie.max(ia) {
             return Err(bad("short row".into()).into());
         }
         if !f[ie].is_empty() {
             return Err(bad(format!("the run failed: {}", f[ie..].join(","))).into());
         }
-        let num = |i: usize| f[i].parse::<f64>().map_err(|e| bad(format!("`{}`: {e}", f[i])));
-        let s = Sample { speed_kmh: num(iv)?, flat_length_mm: num(il)?, peak_accel_g: num(ia)? };
+        let num = |i: usize| {
+            f[i].parse::<f64>()
+                .map_err(|e| bad(format!("`{}`: {e}", f[i])))
+        };
+        let s = Sample {
+            speed_kmh: num(iv)?,
+            flat_length_mm: num(il)?,
+            peak_accel_g: num(ia)?,
+        };
         match num(ip)? {
             p if p == LoadCase::Full.static_wheel_load_kn() => full.push(s),
             p if p == LoadCase::Empty.static_wheel_load_kn() => empty.push(s),
-            p => return Err(bad(format!("load {p} kN is neither full (103) nor empty (5)")).into()),
+            p => {
+                return Err(bad(format!("load {p} kN is neither full (103) nor empty (5)")).into())
+            }
         }
     }
     Ok((full, empty))
@@ -78,8 +110,14 @@ pub fn read_samples(path: &Path) -> Result<(Vec<Sample>, Vec<Sample>)> {
 
 fn fit(dir: &Path) -> Result<()> {
     let (full, empty) = read_samples(&dir.join("sweep.csv"))?;
-    let fits = Fits { full: Fit::calibrate(LoadCase::Full, &full)?, empty: Fit::calibrate(LoadCase::Empty, &empty)? };
-    write(&dir.join("fit.json"), &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"))?;
+    let fits = Fits {
+        full: Fit::calibrate(LoadCase::Full, &full)?,
+        empty: Fit::calibrate(LoadCase::Empty, &empty)?,
+    };
+    write(
+        &dir.join("fit.json"),
+        &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"),
+    )?;
     for (f, data, name) in [(&fits.full, &full, "full"), (&fits.empty, &empty, "empty")] {
         println!(
             "{name}: {} samples, R² = {:.5}, rms {:.3} g, max {:.3} g; cond(AᵀA) scaled {:.3e}, monomial {:.3e}",
@@ -91,18 +129,39 @@ fn fit(dir: &Path) -> Result<()> {
         let v: Vec<f64> = (0..=140).map(f64::from).collect();
         let mut ys: Vec<(String, Vec<f64>)> = Vec::new();
         for &l in &lengths {
-            ys.push((format!("fit {l} mm"), v.iter().map(|&v| f.peak_in(Basis::ThesisMonomials, v, l)).collect()));
+            ys.push((
+                format!("fit {l} mm"),
+                v.iter()
+                    .map(|&v| f.peak_in(Basis::ThesisMonomials, v, l))
+                    .collect(),
+            ));
         }
         let ys: Vec<(&str, Vec<f64>)> = ys.iter().map(|(n, y)| (n.as_str(), y.clone())).collect();
-        lines(&dir.join(format!("fit_{name}.svg")), &format!("Indicator fit, {name} load"), "v (km/h)", "peak axle-box acceleration (g)", &v, &ys)?;
+        lines(
+            &dir.join(format!("fit_{name}.svg")),
+            &format!("Indicator fit, {name} load"),
+            "v (km/h)",
+            "peak axle-box acceleration (g)",
+            &v,
+            &ys,
+        )?;
     }
     eprintln!("wrote {}", dir.join("fit.json").display());
     Ok(())
 }
 
-fn estimate(accel_g: f64, v: f64, load: &str, fit: Option<&Path>, limit: &str, as_json: bool) -> Result<()> {
+fn estimate(
+    accel_g: f64,
+    v: f64,
+    load: &str,
+    fit: Option<&Path>,
+    limit: &str,
+    as_json: bool,
+) -> Result<()> {
     let fits = match fit {
-        Some(p) => Fits::from_json(&std::fs::read_to_string(p).map_err(io(format!("reading {}", p.display())))?)?,
+        Some(p) => Fits::from_json(
+            &std::fs::read_to_string(p).map_err(io(format!("reading {}", p.display())))?,
+        )?,
         None => Fits::committed()?,
     };
     let load = LoadCase::parse(load)?;
@@ -123,7 +182,22 @@ fn estimate(accel_g: f64, v: f64, load: &str, fit: Option<&Path>, limit: &str, a
     if as_json {
         println!("{}", serde_json::to_string_pretty(&out).expect("json"));
     } else {
-        println!("flat length {:.1} mm{} — {} ({} limit {} mm)", e.flat_length_mm, if e.ambiguous { format!(" (ambiguous: {:?})", e.roots_mm) } else { String::new() }, if out["alarm"] == true { "ALARM: remove the wheel" } else { "within limit" }, lim.name, lim.length_mm);
+        println!(
+            "flat length {:.1} mm{} — {} ({} limit {} mm)",
+            e.flat_length_mm,
+            if e.ambiguous {
+                format!(" (ambiguous: {:?})", e.roots_mm)
+            } else {
+                String::new()
+            },
+            if out["alarm"] == true {
+                "ALARM: remove the wheel"
+            } else {
+                "within limit"
+            },
+            lim.name,
+            lim.length_mm
+        );
     }
     Ok(())
 }

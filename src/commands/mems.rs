@@ -42,8 +42,12 @@ pub fn run(cmd: &Mems) -> Result<()> {
 }
 
 fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
-    let text = std::fs::read_to_string(input).map_err(io(format!("reading {}", input.display())))?;
-    let bad = |line: usize, reason: String| InputError::Invalid { field: format!("{}:{line}", input.display()), reason };
+    let text =
+        std::fs::read_to_string(input).map_err(io(format!("reading {}", input.display())))?;
+    let bad = |line: usize, reason: String| InputError::Invalid {
+        field: format!("{}:{line}", input.display()),
+        reason,
+    };
     let mut samples = Vec::new();
     for (n, line) in text.lines().enumerate().skip(1) {
         if line.trim().is_empty() {
@@ -53,7 +57,11 @@ fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
         if f.len() < 2 {
             return Err(bad(n + 1, "expected `t_s,accel_m_s2`".into()).into());
         }
-        let num = |s: &str| s.trim().parse::<f64>().map_err(|e| bad(n + 1, format!("`{s}`: {e}")));
+        let num = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|e| bad(n + 1, format!("`{s}`: {e}")))
+        };
         samples.push((num(f[0])?, num(f[1])?));
     }
     if samples.len() < 2 {
@@ -73,7 +81,14 @@ fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
             prev = t;
             r
         };
-        csv.push_str(&format!("{t},{a},{},{},{},{},{}\n", r.displacement_m, r.c1_f, r.c2_f, r.output_v, u8::from(r.on_stop)));
+        csv.push_str(&format!(
+            "{t},{a},{},{},{},{},{}\n",
+            r.displacement_m,
+            r.c1_f,
+            r.c2_f,
+            r.output_v,
+            u8::from(r.on_stop)
+        ));
     }
     match out {
         Some(p) => write(p, &csv),

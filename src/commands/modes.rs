@@ -50,33 +50,81 @@ struct Row {
 
 pub fn run(cmd: &Modes) -> Result<()> {
     match cmd {
-        Modes::Vehicle { preset, static_wheel_load_kn, printed_matrices, json } => {
+        Modes::Vehicle {
+            preset,
+            static_wheel_load_kn,
+            printed_matrices,
+            json,
+        } => {
             let v = VehicleParams::preset(preset)?;
-            let source = if *printed_matrices { MatrixSource::Printed } else { MatrixSource::Consistent };
-            let modes = vehicle_modes(&v, static_wheel_load_kn * 1e3, HERTZ_CONSTANT_N_M15, source)?;
+            let source = if *printed_matrices {
+                MatrixSource::Printed
+            } else {
+                MatrixSource::Consistent
+            };
+            let modes =
+                vehicle_modes(&v, static_wheel_load_kn * 1e3, HERTZ_CONSTANT_N_M15, source)?;
             if *json {
-                let rows: Vec<Row> = modes.iter().map(|m| Row { hz: m.hz, damped_hz: m.damped_hz, mode: m.mode.clone() }).collect();
-                println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise"));
+                let rows: Vec<Row> = modes
+                    .iter()
+                    .map(|m| Row {
+                        hz: m.hz,
+                        damped_hz: m.damped_hz,
+                        mode: m.mode.clone(),
+                    })
+                    .collect();
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&rows).expect("rows serialise")
+                );
             } else {
                 println!("| natural (Hz) | damped (Hz) | damping ratio | dominant motion |\n|---|---|---|---|");
                 for m in &modes {
-                    println!("| {:.4} | {:.4} | {:.4} | {} |", m.hz, m.damped_hz, m.damping_ratio, m.mode);
+                    println!(
+                        "| {:.4} | {:.4} | {:.4} | {} |",
+                        m.hz, m.damped_hz, m.damping_ratio, m.mode
+                    );
                 }
             }
         }
-        Modes::Track { preset, spans, count, printed_ks, json } => {
+        Modes::Track {
+            preset,
+            spans,
+            count,
+            printed_ks,
+            json,
+        } => {
             let t = TrackParams::preset(preset)?;
-            let reading = if *printed_ks { SupportReading::PrintedKs } else { SupportReading::Ballast };
+            let reading = if *printed_ks {
+                SupportReading::PrintedKs
+            } else {
+                SupportReading::Ballast
+            };
             let model = TrackEigenModel::new(&t, *spans, reading)?;
             let dsm = dsm_frequencies(&model, *count)?;
             if *json {
-                let rows: Vec<Row> = dsm.iter().enumerate().map(|(i, &f)| Row { hz: f, damped_hz: f, mode: format!("track mode {}", i + 1) }).collect();
-                println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise"));
+                let rows: Vec<Row> = dsm
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &f)| Row {
+                        hz: f,
+                        damped_hz: f,
+                        mode: format!("track mode {}", i + 1),
+                    })
+                    .collect();
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&rows).expect("rows serialise")
+                );
             } else {
                 let fe = fe_frequencies(&model, *count, 4)?;
                 println!("| mode | dynamic stiffness (Hz) | finite elements (Hz) | Δ% |\n|---|---|---|---|");
                 for (i, (a, b)) in dsm.iter().zip(&fe).enumerate() {
-                    println!("| {} | {a:.3} | {b:.3} | {:+.3} |", i + 1, 100.0 * (b / a - 1.0));
+                    println!(
+                        "| {} | {a:.3} | {b:.3} | {:+.3} |",
+                        i + 1,
+                        100.0 * (b / a - 1.0)
+                    );
                 }
             }
         }

@@ -18,9 +18,19 @@ fn snapshot_name(case: &str) -> String {
 #[test]
 fn every_case_matches_its_snapshot() {
     for (name, e) in evaluations() {
-        let mut text = String::from("quantity | unit | thesis | ours (thesis settings) | ours (converged) | status\n");
+        let mut text = String::from(
+            "quantity | unit | thesis | ours (thesis settings) | ours (converged) | status\n",
+        );
         for r in &e.rows {
-            text.push_str(&format!("{} | {} | {} | {} | {} | {}\n", r.quantity, r.unit, sig4(r.thesis), sig4(r.ours), r.ours_converged.map_or("–".into(), sig4), r.status.label()));
+            text.push_str(&format!(
+                "{} | {} | {} | {} | {} | {}\n",
+                r.quantity,
+                r.unit,
+                sig4(r.thesis),
+                sig4(r.ours),
+                r.ours_converged.map_or("–".into(), sig4),
+                r.status.label()
+            ));
         }
         insta::assert_snapshot!(snapshot_name(name), text);
     }
@@ -28,10 +38,20 @@ fn every_case_matches_its_snapshot() {
 
 #[test]
 fn fig41_and_sec43_histories_match_their_snapshots() {
-    for (name, e) in evaluations().iter().filter(|(n, _)| n.starts_with("sun-dhanasekar") || *n == "single-flat-100kmh") {
+    for (name, e) in evaluations()
+        .iter()
+        .filter(|(n, _)| n.starts_with("sun-dhanasekar") || *n == "single-flat-100kmh")
+    {
         for (s, r) in &e.runs {
-            let tag = if *s == Settings::Thesis { "thesis" } else { "converged" };
-            insta::assert_snapshot!(format!("{}__history_{tag}", snapshot_name(name)), report::history_csv(r, 0.5));
+            let tag = if *s == Settings::Thesis {
+                "thesis"
+            } else {
+                "converged"
+            };
+            insta::assert_snapshot!(
+                format!("{}__history_{tag}", snapshot_name(name)),
+                report::history_csv(r, 0.5)
+            );
         }
     }
 }
@@ -42,7 +62,11 @@ fn committed_report_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/REPORT.md");
     let committed = std::fs::read_to_string(path).unwrap_or_default();
     if fresh != committed {
-        let first = fresh.lines().zip(committed.lines()).position(|(a, b)| a != b).unwrap_or(fresh.lines().count().min(committed.lines().count()));
+        let first = fresh
+            .lines()
+            .zip(committed.lines())
+            .position(|(a, b)| a != b)
+            .unwrap_or(fresh.lines().count().min(committed.lines().count()));
         panic!(
             "validation/REPORT.md is stale (first difference at line {}): regenerate with `cargo run --release -- validate --report validation/REPORT.md`\n  fresh:     {}\n  committed: {}",
             first + 1,
@@ -58,7 +82,11 @@ fn every_thesis_value_has_a_row_with_a_reason_when_not_reproduced() {
         assert!(!e.rows.is_empty(), "{name} has no rows");
         for r in &e.rows {
             if r.status == railfmu::cases::Status::NotReproduced {
-                assert!(!r.note.is_empty(), "{name}: `{}` is not reproduced and gives no reason", r.quantity);
+                assert!(
+                    !r.note.is_empty(),
+                    "{name}: `{}` is not reproduced and gives no reason",
+                    r.quantity
+                );
             }
         }
     }

@@ -36,7 +36,11 @@ impl<M: Slave> Instance<M> {
     fn log(&self, status: fmi3Status, category: &str, message: &str) {
         if let Some(cb) = self.log {
             if self.logging_on || status != OK {
-                let (c, m) = (CString::new(category).unwrap_or_default(), CString::new(format!("{}: {message}", self.name.to_string_lossy())).unwrap_or_default());
+                let (c, m) = (
+                    CString::new(category).unwrap_or_default(),
+                    CString::new(format!("{}: {message}", self.name.to_string_lossy()))
+                        .unwrap_or_default(),
+                );
                 // SAFETY: the callback was given by the master for this instance.
                 unsafe { cb(self.env, status, c.as_ptr(), m.as_ptr()) };
             }
@@ -59,7 +63,11 @@ impl<M: Slave> Instance<M> {
 }
 
 /// Runs `f` on the instance behind `instance`, containing panics.
-unsafe fn with<M: Slave>(instance: fmi3Instance, function: &str, f: impl FnOnce(&mut Instance<M>) -> fmi3Status) -> fmi3Status {
+unsafe fn with<M: Slave>(
+    instance: fmi3Instance,
+    function: &str,
+    f: impl FnOnce(&mut Instance<M>) -> fmi3Status,
+) -> fmi3Status {
     if instance.is_null() {
         return ERROR;
     }
@@ -68,9 +76,17 @@ unsafe fn with<M: Slave>(instance: fmi3Instance, function: &str, f: impl FnOnce(
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s,
         Err(p) => {
-            let msg = p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into());
+            let msg = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
             inst.state = State::Failed;
-            inst.log(FATAL, "logStatusFatal", &format!("internal error in {function}: {msg}"));
+            inst.log(
+                FATAL,
+                "logStatusFatal",
+                &format!("internal error in {function}: {msg}"),
+            );
             FATAL
         }
     }
@@ -87,7 +103,10 @@ fn c_str(p: fmi3String) -> String {
 
 fn log_without_instance(env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, message: &str) {
     if let Some(cb) = log {
-        let (c, m) = (CString::new("logStatusError").unwrap_or_default(), CString::new(message).unwrap_or_default());
+        let (c, m) = (
+            CString::new("logStatusError").unwrap_or_default(),
+            CString::new(message).unwrap_or_default(),
+        );
         // SAFETY: callback given by the master.
         unsafe { cb(env, ERROR, c.as_ptr(), m.as_ptr()) };
     }
@@ -103,11 +122,23 @@ pub unsafe fn instantiate<M: Slave>(
     let r = catch_unwind(AssertUnwindSafe(|| {
         let token = c_str(token);
         if token != M::INFO.instantiation_token {
-            log_without_instance(env, log, &format!("{}: wrong instantiation token `{token}` (expected {})", M::INFO.model_identifier, M::INFO.instantiation_token));
+            log_without_instance(
+                env,
+                log,
+                &format!(
+                    "{}: wrong instantiation token `{token}` (expected {})",
+                    M::INFO.model_identifier,
+                    M::INFO.instantiation_token
+                ),
+            );
             return std::ptr::null_mut();
         }
         if event_mode_used {
-            log_without_instance(env, log, &format!("{}: event mode is not supported", M::INFO.model_identifier));
+            log_without_instance(
+                env,
+                log,
+                &format!("{}: event mode is not supported", M::INFO.model_identifier),
+            );
             return std::ptr::null_mut();
         }
         let inst = Instance::<M> {
@@ -125,8 +156,19 @@ pub unsafe fn instantiate<M: Slave>(
     r.unwrap_or(std::ptr::null_mut())
 }
 
-pub unsafe fn unsupported_instantiate<M: Slave>(env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, function: &str) -> fmi3Instance {
-    log_without_instance(env, log, &format!("{}: {function} is not supported (Co-Simulation only)", M::INFO.model_identifier));
+pub unsafe fn unsupported_instantiate<M: Slave>(
+    env: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+    function: &str,
+) -> fmi3Instance {
+    log_without_instance(
+        env,
+        log,
+        &format!(
+            "{}: {function} is not supported (Co-Simulation only)",
+            M::INFO.model_identifier
+        ),
+    );
     std::ptr::null_mut()
 }
 
@@ -134,12 +176,16 @@ pub unsafe fn unsupported<M: Slave>(instance: fmi3Instance, function: &str) -> f
     if instance.is_null() {
         return ERROR;
     }
-    with::<M>(instance, function, |i| i.error(&format!("{function} is not supported by this FMU")))
+    with::<M>(instance, function, |i| {
+        i.error(&format!("{function} is not supported by this FMU"))
+    })
 }
 
 pub unsafe fn free_instance<M: Slave>(instance: fmi3Instance) {
     if !instance.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(instance as *mut Instance<M>))));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(Box::from_raw(instance as *mut Instance<M>))
+        }));
     }
 }
 
@@ -150,7 +196,12 @@ pub unsafe fn set_debug_logging<M: Slave>(instance: fmi3Instance, on: fmi3Boolea
     })
 }
 
-pub unsafe fn enter_initialization<M: Slave>(instance: fmi3Instance, start: f64, stop_defined: fmi3Boolean, stop: f64) -> fmi3Status {
+pub unsafe fn enter_initialization<M: Slave>(
+    instance: fmi3Instance,
+    start: f64,
+    stop_defined: fmi3Boolean,
+    stop: f64,
+) -> fmi3Status {
     with::<M>(instance, "fmi3EnterInitializationMode", |i| {
         if let Err(s) = i.require(&[State::Instantiated], "fmi3EnterInitializationMode") {
             return s;
@@ -212,9 +263,16 @@ fn may_set(state: State, c: Causality, v: Variability) -> bool {
     }
 }
 
-unsafe fn slices<'a, T>(vrs: *const fmi3ValueReference, n_vr: usize, values: *const T, n_values: usize) -> Result<(&'a [u32], &'a [T]), String> {
+unsafe fn slices<'a, T>(
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const T,
+    n_values: usize,
+) -> Result<(&'a [u32], &'a [T]), String> {
     if n_vr != n_values {
-        return Err(format!("{n_vr} value references but {n_values} values (arrays are not used)"));
+        return Err(format!(
+            "{n_vr} value references but {n_values} values (arrays are not used)"
+        ));
     }
     if n_vr > 0 && (vrs.is_null() || values.is_null()) {
         return Err("NULL value reference or value array".into());
@@ -222,7 +280,10 @@ unsafe fn slices<'a, T>(vrs: *const fmi3ValueReference, n_vr: usize, values: *co
     if n_vr == 0 {
         return Ok((&[], &[]));
     }
-    Ok((std::slice::from_raw_parts(vrs, n_vr), std::slice::from_raw_parts(values, n_values)))
+    Ok((
+        std::slice::from_raw_parts(vrs, n_vr),
+        std::slice::from_raw_parts(values, n_values),
+    ))
 }
 
 /// `fmi3Get*`: `read(model, vr)` for every value reference (vr 0 is the time for Float64).
@@ -240,7 +301,11 @@ unsafe fn get_values<M: Slave, T: Copy>(
             Ok(s) => s,
             Err(e) => return i.error(&e),
         };
-        let out = if n_values == 0 { &mut [][..] } else { std::slice::from_raw_parts_mut(values, n_values) };
+        let out = if n_values == 0 {
+            &mut [][..]
+        } else {
+            std::slice::from_raw_parts_mut(values, n_values)
+        };
         for (k, &r) in vr.iter().enumerate() {
             match read(i, r) {
                 Ok(v) => out[k] = v,
@@ -271,7 +336,9 @@ unsafe fn set_values<M: Slave, T: Copy>(
         };
         for (&r, &v) in vr.iter().zip(val) {
             let Some(d) = var::<M>(r).filter(|d| is_kind(&d.kind)) else {
-                return i.error(&format!("{function}: no variable of this type with value reference {r}"));
+                return i.error(&format!(
+                    "{function}: no variable of this type with value reference {r}"
+                ));
             };
             if !may_set(i.state, d.causality, d.variability) {
                 let s = i.state;
@@ -285,31 +352,101 @@ unsafe fn set_values<M: Slave, T: Copy>(
     })
 }
 
-pub unsafe fn get_float64<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *mut f64, n_values: usize) -> fmi3Status {
-    get_values::<M, f64>(instance, "fmi3GetFloat64", vrs, n_vr, values, n_values, |i, r| if r == 0 { Ok(i.time_s) } else { i.model.get_f64(r) })
+pub unsafe fn get_float64<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut f64,
+    n_values: usize,
+) -> fmi3Status {
+    get_values::<M, f64>(
+        instance,
+        "fmi3GetFloat64",
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |i, r| {
+            if r == 0 {
+                Ok(i.time_s)
+            } else {
+                i.model.get_f64(r)
+            }
+        },
+    )
 }
 
-pub unsafe fn set_float64<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *const f64, n_values: usize) -> fmi3Status {
+pub unsafe fn set_float64<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> fmi3Status {
     let check = |d: &crate::Var, v: f64| {
         if !v.is_finite() {
             return Err(format!("{v}: inputs and parameters must be finite"));
         }
         if let Kind::Float64 { min, max, .. } = d.kind {
             if min.is_some_and(|m| v < m) || max.is_some_and(|m| v > m) {
-                return Err(format!("{v} is outside [{}, {}]", min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)));
+                return Err(format!(
+                    "{v} is outside [{}, {}]",
+                    min.unwrap_or(f64::NEG_INFINITY),
+                    max.unwrap_or(f64::INFINITY)
+                ));
             }
         }
         Ok(())
     };
-    set_values::<M, f64>(instance, "fmi3SetFloat64", vrs, n_vr, values, n_values, |k| matches!(k, Kind::Float64 { .. }), check, |m, r, v| m.set_f64(r, v))
+    set_values::<M, f64>(
+        instance,
+        "fmi3SetFloat64",
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |k| matches!(k, Kind::Float64 { .. }),
+        check,
+        |m, r, v| m.set_f64(r, v),
+    )
 }
 
-pub unsafe fn get_boolean<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *mut bool, n_values: usize) -> fmi3Status {
-    get_values::<M, bool>(instance, "fmi3GetBoolean", vrs, n_vr, values, n_values, |i, r| i.model.get_bool(r))
+pub unsafe fn get_boolean<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut bool,
+    n_values: usize,
+) -> fmi3Status {
+    get_values::<M, bool>(
+        instance,
+        "fmi3GetBoolean",
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |i, r| i.model.get_bool(r),
+    )
 }
 
-pub unsafe fn set_boolean<M: Slave>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n_vr: usize, values: *const bool, n_values: usize) -> fmi3Status {
-    set_values::<M, bool>(instance, "fmi3SetBoolean", vrs, n_vr, values, n_values, |k| matches!(k, Kind::Boolean { .. }), |_, _| Ok(()), |m, r, v| m.set_bool(r, v))
+pub unsafe fn set_boolean<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const bool,
+    n_values: usize,
+) -> fmi3Status {
+    set_values::<M, bool>(
+        instance,
+        "fmi3SetBoolean",
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |k| matches!(k, Kind::Boolean { .. }),
+        |_, _| Ok(()),
+        |m, r, v| m.set_bool(r, v),
+    )
 }
 
 /// A saved instance: the model and the time.
@@ -318,15 +455,29 @@ struct Saved<M> {
     time_s: f64,
 }
 
-pub unsafe fn get_fmu_state<M: Slave>(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn get_fmu_state<M: Slave>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
     with::<M>(instance, "fmi3GetFMUState", |i| {
         if state.is_null() {
             return i.error("fmi3GetFMUState: NULL state pointer");
         }
-        if let Err(s) = i.require(&[State::Instantiated, State::Initialization, State::Step, State::Terminated], "fmi3GetFMUState") {
+        if let Err(s) = i.require(
+            &[
+                State::Instantiated,
+                State::Initialization,
+                State::Step,
+                State::Terminated,
+            ],
+            "fmi3GetFMUState",
+        ) {
             return s;
         }
-        let saved = Saved { model: i.model.clone(), time_s: i.time_s };
+        let saved = Saved {
+            model: i.model.clone(),
+            time_s: i.time_s,
+        };
         if !(*state).is_null() {
             drop(Box::from_raw(*state as *mut Saved<M>));
         }
@@ -340,7 +491,15 @@ pub unsafe fn set_fmu_state<M: Slave>(instance: fmi3Instance, state: fmi3FMUStat
         if state.is_null() {
             return i.error("fmi3SetFMUState: NULL state");
         }
-        if let Err(s) = i.require(&[State::Instantiated, State::Initialization, State::Step, State::Terminated], "fmi3SetFMUState") {
+        if let Err(s) = i.require(
+            &[
+                State::Instantiated,
+                State::Initialization,
+                State::Step,
+                State::Terminated,
+            ],
+            "fmi3SetFMUState",
+        ) {
             return s;
         }
         let saved = &*(state as *const Saved<M>);
@@ -350,7 +509,10 @@ pub unsafe fn set_fmu_state<M: Slave>(instance: fmi3Instance, state: fmi3FMUStat
     })
 }
 
-pub unsafe fn free_fmu_state<M: Slave>(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn free_fmu_state<M: Slave>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
     with::<M>(instance, "fmi3FreeFMUState", |_| {
         if !state.is_null() && !(*state).is_null() {
             drop(Box::from_raw(*state as *mut Saved<M>));
@@ -388,10 +550,16 @@ pub unsafe fn do_step<M: Slave>(
         let tol = 1e-9 * h.max(i.time_s.abs() * 1e-6);
         if (t - i.time_s).abs() > tol.max(1e-12) {
             let now = i.time_s;
-            return i.error(&format!("time discontinuity: currentCommunicationPoint {t} but the FMU is at {now}"));
+            return i.error(&format!(
+                "time discontinuity: currentCommunicationPoint {t} but the FMU is at {now}"
+            ));
         }
         if i.stop_time_s.is_some_and(|s| t + h > s + 1e-9 * h) {
-            return i.error(&format!("step to {} passes the stop time {}", t + h, i.stop_time_s.unwrap_or_default()));
+            return i.error(&format!(
+                "step to {} passes the stop time {}",
+                t + h,
+                i.stop_time_s.unwrap_or_default()
+            ));
         }
         match i.model.step(i.time_s, h) {
             Ok(()) => {
@@ -421,7 +589,13 @@ mod tests {
     static VARS: [Var; 0] = [];
 
     impl Slave for Boom {
-        const INFO: Info = Info { model_identifier: "Boom", instantiation_token: "{boom}", description: "", stop_time_s: 1.0, step_s: 0.1 };
+        const INFO: Info = Info {
+            model_identifier: "Boom",
+            instantiation_token: "{boom}",
+            description: "",
+            stop_time_s: 1.0,
+            step_s: 0.1,
+        };
         fn variables() -> &'static [Var] {
             &VARS
         }
@@ -444,8 +618,16 @@ mod tests {
 
     static LOGGED: std::sync::Mutex<Vec<(fmi3Status, String)>> = std::sync::Mutex::new(Vec::new());
 
-    unsafe extern "C" fn record(_: fmi3InstanceEnvironment, status: fmi3Status, _: fmi3String, message: fmi3String) {
-        LOGGED.lock().unwrap().push((status, CStr::from_ptr(message).to_string_lossy().into_owned()));
+    unsafe extern "C" fn record(
+        _: fmi3InstanceEnvironment,
+        status: fmi3Status,
+        _: fmi3String,
+        message: fmi3String,
+    ) {
+        LOGGED.lock().unwrap().push((
+            status,
+            CStr::from_ptr(message).to_string_lossy().into_owned(),
+        ));
     }
 
     /// The panic test runs in a child process, so that a failure to contain the panic (an abort)
@@ -453,11 +635,20 @@ mod tests {
     #[test]
     fn a_panic_in_the_model_is_contained_in_a_subprocess() {
         let out = std::process::Command::new(std::env::current_exe().unwrap())
-            .args(["api::tests::child_panic_flow", "--exact", "--ignored", "--nocapture"])
+            .args([
+                "api::tests::child_panic_flow",
+                "--exact",
+                "--ignored",
+                "--nocapture",
+            ])
             .output()
             .expect("child runs");
         let text = String::from_utf8_lossy(&out.stdout);
-        assert!(out.status.success(), "child failed: {text}{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "child failed: {text}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         assert!(text.contains("1 passed"), "{text}");
     }
 
@@ -470,17 +661,33 @@ mod tests {
         std::panic::set_hook(Box::new(|_| {}));
         let (name, tok) = (CString::new("b").unwrap(), CString::new("{boom}").unwrap());
         unsafe {
-            let i = instantiate::<Boom>(name.as_ptr(), tok.as_ptr(), false, std::ptr::null_mut(), Some(record));
+            let i = instantiate::<Boom>(
+                name.as_ptr(),
+                tok.as_ptr(),
+                false,
+                std::ptr::null_mut(),
+                Some(record),
+            );
             assert!(!i.is_null());
             assert_eq!(enter_initialization::<Boom>(i, 0.0, false, 0.0), OK);
             assert_eq!(exit_initialization::<Boom>(i), OK);
             let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
-            assert_eq!(do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d), FATAL);
-            assert_eq!(do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d), ERROR);
+            assert_eq!(
+                do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d),
+                FATAL
+            );
+            assert_eq!(
+                do_step::<Boom>(i, 0.0, 0.1, &mut a, &mut b, &mut c, &mut d),
+                ERROR
+            );
             free_instance::<Boom>(i);
         }
         std::panic::set_hook(prev);
         let log = LOGGED.lock().unwrap();
-        assert!(log.iter().any(|(s, m)| *s == FATAL && m.contains("model bug")), "{log:?}");
+        assert!(
+            log.iter()
+                .any(|(s, m)| *s == FATAL && m.contains("model bug")),
+            "{log:?}"
+        );
     }
 }

@@ -10,10 +10,19 @@ use std::ptr::{null, null_mut};
 const OK: fmi3Status = fmi3Status_fmi3OK;
 const ERROR: fmi3Status = fmi3Status_fmi3Error;
 
-unsafe extern "C" fn quiet(_: fmi3InstanceEnvironment, _: fmi3Status, _: fmi3String, _: fmi3String) {}
+unsafe extern "C" fn quiet(
+    _: fmi3InstanceEnvironment,
+    _: fmi3Status,
+    _: fmi3String,
+    _: fmi3String,
+) {
+}
 
 fn new<M: Slave>(token: &str) -> fmi3Instance {
-    let (name, tok) = (CString::new("conformance").unwrap(), CString::new(token).unwrap());
+    let (name, tok) = (
+        CString::new("conformance").unwrap(),
+        CString::new(token).unwrap(),
+    );
     unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), Some(quiet)) }
 }
 
@@ -24,7 +33,11 @@ fn ready<M: Slave>(prepare: &dyn Fn(fmi3Instance)) -> fmi3Instance {
     prepare(i);
     unsafe {
         assert_eq!(enter_initialization::<M>(i, 0.0, false, 0.0), OK);
-        assert_eq!(exit_initialization::<M>(i), OK, "initialisation with the defaults");
+        assert_eq!(
+            exit_initialization::<M>(i),
+            OK,
+            "initialisation with the defaults"
+        );
     }
     i
 }
@@ -53,28 +66,52 @@ fn outputs<M: Slave>(i: fmi3Instance) -> Vec<u64> {
 /// Runs every check; `h` is a communication step the model accepts.
 pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
     assert!(new::<M>("{wrong token}").is_null(), "wrong token refused");
-    let (name, tok) = (CString::new("n").unwrap(), CString::new(M::INFO.instantiation_token).unwrap());
+    let (name, tok) = (
+        CString::new("n").unwrap(),
+        CString::new(M::INFO.instantiation_token).unwrap(),
+    );
     let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), None) };
     assert!(!i.is_null(), "NULL logger tolerated");
     assert_eq!(step::<M>(i, 0.0, h), ERROR, "doStep before initialisation");
-    assert_eq!(unsafe { exit_initialization::<M>(i) }, ERROR, "exit before enter");
+    assert_eq!(
+        unsafe { exit_initialization::<M>(i) },
+        ERROR,
+        "exit before enter"
+    );
     unsafe { free_instance::<M>(i) };
 
     let i = ready::<M>(prepare);
-    let input = M::variables().iter().find(|v| v.causality == Causality::Input && matches!(v.kind, Kind::Float64 { .. }));
+    let input = M::variables()
+        .iter()
+        .find(|v| v.causality == Causality::Input && matches!(v.kind, Kind::Float64 { .. }));
     if let Some(v) = input {
         assert_eq!(set::<M>(i, v.vr, f64::NAN), ERROR, "NaN input");
         assert_eq!(set::<M>(i, v.vr, f64::INFINITY), ERROR, "+inf input");
         assert_eq!(set::<M>(i, v.vr, f64::NEG_INFINITY), ERROR, "-inf input");
     }
-    if let Some(p) = M::variables().iter().find(|v| v.causality == Causality::Parameter && matches!(v.kind, Kind::Float64 { .. })) {
-        assert_eq!(set::<M>(i, p.vr, 1.0), ERROR, "fixed parameter after initialisation");
+    if let Some(p) = M::variables()
+        .iter()
+        .find(|v| v.causality == Causality::Parameter && matches!(v.kind, Kind::Float64 { .. }))
+    {
+        assert_eq!(
+            set::<M>(i, p.vr, 1.0),
+            ERROR,
+            "fixed parameter after initialisation"
+        );
     }
     assert_eq!(step::<M>(i, 0.0, -h), ERROR, "negative step");
     assert_eq!(step::<M>(i, 0.0, 0.0), ERROR, "zero step");
     assert_eq!(step::<M>(i, 1.0, h), ERROR, "time discontinuity");
-    assert_eq!(unsafe { unsupported::<M>(i, "fmi3GetContinuousStates") }, ERROR, "Model Exchange function");
-    assert_eq!(unsafe { get_float64::<M>(i, null(), 1, null_mut(), 1) }, ERROR, "NULL arrays");
+    assert_eq!(
+        unsafe { unsupported::<M>(i, "fmi3GetContinuousStates") },
+        ERROR,
+        "Model Exchange function"
+    );
+    assert_eq!(
+        unsafe { get_float64::<M>(i, null(), 1, null_mut(), 1) },
+        ERROR,
+        "NULL arrays"
+    );
     unsafe { free_instance::<M>(i) };
 
     // Two instances interleaved give bit-identical outputs to each other, and a rollback repeats a step.
@@ -84,7 +121,11 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         assert_eq!(step::<M>(a, t, h), OK);
         assert_eq!(step::<M>(b, t, h), OK);
     }
-    assert_eq!(outputs::<M>(a), outputs::<M>(b), "two instances agree bit for bit");
+    assert_eq!(
+        outputs::<M>(a),
+        outputs::<M>(b),
+        "two instances agree bit for bit"
+    );
     let mut saved: fmi3FMUState = null_mut();
     assert_eq!(unsafe { get_fmu_state::<M>(a, &mut saved) }, OK);
     assert_eq!(step::<M>(a, 5.0 * h, h), OK);

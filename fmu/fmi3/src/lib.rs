@@ -36,8 +36,15 @@ pub enum Variability {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Kind {
     /// `declared_type` names a [`xml::QUANTITIES`] entry (its unit), or "" for dimensionless.
-    Float64 { declared_type: &'static str, start: Option<f64>, min: Option<f64>, max: Option<f64> },
-    Boolean { start: Option<bool> },
+    Float64 {
+        declared_type: &'static str,
+        start: Option<f64>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Boolean {
+        start: Option<bool>,
+    },
 }
 
 /// One model variable.

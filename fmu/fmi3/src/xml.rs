@@ -10,7 +10,10 @@ pub fn check_committed(path: &Path, fresh: &str) -> Result<(), String> {
     if std::fs::read_to_string(path).ok().as_deref() == Some(fresh) {
         Ok(())
     } else {
-        Err(format!("{} differs from the variable table: run `cargo xtask fmu --update-xml` and commit it", path.display()))
+        Err(format!(
+            "{} differs from the variable table: run `cargo xtask fmu --update-xml` and commit it",
+            path.display()
+        ))
     }
 }
 
@@ -32,7 +35,10 @@ pub const QUANTITIES: [(&str, &str, [i32; 4]); 13] = [
 ];
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn num(v: f64) -> String {
@@ -58,7 +64,14 @@ pub fn model_description<M: Slave>() -> String {
         "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"false\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
         info.model_identifier
     );
-    let used: Vec<&(&str, &str, [i32; 4])> = QUANTITIES.iter().filter(|q| vars.iter().any(|v| matches!(v.kind, Kind::Float64 { declared_type, .. } if declared_type == q.0))).collect();
+    let used: Vec<&(&str, &str, [i32; 4])> = QUANTITIES
+        .iter()
+        .filter(|q| {
+            vars.iter().any(
+                |v| matches!(v.kind, Kind::Float64 { declared_type, .. } if declared_type == q.0),
+            )
+        })
+        .collect();
     if !used.is_empty() {
         x.push_str("  <UnitDefinitions>\n");
         for (_, unit, e) in &used {
@@ -71,7 +84,10 @@ pub fn model_description<M: Slave>() -> String {
             if *unit == "g" {
                 base.push_str(" factor=\"9.80665\"");
             }
-            let _ = writeln!(x, "    <Unit name=\"{unit}\">\n      <BaseUnit{base}/>\n    </Unit>");
+            let _ = writeln!(
+                x,
+                "    <Unit name=\"{unit}\">\n      <BaseUnit{base}/>\n    </Unit>"
+            );
         }
         x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
         for (name, unit, _) in &used {
@@ -80,7 +96,12 @@ pub fn model_description<M: Slave>() -> String {
         x.push_str("  </TypeDefinitions>\n");
     }
     x.push_str("  <LogCategories>\n    <Category name=\"logStatusError\"/>\n    <Category name=\"logStatusFatal\"/>\n  </LogCategories>\n");
-    let _ = writeln!(x, "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>", num(info.stop_time_s), num(info.step_s));
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        num(info.stop_time_s),
+        num(info.step_s)
+    );
     x.push_str("  <ModelVariables>\n");
     for v in vars {
         let causality = match v.causality {
@@ -98,7 +119,12 @@ pub fn model_description<M: Slave>() -> String {
         };
         let mut attrs = format!("name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" variability=\"{variability}\" description=\"{}\"", v.name, v.vr, esc(v.description));
         let tag = match v.kind {
-            Kind::Float64 { declared_type, start, min, max } => {
+            Kind::Float64 {
+                declared_type,
+                start,
+                min,
+                max,
+            } => {
                 if !declared_type.is_empty() {
                     let _ = write!(attrs, " declaredType=\"{declared_type}\"");
                 }

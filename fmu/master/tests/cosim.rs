@@ -15,12 +15,20 @@ const WHEELS: [&str; 8] = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"];
 
 fn fmu(id: &str) -> Fmi3Import {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../target/fmu/{id}.fmu"));
-    assert!(p.exists(), "{} missing: run `cargo xtask fmu` first", p.display());
+    assert!(
+        p.exists(),
+        "{} missing: run `cargo xtask fmu` first",
+        p.display()
+    );
     import::from_path(&p).expect("FMU imports")
 }
 
 fn vr<M: Slave>(name: &str) -> u32 {
-    M::variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    M::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 fn vrs<M: Slave>(f: impl Fn(&str) -> String) -> Vec<u32> {
@@ -36,22 +44,52 @@ struct Outcome {
 /// Co-simulates `p` for `stop_s` at communication step `h`.
 fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
     let (vi, ti) = (fmu("RailVehicle"), fmu("RailTrack"));
-    let mut veh = vi.instantiate_cs("vehicle", false, true, false, false, &[]).expect("vehicle instance");
-    let mut trk = ti.instantiate_cs("track", false, true, false, false, &[]).expect("track instance");
+    let mut veh = vi
+        .instantiate_cs("vehicle", false, true, false, false, &[])
+        .expect("vehicle instance");
+    let mut trk = ti
+        .instantiate_cs("track", false, true, false, false, &[])
+        .expect("track instance");
     let start = Instant::now();
-    for (b, val) in [("sun_dhanasekar_vehicle", p.sun_dhanasekar_vehicle), ("track_4_1", p.track_4_1)] {
+    for (b, val) in [
+        ("sun_dhanasekar_vehicle", p.sun_dhanasekar_vehicle),
+        ("track_4_1", p.track_4_1),
+    ] {
         veh.set_boolean(&[vr::<Vehicle>(b)], &[val]).unwrap();
         trk.set_boolean(&[vr::<Track>(b)], &[val]).unwrap();
     }
-    for (n, val) in [("speed_m_s", p.speed_m_s), ("static_wheel_load_n", p.static_wheel_load_n), ("internal_step_s", p.internal_step_s)] {
+    for (n, val) in [
+        ("speed_m_s", p.speed_m_s),
+        ("static_wheel_load_n", p.static_wheel_load_n),
+        ("internal_step_s", p.internal_step_s),
+    ] {
         veh.set_float64(&[vr::<Vehicle>(n)], &[val]).unwrap();
         trk.set_float64(&[vr::<Track>(n)], &[val]).unwrap();
     }
-    veh.set_float64(&[vr::<Vehicle>("flat_length_1L_m"), vr::<Vehicle>("flat_depth_1L_m")], &[p.flat_length_m[0], p.flat_depth_m[0]]).unwrap();
+    veh.set_float64(
+        &[
+            vr::<Vehicle>("flat_length_1L_m"),
+            vr::<Vehicle>("flat_depth_1L_m"),
+        ],
+        &[p.flat_length_m[0], p.flat_depth_m[0]],
+    )
+    .unwrap();
     veh.enter_initialization_mode(None, 0.0, None).unwrap();
     veh.exit_initialization_mode().unwrap();
-    let (vx, vz, vzd, vp, va) = (vrs::<Vehicle>(|w| format!("x_{w}_m")), vrs::<Vehicle>(|w| format!("z_{w}_m")), vrs::<Vehicle>(|w| format!("zdot_{w}_m_s")), vrs::<Vehicle>(|w| format!("contact_force_{w}_n")), vr::<Vehicle>("axlebox_accel_1L_m_s2"));
-    let (tx, tz, tzd, tp, tpk) = (vrs::<Track>(|w| format!("x_{w}_m")), vrs::<Track>(|w| format!("z_{w}_m")), vrs::<Track>(|w| format!("zdot_{w}_m_s")), vrs::<Track>(|w| format!("contact_force_{w}_n")), vr::<Track>("peak_contact_force_1L_n"));
+    let (vx, vz, vzd, vp, va) = (
+        vrs::<Vehicle>(|w| format!("x_{w}_m")),
+        vrs::<Vehicle>(|w| format!("z_{w}_m")),
+        vrs::<Vehicle>(|w| format!("zdot_{w}_m_s")),
+        vrs::<Vehicle>(|w| format!("contact_force_{w}_n")),
+        vr::<Vehicle>("axlebox_accel_1L_m_s2"),
+    );
+    let (tx, tz, tzd, tp, tpk) = (
+        vrs::<Track>(|w| format!("x_{w}_m")),
+        vrs::<Track>(|w| format!("z_{w}_m")),
+        vrs::<Track>(|w| format!("zdot_{w}_m_s")),
+        vrs::<Track>(|w| format!("contact_force_{w}_n")),
+        vr::<Track>("peak_contact_force_1L_n"),
+    );
     let mut buf = [0.0; 8];
     veh.get_float64(&vx, &mut buf).unwrap();
     trk.set_float64(&tx, &buf).unwrap();
@@ -68,27 +106,42 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
             veh.get_float64(from, &mut buf).unwrap();
             trk.set_float64(to, &buf).unwrap();
         }
-        trk.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last).unwrap();
+        trk.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last)
+            .unwrap();
         let mut pk = [0.0];
         trk.get_float64(&[tpk], &mut pk).unwrap();
         peak_p = peak_p.max(pk[0]);
         trk.get_float64(&tp, &mut buf).unwrap();
         veh.set_float64(&vp, &buf).unwrap();
-        veh.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last).unwrap();
+        veh.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last)
+            .unwrap();
         let mut a = [0.0];
         veh.get_float64(&[va], &mut a).unwrap();
         peak_a = peak_a.max((a[0] - a0[0]).abs());
     }
-    Outcome { impact_factor: peak_p / p.static_wheel_load_n, peak_accel_1l_g: peak_a / 9.80665, wall_s: start.elapsed().as_secs_f64() }
+    Outcome {
+        impact_factor: peak_p / p.static_wheel_load_n,
+        peak_accel_1l_g: peak_a / 9.80665,
+        wall_s: start.elapsed().as_secs_f64(),
+    }
 }
 
 /// The monolithic core run of the same parameters at internal step `dt`.
 fn monolithic(p: &UnitParams, dt: f64, stop_s: f64) -> (f64, f64, f64) {
     let (cfg, opts) = p.build().unwrap();
-    let o = RunOptions { dt_s: dt, duration_s: stop_s, record_every: 1, ..opts };
+    let o = RunOptions {
+        dt_s: dt,
+        duration_s: stop_s,
+        record_every: 1,
+        ..opts
+    };
     let start = Instant::now();
     let r = run(&mut Model::new(cfg), &o).unwrap();
-    (r.summary.impact_factor, r.summary.peak_wheel_accel_g["1L"], start.elapsed().as_secs_f64())
+    (
+        r.summary.impact_factor,
+        r.summary.peak_wheel_accel_g["1L"],
+        start.elapsed().as_secs_f64(),
+    )
 }
 
 #[test]
@@ -112,6 +165,10 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
     let c = cosimulate(&s43, h, 0.09);
     let (_, m_acc, _) = monolithic(&s43, h, 0.09);
     let err = c.peak_accel_1l_g / m_acc - 1.0;
-    eprintln!("sec. 4.3: peak 1L acceleration {:.2} g vs monolithic {m_acc:.2} g ({:+.2} %)", c.peak_accel_1l_g, 100.0 * err);
+    eprintln!(
+        "sec. 4.3: peak 1L acceleration {:.2} g vs monolithic {m_acc:.2} g ({:+.2} %)",
+        c.peak_accel_1l_g,
+        100.0 * err
+    );
     assert!(err.abs() < 0.05);
 }

@@ -8,8 +8,13 @@ mod tests {
     /// The committed XML is what the variable table generates.
     #[test]
     fn committed_model_description_is_current() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/MemsAccelerometer.xml");
-        railfmu_fmi3::xml::check_committed(&path, &railfmu_fmi3::xml::model_description::<super::Mems>()).unwrap();
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../modelDescription/MemsAccelerometer.xml");
+        railfmu_fmi3::xml::check_committed(
+            &path,
+            &railfmu_fmi3::xml::model_description::<super::Mems>(),
+        )
+        .unwrap();
     }
 }
 
@@ -23,7 +28,22 @@ mod abi {
 
     fn instantiate(token: &str) -> fmi3Instance {
         let (name, tok) = (CString::new("mems").unwrap(), CString::new(token).unwrap());
-        unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), tok.as_ptr(), null(), false, false, false, false, null(), 0, null_mut(), None, None) }
+        unsafe {
+            fmi3InstantiateCoSimulation(
+                name.as_ptr(),
+                tok.as_ptr(),
+                null(),
+                false,
+                false,
+                false,
+                false,
+                null(),
+                0,
+                null_mut(),
+                None,
+                None,
+            )
+        }
     }
 
     fn step(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
@@ -37,7 +57,10 @@ mod abi {
 
     fn get(i: fmi3Instance, vr: u32) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi3GetFloat64(i, &vr, 1, &mut v, 1) }, fmi3Status_fmi3OK);
+        assert_eq!(
+            unsafe { fmi3GetFloat64(i, &vr, 1, &mut v, 1) },
+            fmi3Status_fmi3OK
+        );
         v
     }
 
@@ -54,7 +77,10 @@ mod abi {
         let a_g = fits.full.peak_g(80.0, 60.0);
         let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token);
         unsafe {
-            assert_eq!(fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
+            assert_eq!(
+                fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                fmi3Status_fmi3OK
+            );
             assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
         }
         let (v, h) = (80.0 / 3.6, 1e-5);
@@ -64,15 +90,25 @@ mod abi {
         for k in 0..n {
             let t = k as f64 * h;
             let phase = t % rev;
-            let a = if phase < 2e-3 { a_g * 9.80665 * (std::f64::consts::PI * phase / 2e-3).sin() } else { 0.0 };
+            let a = if phase < 2e-3 {
+                a_g * 9.80665 * (std::f64::consts::PI * phase / 2e-3).sin()
+            } else {
+                0.0
+            };
             assert_eq!(set(i, 2, a), fmi3Status_fmi3OK);
             assert_eq!(step(i, t, h), fmi3Status_fmi3OK);
         }
         let (peak, est) = (get(i, 12), get(i, 13));
-        assert!((peak / a_g - 1.0).abs() < 0.05, "peak-hold {peak} g vs pulse {a_g} g");
+        assert!(
+            (peak / a_g - 1.0).abs() < 0.05,
+            "peak-hold {peak} g vs pulse {a_g} g"
+        );
         assert!((est - 60.0).abs() < 5.0, "estimate {est} mm");
         let mut alarm = false;
-        assert_eq!(unsafe { fmi3GetBoolean(i, &14, 1, &mut alarm, 1) }, fmi3Status_fmi3OK);
+        assert_eq!(
+            unsafe { fmi3GetBoolean(i, &14, 1, &mut alarm, 1) },
+            fmi3Status_fmi3OK
+        );
         assert!(alarm, "60 mm exceeds the AAR 50.8 mm default");
         unsafe { fmi3FreeInstance(i) };
     }

@@ -16,13 +16,45 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-fn f64var(name: &'static str, vr: u32, c: Causality, v: Variability, ty: &'static str, start: Option<f64>, min: Option<f64>, d: &'static str) -> Var {
-    Var { name, vr, causality: c, variability: v, kind: Kind::Float64 { declared_type: ty, start, min, max: None }, description: d }
+fn f64var(
+    name: &'static str,
+    vr: u32,
+    c: Causality,
+    v: Variability,
+    ty: &'static str,
+    start: Option<f64>,
+    min: Option<f64>,
+    d: &'static str,
+) -> Var {
+    Var {
+        name,
+        vr,
+        causality: c,
+        variability: v,
+        kind: Kind::Float64 {
+            declared_type: ty,
+            start,
+            min,
+            max: None,
+        },
+        description: d,
+    }
 }
 
 fn boolvar(name: &'static str, vr: u32, c: Causality, start: bool, d: &'static str) -> Var {
-    let v = if c == Causality::Parameter { Variability::Fixed } else { Variability::Discrete };
-    Var { name, vr, causality: c, variability: v, kind: Kind::Boolean { start: Some(start) }, description: d }
+    let v = if c == Causality::Parameter {
+        Variability::Fixed
+    } else {
+        Variability::Discrete
+    };
+    Var {
+        name,
+        vr,
+        causality: c,
+        variability: v,
+        kind: Kind::Boolean { start: Some(start) },
+        description: d,
+    }
 }
 
 /// Value references 0–8: time and the shared scenario parameters.
@@ -31,15 +63,84 @@ fn common_vars() -> Vec<Var> {
     use Variability::*;
     let d = UnitParams::default();
     vec![
-        f64var("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
-        f64var("speed_m_s", 1, Parameter, Fixed, "Velocity", Some(d.speed_m_s), Some(0.0), "constant forward speed"),
-        f64var("static_wheel_load_n", 2, Parameter, Fixed, "Force", Some(d.static_wheel_load_n), Some(0.0), "static wheel load; gravity on the vehicle masses is scaled to it"),
-        f64var("modes", 3, Parameter, Fixed, "", Some(d.modes), Some(1.0), "deflection modes per rail (rounded)"),
-        f64var("internal_step_s", 4, Parameter, Fixed, "Time", Some(d.internal_step_s), Some(0.0), "internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps"),
-        boolvar("sun_dhanasekar_vehicle", 5, Parameter, d.sun_dhanasekar_vehicle, "Table 4.1 vehicle instead of the freight car"),
-        boolvar("track_4_1", 6, Parameter, d.track_4_1, "Table 4.1 track instead of Table 4.3"),
-        boolvar("nonlinear_pad", 7, Parameter, d.nonlinear_pad, "nonlinear railpad law (eq. 3.40-3.41)"),
-        boolvar("nonlinear_ballast", 8, Parameter, d.nonlinear_ballast, "nonlinear ballast law (eq. 3.43-3.44)"),
+        f64var(
+            "time",
+            0,
+            Independent,
+            Continuous,
+            "Time",
+            None,
+            None,
+            "simulation time",
+        ),
+        f64var(
+            "speed_m_s",
+            1,
+            Parameter,
+            Fixed,
+            "Velocity",
+            Some(d.speed_m_s),
+            Some(0.0),
+            "constant forward speed",
+        ),
+        f64var(
+            "static_wheel_load_n",
+            2,
+            Parameter,
+            Fixed,
+            "Force",
+            Some(d.static_wheel_load_n),
+            Some(0.0),
+            "static wheel load; gravity on the vehicle masses is scaled to it",
+        ),
+        f64var(
+            "modes",
+            3,
+            Parameter,
+            Fixed,
+            "",
+            Some(d.modes),
+            Some(1.0),
+            "deflection modes per rail (rounded)",
+        ),
+        f64var(
+            "internal_step_s",
+            4,
+            Parameter,
+            Fixed,
+            "Time",
+            Some(d.internal_step_s),
+            Some(0.0),
+            "internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps",
+        ),
+        boolvar(
+            "sun_dhanasekar_vehicle",
+            5,
+            Parameter,
+            d.sun_dhanasekar_vehicle,
+            "Table 4.1 vehicle instead of the freight car",
+        ),
+        boolvar(
+            "track_4_1",
+            6,
+            Parameter,
+            d.track_4_1,
+            "Table 4.1 track instead of Table 4.3",
+        ),
+        boolvar(
+            "nonlinear_pad",
+            7,
+            Parameter,
+            d.nonlinear_pad,
+            "nonlinear railpad law (eq. 3.40-3.41)",
+        ),
+        boolvar(
+            "nonlinear_ballast",
+            8,
+            Parameter,
+            d.nonlinear_ballast,
+            "nonlinear ballast law (eq. 3.43-3.44)",
+        ),
     ]
 }
 
@@ -89,11 +190,20 @@ fn common_bool_mut(p: &mut UnitParams, vr: u32) -> Option<&mut bool> {
 fn vehicle_fields() -> &'static [(&'static str, f64, f64)] {
     static F: OnceLock<Vec<(&'static str, f64, f64)>> = OnceLock::new();
     F.get_or_init(|| {
-        let (f, sd) = (serde_json::to_value(VehicleParams::freight()).expect("serialises"), serde_json::to_value(VehicleParams::sun_dhanasekar()).expect("serialises"));
+        let (f, sd) = (
+            serde_json::to_value(VehicleParams::freight()).expect("serialises"),
+            serde_json::to_value(VehicleParams::sun_dhanasekar()).expect("serialises"),
+        );
         f.as_object()
             .expect("object")
             .iter()
-            .map(|(k, v)| (leak(k.clone()), v.as_f64().expect("number"), sd[k].as_f64().expect("number")))
+            .map(|(k, v)| {
+                (
+                    leak(k.clone()),
+                    v.as_f64().expect("number"),
+                    sd[k].as_f64().expect("number"),
+                )
+            })
             .collect()
     })
 }
@@ -160,7 +270,9 @@ impl Vehicle {
         m.rhs(t, &self.y, &mut dy);
         let np = m.layout.npos();
         let lp = m.cfg.vehicle.half_primary_gauge_m;
-        self.acc = std::array::from_fn(|i| dy[np + dof::zw(i / 2)] + side_sign(i) * lp * dy[np + dof::phi_w(i / 2)]);
+        self.acc = std::array::from_fn(|i| {
+            dy[np + dof::zw(i / 2)] + side_sign(i) * lp * dy[np + dof::phi_w(i / 2)]
+        });
     }
 }
 
@@ -206,7 +318,17 @@ impl Slave for Vehicle {
 
     fn new() -> Self {
         let p = UnitParams::default();
-        Self { force: [p.static_wheel_load_n; NWHEELS], p, model: None, y: Vec::new(), rk: None, x: [0.0; 8], z: [0.0; 8], zd: [0.0; 8], acc: [0.0; 8] }
+        Self {
+            force: [p.static_wheel_load_n; NWHEELS],
+            p,
+            model: None,
+            y: Vec::new(),
+            rk: None,
+            x: [0.0; 8],
+            z: [0.0; 8],
+            zd: [0.0; 8],
+            acc: [0.0; 8],
+        }
     }
 
     fn get_f64(&self, vr: u32) -> Result<f64, String> {
@@ -223,11 +345,23 @@ impl Slave for Vehicle {
             210..=217 => self.z[i],
             220..=227 => self.zd[i],
             230..=237 => self.acc[i],
-            240..=248 => self.y.get(BODY[(vr - 240) as usize].1).copied().unwrap_or(0.0),
+            240..=248 => self
+                .y
+                .get(BODY[(vr - 240) as usize].1)
+                .copied()
+                .unwrap_or(0.0),
             _ if (VEHICLE_VR..VEHICLE_VR + vehicle_fields().len() as u32).contains(&vr) => {
                 let (name, freight, sd) = vehicle_fields()[(vr - VEHICLE_VR) as usize];
-                let preset = if self.p.sun_dhanasekar_vehicle { sd } else { freight };
-                self.p.vehicle_overrides.iter().find(|(k, _)| k == name).map_or(preset, |(_, v)| *v)
+                let preset = if self.p.sun_dhanasekar_vehicle {
+                    sd
+                } else {
+                    freight
+                };
+                self.p
+                    .vehicle_overrides
+                    .iter()
+                    .find(|(k, _)| k == name)
+                    .map_or(preset, |(_, v)| *v)
             }
             _ => return Err(format!("no Float64 variable with value reference {vr}")),
         })
@@ -254,11 +388,13 @@ impl Slave for Vehicle {
     }
 
     fn get_bool(&self, vr: u32) -> Result<bool, String> {
-        common_bool(&self.p, vr).ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
+        common_bool(&self.p, vr)
+            .ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
     }
 
     fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
-        *common_bool_mut(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
+        *common_bool_mut(&mut self.p, vr)
+            .ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
         Ok(())
     }
 
@@ -276,10 +412,25 @@ impl Slave for Vehicle {
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        let (m, rk) = (self.model.as_mut().ok_or("not initialised")?, self.rk.as_mut().ok_or("not initialised")?);
-        advance_vehicle(m, rk, &mut self.y, t, h, substeps(h, self.p.internal_step_s), self.force, |_, _| {});
+        let (m, rk) = (
+            self.model.as_mut().ok_or("not initialised")?,
+            self.rk.as_mut().ok_or("not initialised")?,
+        );
+        advance_vehicle(
+            m,
+            rk,
+            &mut self.y,
+            t,
+            h,
+            substeps(h, self.p.internal_step_s),
+            self.force,
+            |_, _| {},
+        );
         if !self.y[0].is_finite() {
-            return Err(format!("the vehicle state became non-finite at t = {}", t + h));
+            return Err(format!(
+                "the vehicle state became non-finite at t = {}",
+                t + h
+            ));
         }
         self.outputs(t + h);
         Ok(())
@@ -287,7 +438,12 @@ impl Slave for Vehicle {
 }
 
 /// Observation channels of the track, value references 240–243.
-const OBS: [(&str, &str); 4] = [("rail_accel_obs_L_m_s2", "Acceleration"), ("rail_accel_obs_R_m_s2", "Acceleration"), ("pad_force_obs_L_n", "Force"), ("ballast_force_obs_L_n", "Force")];
+const OBS: [(&str, &str); 4] = [
+    ("rail_accel_obs_L_m_s2", "Acceleration"),
+    ("rail_accel_obs_R_m_s2", "Acceleration"),
+    ("pad_force_obs_L_n", "Force"),
+    ("ballast_force_obs_L_n", "Force"),
+];
 
 /// The two-rail track with the Hertz contact inside it.
 #[derive(Clone)]
@@ -317,15 +473,38 @@ impl Track {
         let np = m.layout.npos();
         let mut shape = vec![0.0; m.layout.modes];
         m.fill_shape(self.observe_x_m, &mut shape);
-        let acc = |rail: usize| shape.iter().zip(m.rail_q(&dy[np..], rail)).map(|(s, q)| s * q).sum::<f64>();
-        self.obs = [acc(0), acc(1), m.pad_forces(0)[self.observe_sleeper], m.ballast_force(&self.y, self.observe_sleeper, 0)];
+        let acc = |rail: usize| {
+            shape
+                .iter()
+                .zip(m.rail_q(&dy[np..], rail))
+                .map(|(s, q)| s * q)
+                .sum::<f64>()
+        };
+        self.obs = [
+            acc(0),
+            acc(1),
+            m.pad_forces(0)[self.observe_sleeper],
+            m.ballast_force(&self.y, self.observe_sleeper, 0),
+        ];
     }
 
     fn drive(&self, t: f64) -> Drive {
         let z = std::array::from_fn(|i| if self.active[i] { self.z[i] } else { -1.0 });
         let zd = std::array::from_fn(|i| if self.active[i] { self.zd[i] } else { 0.0 });
-        let x = std::array::from_fn(|w| if self.active[2 * w] { self.x[2 * w] } else { self.x[2 * w + 1] });
-        Drive::Wheels { z_m: z, zdot_m_s: zd, t0_s: t, x_m: x, speed_m_s: self.p.speed_m_s }
+        let x = std::array::from_fn(|w| {
+            if self.active[2 * w] {
+                self.x[2 * w]
+            } else {
+                self.x[2 * w + 1]
+            }
+        });
+        Drive::Wheels {
+            z_m: z,
+            zdot_m_s: zd,
+            t0_s: t,
+            x_m: x,
+            speed_m_s: self.p.speed_m_s,
+        }
     }
 }
 
@@ -344,23 +523,110 @@ impl Slave for Track {
             use Causality::*;
             use Variability::*;
             let mut v = common_vars();
-            v.push(f64var("observe_x_m", 9, Parameter, Fixed, "Length", Some(30.0), Some(0.0), "rail position of the observation point"));
-            v.push(f64var("observe_sleeper", 50, Parameter, Fixed, "", Some(50.0), Some(1.0), "observation sleeper (1-based)"));
+            v.push(f64var(
+                "observe_x_m",
+                9,
+                Parameter,
+                Fixed,
+                "Length",
+                Some(30.0),
+                Some(0.0),
+                "rail position of the observation point",
+            ));
+            v.push(f64var(
+                "observe_sleeper",
+                50,
+                Parameter,
+                Fixed,
+                "",
+                Some(50.0),
+                Some(1.0),
+                "observation sleeper (1-based)",
+            ));
             for (i, w) in WHEEL_NAMES.iter().enumerate() {
                 let i32_ = i as u32;
-                v.push(boolvar(leak(format!("wheel_active_{w}")), 130 + i32_, Parameter, true, "false: this wheel does not exist (no contact)"));
-                v.push(f64var(leak(format!("x_{w}_m")), 100 + i32_, Input, Continuous, "Length", Some(0.0), None, "wheel position on the rail"));
-                v.push(f64var(leak(format!("z_{w}_m")), 110 + i32_, Input, Continuous, "Length", Some(0.0), None, "contact-point vertical displacement (wheel minus flat profile)"));
-                v.push(f64var(leak(format!("zdot_{w}_m_s")), 120 + i32_, Input, Continuous, "Velocity", Some(0.0), None, "its rate, used to extrapolate across the step"));
+                v.push(boolvar(
+                    leak(format!("wheel_active_{w}")),
+                    130 + i32_,
+                    Parameter,
+                    true,
+                    "false: this wheel does not exist (no contact)",
+                ));
+                v.push(f64var(
+                    leak(format!("x_{w}_m")),
+                    100 + i32_,
+                    Input,
+                    Continuous,
+                    "Length",
+                    Some(0.0),
+                    None,
+                    "wheel position on the rail",
+                ));
+                v.push(f64var(
+                    leak(format!("z_{w}_m")),
+                    110 + i32_,
+                    Input,
+                    Continuous,
+                    "Length",
+                    Some(0.0),
+                    None,
+                    "contact-point vertical displacement (wheel minus flat profile)",
+                ));
+                v.push(f64var(
+                    leak(format!("zdot_{w}_m_s")),
+                    120 + i32_,
+                    Input,
+                    Continuous,
+                    "Velocity",
+                    Some(0.0),
+                    None,
+                    "its rate, used to extrapolate across the step",
+                ));
             }
             for (i, w) in WHEEL_NAMES.iter().enumerate() {
                 let i32_ = i as u32;
-                v.push(f64var(leak(format!("contact_force_{w}_n")), 200 + i32_, Output, Continuous, "Force", None, None, "contact force averaged over the last step (impulse / h)"));
-                v.push(f64var(leak(format!("peak_contact_force_{w}_n")), 210 + i32_, Output, Continuous, "Force", None, None, "largest contact force at the internal steps of the last step"));
-                v.push(f64var(leak(format!("rail_deflection_{w}_m")), 220 + i32_, Output, Continuous, "Length", None, None, "rail deflection under the wheel"));
+                v.push(f64var(
+                    leak(format!("contact_force_{w}_n")),
+                    200 + i32_,
+                    Output,
+                    Continuous,
+                    "Force",
+                    None,
+                    None,
+                    "contact force averaged over the last step (impulse / h)",
+                ));
+                v.push(f64var(
+                    leak(format!("peak_contact_force_{w}_n")),
+                    210 + i32_,
+                    Output,
+                    Continuous,
+                    "Force",
+                    None,
+                    None,
+                    "largest contact force at the internal steps of the last step",
+                ));
+                v.push(f64var(
+                    leak(format!("rail_deflection_{w}_m")),
+                    220 + i32_,
+                    Output,
+                    Continuous,
+                    "Length",
+                    None,
+                    None,
+                    "rail deflection under the wheel",
+                ));
             }
             for (k, (name, ty)) in OBS.iter().enumerate() {
-                v.push(f64var(name, 240 + k as u32, Output, Continuous, ty, None, None, "observation point / sleeper"));
+                v.push(f64var(
+                    name,
+                    240 + k as u32,
+                    Output,
+                    Continuous,
+                    ty,
+                    None,
+                    None,
+                    "observation point / sleeper",
+                ));
             }
             v
         })
@@ -423,14 +689,18 @@ impl Slave for Track {
     fn get_bool(&self, vr: u32) -> Result<bool, String> {
         match vr {
             130..=137 => Ok(self.active[(vr - 130) as usize]),
-            _ => common_bool(&self.p, vr).ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
+            _ => common_bool(&self.p, vr)
+                .ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
         }
     }
 
     fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
         match vr {
             130..=137 => self.active[(vr - 130) as usize] = v,
-            _ => *common_bool_mut(&mut self.p, vr).ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v,
+            _ => {
+                *common_bool_mut(&mut self.p, vr)
+                    .ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v
+            }
         }
         Ok(())
     }
@@ -441,13 +711,25 @@ impl Slave for Track {
         p.flat_length_m = [0.0; NWHEELS]; // flats belong to the vehicle
         let (cfg, _) = p.build().map_err(|e| e.to_string())?;
         if self.observe_sleeper >= cfg.track.sleepers {
-            return Err(format!("observe_sleeper {} does not exist (track has {})", self.observe_sleeper + 1, cfg.track.sleepers));
+            return Err(format!(
+                "observe_sleeper {} does not exist (track has {})",
+                self.observe_sleeper + 1,
+                cfg.track.sleepers
+            ));
         }
         let mut m = Model::new(cfg);
         let len = m.cfg.track.length_m;
-        let x0: [f64; 4] = std::array::from_fn(|w| if self.active[2 * w] { self.x[2 * w] } else { self.x[2 * w + 1] });
+        let x0: [f64; 4] = std::array::from_fn(|w| {
+            if self.active[2 * w] {
+                self.x[2 * w]
+            } else {
+                self.x[2 * w + 1]
+            }
+        });
         if x0.iter().any(|x| !(0.0..=len).contains(x)) {
-            return Err(format!("wheel positions {x0:?} m must lie on the {len} m track"));
+            return Err(format!(
+                "wheel positions {x0:?} m must lie on the {len} m track"
+            ));
         }
         m.set_start_positions(x0);
         self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
@@ -463,17 +745,31 @@ impl Slave for Track {
 
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
         let drive = self.drive(t);
-        let (m, rk) = (self.model.as_mut().ok_or("not initialised")?, self.rk.as_mut().ok_or("not initialised")?);
+        let (m, rk) = (
+            self.model.as_mut().ok_or("not initialised")?,
+            self.rk.as_mut().ok_or("not initialised")?,
+        );
         m.drive = drive;
         let mut peak = [0.0_f64; NWHEELS];
-        self.avg = advance_track(m, rk, &mut self.y, t, h, substeps(h, self.p.internal_step_s), |_, p| {
-            for (a, b) in peak.iter_mut().zip(p) {
-                *a = a.max(*b);
-            }
-        });
+        self.avg = advance_track(
+            m,
+            rk,
+            &mut self.y,
+            t,
+            h,
+            substeps(h, self.p.internal_step_s),
+            |_, p| {
+                for (a, b) in peak.iter_mut().zip(p) {
+                    *a = a.max(*b);
+                }
+            },
+        );
         self.peak = peak;
         if !self.avg.iter().all(|p| p.is_finite()) {
-            return Err(format!("the track state became non-finite at t = {}", t + h));
+            return Err(format!(
+                "the track state became non-finite at t = {}",
+                t + h
+            ));
         }
         self.outputs(t + h);
         Ok(())

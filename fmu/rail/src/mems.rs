@@ -6,8 +6,29 @@ use railfmu::indicator::{Fits, LoadCase};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
 
-const fn f64v(name: &'static str, vr: u32, causality: railfmu_fmi3::Causality, variability: railfmu_fmi3::Variability, declared_type: &'static str, start: Option<f64>, min: Option<f64>, description: &'static str) -> Var {
-    Var { name, vr, causality, variability, kind: Kind::Float64 { declared_type, start, min, max: None }, description }
+const fn f64v(
+    name: &'static str,
+    vr: u32,
+    causality: railfmu_fmi3::Causality,
+    variability: railfmu_fmi3::Variability,
+    declared_type: &'static str,
+    start: Option<f64>,
+    min: Option<f64>,
+    description: &'static str,
+) -> Var {
+    Var {
+        name,
+        vr,
+        causality,
+        variability,
+        kind: Kind::Float64 {
+            declared_type,
+            start,
+            min,
+            max: None,
+        },
+        description,
+    }
 }
 
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
@@ -56,8 +77,20 @@ impl Mems {
         self.peak_g = self.running_peak;
         self.running_peak = 0.0;
         self.revolution_time = 0.0;
-        let load = if self.full_load { LoadCase::Full } else { LoadCase::Empty };
-        let est = self.fits.as_ref().and_then(|f| f.for_load(load).estimate(self.peak_g, self.speed * 3.6).ok()).map(|e| e.flat_length_mm);
+        let load = if self.full_load {
+            LoadCase::Full
+        } else {
+            LoadCase::Empty
+        };
+        let est = self
+            .fits
+            .as_ref()
+            .and_then(|f| {
+                f.for_load(load)
+                    .estimate(self.peak_g, self.speed * 3.6)
+                    .ok()
+            })
+            .map(|e| e.flat_length_mm);
         self.estimate_mm = est.unwrap_or(-1.0);
         self.alarm = est.is_some_and(|l| l >= self.limit_mm);
     }
@@ -67,7 +100,8 @@ impl Slave for Mems {
     const INFO: Info = Info {
         model_identifier: "MemsAccelerometer",
         instantiation_token: "{6c1f0a52-3b7e-4d8a-9a41-7d2b5c0e1f01}",
-        description: "Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7), dynamic model",
+        description:
+            "Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7), dynamic model",
         stop_time_s: 0.01,
         step_s: 1e-5,
     };
@@ -159,10 +193,11 @@ impl Slave for Mems {
         // The sensed acceleration (from the output voltage, so saturation and the stops count).
         self.running_peak = self.running_peak.max((r.output_v / self.volts_per_g).abs());
         self.revolution_time += h_s;
-        if self.speed > 0.0 && self.revolution_time >= 2.0 * std::f64::consts::PI * self.radius / self.speed {
+        if self.speed > 0.0
+            && self.revolution_time >= 2.0 * std::f64::consts::PI * self.radius / self.speed
+        {
             self.close_revolution();
         }
         Ok(())
     }
 }
-
