@@ -47,9 +47,10 @@
     <Float64 name="wheel_radius_m" valueReference="9" causality="parameter" variability="fixed" description="wheel radius: one revolution is 2 pi R / v" declaredType="Length" min="0.0" start="0.475"/>
     <Boolean name="full_load" valueReference="10" causality="parameter" variability="fixed" description="indicator calibration: full (103 kN) or empty (5 kN) car" start="true"/>
     <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)" min="0.0" start="50.8"/>
-    <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor over the last completed wheel revolution (g, from the output voltage)"/>
-    <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the indicator (ch. 6), -1 when no length in 30-80 mm explains the peak"/>
+    <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"/>
+    <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration), clamped to 30 or 80 mm beyond the calibrated range, -1 outside the calibrated speeds"/>
     <Boolean name="flat_alarm" valueReference="14" causality="output" variability="discrete" description="estimate at or above removal_limit_mm"/>
+    <Float64 name="velocity_change_m_s" valueReference="15" causality="output" variability="discrete" description="peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g" declaredType="Velocity"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>
@@ -60,6 +61,7 @@
     <Output valueReference="12"/>
     <Output valueReference="13"/>
     <Output valueReference="14"/>
+    <Output valueReference="15"/>
     <InitialUnknown valueReference="3"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="5"/>
@@ -68,5 +70,6 @@
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
   </ModelStructure>
 </fmiModelDescription>

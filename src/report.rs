@@ -31,6 +31,45 @@ pub fn sig4(v: f64) -> String {
     }
 }
 
+/// The indicator: fit quality and round trip on each committed calibration sweep.
+fn indicator_section() -> Result<String> {
+    use crate::indicator::{
+        read_sweep, Feature, Fit, LoadCase, COMMITTED_SWEEPS, ROUND_TRIP_MIN_SPEED_KMH,
+    };
+    let mut md = String::from("## Indicator calibration and round trip (ch. 6)\n\n");
+    let _ = writeln!(
+        md,
+        "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`; the thesis-settings fit is `fit.json`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points at thesis settings: `tests/indicator.rs`). The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
+    );
+    let _ = writeln!(md, "| sweep | feature | load | R² | rms residual | within 5 mm | beyond 30–80 mm | recommended |\n|---|---|---|---|---|---|---|---|");
+    for (name, what, csv) in COMMITTED_SWEEPS {
+        for feature in Feature::ALL {
+            let samples = read_sweep(csv, name, feature)?;
+            for load in [LoadCase::Full, LoadCase::Empty] {
+                let f = Fit::calibrate(feature, load, samples.for_load(load))?;
+                let rt = f.round_trip(samples.for_load(load))?;
+                let _ = writeln!(
+                    md,
+                    "| {what} | {} | {load:?} | {} | {} {} | {:.0} % | {:.0} % | {} |",
+                    feature.name(),
+                    sig4(f.r_squared),
+                    sig4(f.rms_residual),
+                    feature.unit(),
+                    100.0 * rt.within_5mm,
+                    100.0 * rt.beyond_range,
+                    if load.recommended_feature() == feature {
+                        "yes"
+                    } else {
+                        ""
+                    }
+                );
+            }
+        }
+    }
+    md.push('\n');
+    Ok(md)
+}
+
 /// Evaluates every case (thesis and converged settings), in parallel.
 pub fn evaluate_all() -> Result<Vec<(&'static str, Evaluation)>> {
     let all = cases::registry();
@@ -282,6 +321,7 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
         fig42(&dir)?
     );
     let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir)?);
+    md.push_str(&indicator_section()?);
     let _ = writeln!(md, "## Newton–Clark and Sun–Dhanasekar\n");
     let _ = writeln!(
         md,

@@ -90,6 +90,9 @@ pub struct Summary {
     pub defective_wheel: String,
     pub peak_contact_force_n: BTreeMap<String, f64>,
     pub peak_wheel_accel_g: BTreeMap<String, f64>,
+    /// Peak-to-peak vertical velocity of each wheel's contact point over the run (m/s): the
+    /// velocity-change indicator feature (the integral of the axle-box acceleration across the strike).
+    pub wheel_velocity_change_m_s: BTreeMap<String, f64>,
     /// Peak rail acceleration at the fixed observation point, per rail.
     pub peak_rail_accel_g: BTreeMap<String, f64>,
     /// Longest loss of contact of the defective wheel (ms).
@@ -397,6 +400,18 @@ fn summarise(
             )
         })
         .collect();
+    let wheel_velocity_change_m_s = WHEEL_NAMES
+        .iter()
+        .map(|w| {
+            let v = s.col(&format!("wheel_vel_{w}_m_s"));
+            let (lo, hi) = v
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                });
+            (w.to_string(), hi - lo)
+        })
+        .collect();
     let peak_rail_accel_g = ["L", "R"]
         .iter()
         .map(|r| {
@@ -416,6 +431,7 @@ fn summarise(
         defective_wheel: dname.to_string(),
         peak_contact_force_n,
         peak_wheel_accel_g,
+        wheel_velocity_change_m_s,
         peak_rail_accel_g,
         loss_of_contact_ms: longest as f64 * dt_rec * 1e3,
         dominant_period_ms: dominant_period_ms(t, force, strike, 0.03, 100.0, 3000.0),

@@ -127,7 +127,7 @@ impl Sweep {
 }
 
 /// CSV header of a sweep.
-pub const HEADER: &str = "index,speed_kmh,flat_length_mm,flat_depth_mm,load_kn,pad,ballast,impact_factor,peak_contact_force_kn,peak_wheel_accel_g,peak_cross_wheel_accel_g,peak_rail_accel_g_L,peak_rail_accel_g_R,loss_of_contact_ms,wall_time_s,error";
+pub const HEADER: &str = "index,speed_kmh,flat_length_mm,flat_depth_mm,load_kn,pad,ballast,impact_factor,peak_contact_force_kn,peak_wheel_accel_g,wheel_velocity_change_m_s,peak_cross_wheel_accel_g,peak_rail_accel_g_L,peak_rail_accel_g_R,loss_of_contact_ms,wall_time_s,error";
 
 /// Runs one point; a failed run becomes a row with its error, so one bad point does not stop a sweep.
 pub fn run_point(p: &Point) -> String {
@@ -171,10 +171,11 @@ pub fn run_point(p: &Point) -> String {
                 w.replace('R', "L")
             };
             format!(
-                "{prefix},{:.6},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},",
+                "{prefix},{:.6},{:.4},{:.4},{:.6},{:.4},{:.4},{:.4},{:.4},{:.3},",
                 sm.impact_factor,
                 sm.peak_contact_force_n[w] * 1e-3,
                 sm.peak_wheel_accel_g[w],
+                sm.wheel_velocity_change_m_s[w],
                 sm.peak_wheel_accel_g[&cross],
                 sm.peak_rail_accel_g["L"],
                 sm.peak_rail_accel_g["R"],
@@ -182,7 +183,7 @@ pub fn run_point(p: &Point) -> String {
                 sm.wall_time_s
             )
         }
-        Err(e) => format!("{prefix},,,,,,,,,\"{}\"", e.to_string().replace('"', "'")),
+        Err(e) => format!("{prefix},,,,,,,,,,\"{}\"", e.to_string().replace('"', "'")),
     }
 }
 

@@ -1,110 +1,106 @@
 //! The committed indicator calibration (`validation/indicator/`): the fit is reproducible and current,
-//! and the round trip simulated (v, L_f) → peak → estimated L_f has the accuracy the README states.
-use railfmu::indicator::{Fit, LoadCase, Sample};
+//! and the round trip simulated (v, L_f) → feature → estimated L_f has the accuracy the README states.
+use railfmu::indicator::{committed_samples, Feature, Fit, Fits, LoadCase, Sample};
 use railfmu::model::Model;
 use railfmu::scenario::Scenario;
 use railfmu::simulate::run;
 use rayon::prelude::*;
 
-fn dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/indicator")
+fn samples(feature: Feature, load: LoadCase) -> Vec<Sample> {
+    committed_samples(feature).unwrap().for_load(load).to_vec()
 }
 
-fn samples(load_kn: f64) -> Vec<Sample> {
-    let text = std::fs::read_to_string(dir().join("sweep.csv")).unwrap();
-    let mut lines = text.lines();
-    let h: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let c = |n: &str| h.iter().position(|x| *x == n).unwrap();
-    let (iv, il, ip, ia) = (
-        c("speed_kmh"),
-        c("flat_length_mm"),
-        c("load_kn"),
-        c("peak_wheel_accel_g"),
-    );
-    lines
-        .map(|l| l.split(',').collect::<Vec<_>>())
-        .filter(|f| f[ip].parse::<f64>().unwrap() == load_kn)
-        .map(|f| Sample {
-            speed_kmh: f[iv].parse().unwrap(),
-            flat_length_mm: f[il].parse().unwrap(),
-            peak_accel_g: f[ia].parse().unwrap(),
-        })
-        .collect()
+fn committed() -> Fits {
+    Fits::committed().unwrap()
 }
 
-fn committed(load: &str) -> Fit {
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir().join("fit.json")).unwrap()).unwrap();
-    serde_json::from_value(v[load].clone()).unwrap()
-}
+const LOADS: [(LoadCase, f64); 2] = [(LoadCase::Full, 103.0), (LoadCase::Empty, 5.0)];
 
 #[test]
 fn committed_fit_is_reproducible_and_current() {
-    for (load, kn, key) in [
-        (LoadCase::Full, 103.0, "full"),
-        (LoadCase::Empty, 5.0, "empty"),
-    ] {
-        let fresh = Fit::calibrate(load, &samples(kn)).unwrap();
-        let old = committed(key);
-        for (a, b) in fresh.coefficients.iter().zip(&old.coefficients) {
-            assert!(
-                (a - b).abs() <= 1e-9 * a.abs().max(1e-12),
-                "{key}: {a} vs {b}: rerun `railfmu indicator fit validation/indicator`"
-            );
+    let fits = committed();
+    for feature in Feature::ALL {
+        for (load, _) in LOADS {
+            let fresh = Fit::calibrate(feature, load, &samples(feature, load)).unwrap();
+            for (a, b) in fresh
+                .coefficients
+                .iter()
+                .zip(&fits.get(feature, load).coefficients)
+            {
+                assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-12), "{feature:?} {load:?}: {a} vs {b}: rerun `railfmu indicator fit validation/indicator`");
+            }
         }
     }
 }
 
-/// Share of estimates within 5 mm, and the share with no root, over (v, L_f, peak) points at v ≥ 60 km/h.
-fn accuracy(fit: &Fit, points: &[(f64, f64, f64)]) -> (f64, f64) {
-    let pts: Vec<_> = points.iter().filter(|p| p.0 >= 60.0).collect();
-    let (mut ok, mut none) = (0, 0);
-    for &&(v, l, a) in &pts {
-        match fit.estimate(a, v) {
-            Ok(e) if (e.flat_length_mm - l).abs() <= 5.0 => ok += 1,
-            Ok(_) => {}
-            Err(_) => none += 1,
-        }
-    }
-    (ok as f64 / pts.len() as f64, none as f64 / pts.len() as f64)
-}
-
-fn simulate(v: f64, l: f64, kn: f64) -> f64 {
+/// Both features ([`Feature::ALL`] order) of one simulated run.
+fn simulate(v: f64, l: f64, kn: f64) -> [f64; 2] {
     let text = format!("vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = {v}\nstatic_wheel_load_kn = {kn}\n[[flat]]\nwheel = \"1L\"\nlength_mm = {l}\n");
     let (cfg, opts) = Scenario::from_toml(&text, "off-grid")
         .unwrap()
         .build()
         .unwrap();
-    run(&mut Model::new(cfg), &opts)
-        .unwrap()
-        .summary
-        .peak_wheel_accel_g["1L"]
+    let s = run(&mut Model::new(cfg), &opts).unwrap().summary;
+    [
+        s.peak_wheel_accel_g["1L"],
+        s.wheel_velocity_change_m_s["1L"],
+    ]
 }
 
+/// Round trip on the calibration grid and on 20 simulated off-grid points (v ≥ 60 km/h). The
+/// recommended feature of each load meets the 5 mm target on every point; the other is held to a
+/// little under its measured share (README).
 #[test]
 fn round_trip_accuracy_is_as_documented() {
-    // Thresholds a little under the measured 43 % / 55 % (full) and 81 % / 100 % (empty), see the README.
-    for (kn, key, on_grid_min, off_grid_min) in
-        [(103.0, "full", 0.40, 0.50), (5.0, "empty", 0.75, 0.90)]
-    {
-        let fit = committed(key);
-        let grid: Vec<(f64, f64, f64)> = samples(kn)
-            .iter()
-            .map(|s| (s.speed_kmh, s.flat_length_mm, s.peak_accel_g))
-            .collect();
-        let off: Vec<(f64, f64)> = (0..20)
-            .map(|i| (63.0 + 3.7 * i as f64, 33.0 + (i as f64 * 7.3) % 45.0))
-            .collect();
-        let off: Vec<(f64, f64, f64)> = off
-            .par_iter()
-            .map(|&(v, l)| (v, l, simulate(v, l, kn)))
-            .collect();
-        let (g, gn) = accuracy(&fit, &grid);
-        let (o, on) = accuracy(&fit, &off);
-        eprintln!("{key}: within 5 mm on the grid {:.0} % (no root {:.0} %), off the grid {:.0} % (no root {:.0} %)", 100.0 * g, 100.0 * gn, 100.0 * o, 100.0 * on);
-        assert!(
-            g >= on_grid_min && o >= off_grid_min,
-            "{key}: accuracy fell below the README's statement"
-        );
+    let fits = committed();
+    let minimum = |feature, load| match (feature, load) {
+        (Feature::PeakAccel, LoadCase::Full) => (0.55, 0.55),
+        (Feature::PeakAccel, LoadCase::Empty) => (0.95, 1.0),
+        (Feature::VelocityChange, LoadCase::Full) => (1.0, 1.0),
+        (Feature::VelocityChange, LoadCase::Empty) => (0.75, 0.75),
+    };
+    let off: Vec<(f64, f64)> = (0..20)
+        .map(|i| (63.0 + 3.7 * i as f64, 33.0 + (i as f64 * 7.3) % 45.0))
+        .collect();
+    let mut failures = Vec::new();
+    for (load, kn) in LOADS {
+        let off_values: Vec<[f64; 2]> = off.par_iter().map(|&(v, l)| simulate(v, l, kn)).collect();
+        for (k, feature) in Feature::ALL.into_iter().enumerate() {
+            let fit = fits.get(feature, load);
+            let off_grid: Vec<Sample> = off
+                .iter()
+                .zip(&off_values)
+                .map(|(&(v, l), x)| Sample {
+                    speed_kmh: v,
+                    flat_length_mm: l,
+                    value: x[k],
+                })
+                .collect();
+            let (g, o) = (
+                fit.round_trip(&samples(feature, load)).unwrap(),
+                fit.round_trip(&off_grid).unwrap(),
+            );
+            eprintln!(
+                "{feature:?} {load:?}: within 5 mm on the grid {:.0} % (beyond the range {:.0} %), off the grid {:.0} % (beyond {:.0} %)",
+                100.0 * g.within_5mm,
+                100.0 * g.beyond_range,
+                100.0 * o.within_5mm,
+                100.0 * o.beyond_range
+            );
+            let (gmin, omin) = minimum(feature, load);
+            if g.within_5mm < gmin || o.within_5mm < omin {
+                failures.push(format!("{feature:?} {load:?}"));
+            }
+            if feature == load.recommended_feature() {
+                assert!(
+                    g.within_5mm >= 0.95 && o.within_5mm >= 0.95,
+                    "{load:?}: the recommended indicator lost its accuracy"
+                );
+            }
+        }
     }
+    assert!(
+        failures.is_empty(),
+        "accuracy fell below the README's statement: {failures:?}"
+    );
 }

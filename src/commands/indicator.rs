@@ -1,8 +1,11 @@
 //! `railfmu indicator calibrate|fit|estimate`: the smart-wheelset flat-size indicator (thesis ch. 6).
 use super::{io, write};
 use clap::Subcommand;
-use railfmu::error::{InputError, Result};
-use railfmu::indicator::{removal_limit, Basis, Fit, Fits, LoadCase, Sample, FLAT_RANGE_MM};
+use railfmu::error::Result;
+use railfmu::indicator::{
+    read_sweep, removal_limit, Basis, Bound, Feature, Fit, Fits, LoadCase, LoadFits, FLAT_RANGE_MM,
+    ROUND_TRIP_MIN_SPEED_KMH,
+};
 use railfmu::plot::lines;
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -19,10 +22,14 @@ pub enum Indicator {
     },
     /// Fit the compound polynomials to DIR/sweep.csv: DIR/fit.json and plots.
     Fit { dir: PathBuf },
-    /// Flat length from a measured peak axle-box acceleration.
+    /// Flat length from a measured axle-box velocity change (default indicator) or peak acceleration.
     Estimate {
+        /// Peak-to-peak axle-box vertical velocity across the strike (m/s): the accurate indicator.
+        #[arg(long, required_unless_present = "accel_g", conflicts_with = "accel_g")]
+        velocity_change_m_s: Option<f64>,
+        /// Peak axle-box acceleration (g): the thesis' indicator (ambiguous at full load, see README).
         #[arg(long)]
-        accel_g: f64,
+        accel_g: Option<f64>,
         #[arg(long)]
         speed_kmh: f64,
         /// `full` (103 kN) or `empty` (5 kN).
@@ -44,114 +51,114 @@ pub fn run(cmd: &Indicator) -> Result<()> {
         Indicator::Calibrate { sweep, out, jobs } => crate::run_sweep(sweep, out, *jobs, None),
         Indicator::Fit { dir } => fit(dir),
         Indicator::Estimate {
+            velocity_change_m_s,
             accel_g,
             speed_kmh,
             load,
             fit,
             limit,
             json,
-        } => estimate(*accel_g, *speed_kmh, load, fit.as_deref(), limit, *json),
+        } => {
+            let (feature, measured) = match (velocity_change_m_s, accel_g) {
+                (Some(d), _) => (Feature::VelocityChange, *d),
+                (None, a) => (Feature::PeakAccel, a.unwrap_or(f64::NAN)), // clap requires one of them
+            };
+            estimate(
+                feature,
+                measured,
+                *speed_kmh,
+                load,
+                fit.as_deref(),
+                limit,
+                *json,
+            )
+        }
     }
 }
 
-/// Reads the calibration samples of a sweep CSV, split by load case (103 kN full, 5 kN empty).
-pub fn read_samples(path: &Path) -> Result<(Vec<Sample>, Vec<Sample>)> {
-    let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .ok_or_else(|| InputError::Invalid {
-                field: path.display().to_string(),
-                reason: format!("no `{name}` column"),
-            })
+/// Fits both load cases of `feature` and plots them into `dir`.
+fn fit_feature(dir: &Path, feature: Feature) -> Result<LoadFits> {
+    let path = dir.join("sweep.csv");
+    let text = std::fs::read_to_string(&path).map_err(io(format!("reading {}", path.display())))?;
+    let data = read_sweep(&text, &path.display().to_string(), feature)?;
+    let fits = LoadFits {
+        full: Fit::calibrate(feature, LoadCase::Full, &data.full)?,
+        empty: Fit::calibrate(feature, LoadCase::Empty, &data.empty)?,
     };
-    let (iv, il, ip, ia, ie) = (
-        col("speed_kmh")?,
-        col("flat_length_mm")?,
-        col("load_kn")?,
-        col("peak_wheel_accel_g")?,
-        col("error")?,
-    );
-    let (mut full, mut empty) = (Vec::new(), Vec::new());
-    for (n, line) in lines.enumerate() {
-        let f: Vec<&str> = line.split(',').collect();
-        let bad = |reason: String| InputError::Invalid {
-            field: format!("{}:{}", path.display(), n + 2),
-            reason,
-        };
-        if f.len() <= ie.max(ia) {
-            return Err(bad("short row".into()).into());
-        }
-        if !f[ie].is_empty() {
-            return Err(bad(format!("the run failed: {}", f[ie..].join(","))).into());
-        }
-        let num = |i: usize| {
-            f[i].parse::<f64>()
-                .map_err(|e| bad(format!("`{}`: {e}", f[i])))
-        };
-        let s = Sample {
-            speed_kmh: num(iv)?,
-            flat_length_mm: num(il)?,
-            peak_accel_g: num(ia)?,
-        };
-        match num(ip)? {
-            p if p == LoadCase::Full.static_wheel_load_kn() => full.push(s),
-            p if p == LoadCase::Empty.static_wheel_load_kn() => empty.push(s),
-            p => {
-                return Err(bad(format!("load {p} kN is neither full (103) nor empty (5)")).into())
-            }
-        }
-    }
-    Ok((full, empty))
-}
-
-fn fit(dir: &Path) -> Result<()> {
-    let (full, empty) = read_samples(&dir.join("sweep.csv"))?;
-    let fits = Fits {
-        full: Fit::calibrate(LoadCase::Full, &full)?,
-        empty: Fit::calibrate(LoadCase::Empty, &empty)?,
-    };
-    write(
-        &dir.join("fit.json"),
-        &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"),
-    )?;
-    for (f, data, name) in [(&fits.full, &full, "full"), (&fits.empty, &empty, "empty")] {
+    let unit = feature.unit();
+    for (f, data, name) in [
+        (&fits.full, &data.full, "full"),
+        (&fits.empty, &data.empty, "empty"),
+    ] {
         println!(
-            "{name}: {} samples, R² = {:.5}, rms {:.3} g, max {:.3} g; cond(AᵀA) scaled {:.3e}, monomial {:.3e}",
-            f.samples, f.r_squared, f.rms_residual_g, f.max_residual_g, f.condition_number_scaled, f.condition_number_monomial
+            "{} {name}: {} samples, R² = {:.5}, rms {:.4} {unit}, max {:.4} {unit}; cond(AᵀA) scaled {:.3e}, monomial {:.3e}",
+            feature.name(),
+            f.samples,
+            f.r_squared,
+            f.rms_residual,
+            f.max_residual,
+            f.condition_number_scaled,
+            f.condition_number_monomial
+        );
+        let rt = f.round_trip(data)?;
+        println!(
+            "  round trip at v >= {ROUND_TRIP_MIN_SPEED_KMH} km/h: {:.0} % of {} grid points within 5 mm, {:.0} % beyond the calibrated lengths",
+            100.0 * rt.within_5mm,
+            rt.points,
+            100.0 * rt.beyond_range
         );
         let mut lengths: Vec<f64> = data.iter().map(|s| s.flat_length_mm).collect();
         lengths.sort_by(f64::total_cmp);
         lengths.dedup();
         let v: Vec<f64> = (0..=140).map(f64::from).collect();
-        let mut ys: Vec<(String, Vec<f64>)> = Vec::new();
-        for &l in &lengths {
-            ys.push((
-                format!("fit {l} mm"),
-                v.iter()
-                    .map(|&v| f.peak_in(Basis::ThesisMonomials, v, l))
-                    .collect(),
-            ));
-        }
-        let ys: Vec<(&str, Vec<f64>)> = ys.iter().map(|(n, y)| (n.as_str(), y.clone())).collect();
+        let names: Vec<String> = lengths.iter().map(|l| format!("fit {l} mm")).collect();
+        let ys: Vec<(&str, Vec<f64>)> = names
+            .iter()
+            .zip(&lengths)
+            .map(|(n, &l)| {
+                (
+                    n.as_str(),
+                    v.iter()
+                        .map(|&v| f.value_in(Basis::ThesisMonomials, v, l))
+                        .collect(),
+                )
+            })
+            .collect();
+        let (file, label) = match feature {
+            Feature::PeakAccel => (format!("fit_{name}.svg"), "peak axle-box acceleration (g)"),
+            Feature::VelocityChange => (
+                format!("fit_velocity_{name}.svg"),
+                "axle-box velocity change (m/s)",
+            ),
+        };
         lines(
-            &dir.join(format!("fit_{name}.svg")),
-            &format!("Indicator fit, {name} load"),
+            &dir.join(file),
+            &format!("Indicator fit ({}), {name} load", feature.name()),
             "v (km/h)",
-            "peak axle-box acceleration (g)",
+            label,
             &v,
             &ys,
         )?;
     }
+    Ok(fits)
+}
+
+fn fit(dir: &Path) -> Result<()> {
+    let fits = Fits {
+        peak_accel: fit_feature(dir, Feature::PeakAccel)?,
+        velocity_change: fit_feature(dir, Feature::VelocityChange)?,
+    };
+    write(
+        &dir.join("fit.json"),
+        &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"),
+    )?;
     eprintln!("wrote {}", dir.join("fit.json").display());
     Ok(())
 }
 
 fn estimate(
-    accel_g: f64,
+    feature: Feature,
+    measured: f64,
     v: f64,
     load: &str,
     fit: Option<&Path>,
@@ -166,13 +173,14 @@ fn estimate(
     };
     let load = LoadCase::parse(load)?;
     let lim = removal_limit(limit)?;
-    let f = fits.for_load(load);
-    let e = f.estimate(accel_g, v)?;
+    let e = fits.get(feature, load).estimate(measured, v)?;
     let out = json!({
         "flat_length_mm": e.flat_length_mm,
+        "feature": feature.name(),
         "flat_depth_mm": e.flat_length_mm.powi(2) / (16.0 * 475.0), // eq. 3.51, R = 475 mm
         "roots_mm": e.roots_mm,
         "ambiguous": e.ambiguous,
+        "bound": e.bound,
         "alarm": e.flat_length_mm >= lim.length_mm,
         "limit": lim.name,
         "limit_mm": lim.length_mm,
@@ -183,10 +191,17 @@ fn estimate(
         println!("{}", serde_json::to_string_pretty(&out).expect("json"));
     } else {
         println!(
-            "flat length {:.1} mm{} — {} ({} limit {} mm)",
+            "flat length {}{:.1} mm{} — {} ({} limit {} mm)",
+            match e.bound {
+                Some(Bound::AtMost) => "at most ",
+                Some(Bound::AtLeast) => "at least ",
+                None => "",
+            },
             e.flat_length_mm,
             if e.ambiguous {
                 format!(" (ambiguous: {:?})", e.roots_mm)
+            } else if e.bound.is_some() {
+                " (beyond the calibrated range)".into()
             } else {
                 String::new()
             },

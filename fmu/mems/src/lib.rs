@@ -69,47 +69,63 @@ mod abi {
         railfmu_fmi3::conformance::check::<super::Mems>(&|_| {}, 1e-5);
     }
 
-    /// Peak-hold over a revolution and the indicator: a repeated half-sine pulse whose height is the
-    /// committed calibration's peak for a 60 mm flat at 80 km/h is read back as about 60 mm.
+    /// Feature windows and the indicator of each load: a one-cycle sine pulse per revolution whose height
+    /// is the committed calibration's peak, and whose positive lobe integrates to the calibration's
+    /// velocity change, for a 60 mm flat at 80 km/h, is read back as about 60 mm.
     #[test]
     fn indicator_outputs_estimate_the_flat() {
+        use railfmu::indicator::{Feature, LoadCase};
         let fits = railfmu::indicator::Fits::committed().unwrap();
-        let a_g = fits.full.peak_g(80.0, 60.0);
-        let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token);
-        unsafe {
+        for (load, full_load) in [(LoadCase::Full, true), (LoadCase::Empty, false)] {
+            let a_g = fits.get(Feature::PeakAccel, load).value(80.0, 60.0);
+            let dv = fits.get(Feature::VelocityChange, load).value(80.0, 60.0);
+            // Velocity pulse dv·sin⁴(πt/T): smooth (no ringing of the Q = 35 sensor), peak-to-peak dv,
+            // peak acceleration (4π/T) max(sin³x cos x) = 4.0818 dv/T.
+            let pulse_s = 4.0818 * dv / (a_g * 9.80665);
+            let i = instantiate(<super::Mems as railfmu_fmi3::Slave>::INFO.instantiation_token);
             assert_eq!(
-                fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                unsafe { fmi3SetBoolean(i, &10, 1, &full_load, 1) },
                 fmi3Status_fmi3OK
             );
-            assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
+            unsafe {
+                assert_eq!(
+                    fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                    fmi3Status_fmi3OK
+                );
+                assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);
+            }
+            let (v, h) = (80.0 / 3.6, 1e-5);
+            assert_eq!(set(i, 8, v), fmi3Status_fmi3OK);
+            let rev = 2.0 * std::f64::consts::PI * 0.475 / v;
+            let n = (2.5 * rev / h) as usize;
+            for k in 0..n {
+                let phase = (k as f64 * h) % rev;
+                let x = std::f64::consts::PI * phase / pulse_s;
+                let a = if phase < pulse_s {
+                    4.0 * std::f64::consts::PI * dv / pulse_s * x.sin().powi(3) * x.cos()
+                } else {
+                    0.0
+                };
+                assert_eq!(set(i, 2, a), fmi3Status_fmi3OK);
+                assert_eq!(step(i, k as f64 * h, h), fmi3Status_fmi3OK);
+            }
+            let (peak, est, dv_out) = (get(i, 12), get(i, 13), get(i, 15));
+            assert!(
+                (peak / a_g - 1.0).abs() < 0.05,
+                "peak-hold {peak} g vs pulse {a_g} g"
+            );
+            assert!(
+                (dv_out / dv - 1.0).abs() < 0.05,
+                "velocity change {dv_out} m/s vs pulse {dv} m/s"
+            );
+            assert!((est - 60.0).abs() < 5.0, "{load:?}: estimate {est} mm");
+            let mut alarm = false;
+            assert_eq!(
+                unsafe { fmi3GetBoolean(i, &14, 1, &mut alarm, 1) },
+                fmi3Status_fmi3OK
+            );
+            assert!(alarm, "60 mm exceeds the AAR 50.8 mm default");
+            unsafe { fmi3FreeInstance(i) };
         }
-        let (v, h) = (80.0 / 3.6, 1e-5);
-        assert_eq!(set(i, 8, v), fmi3Status_fmi3OK);
-        let rev = 2.0 * std::f64::consts::PI * 0.475 / v;
-        let n = (2.5 * rev / h) as usize;
-        for k in 0..n {
-            let t = k as f64 * h;
-            let phase = t % rev;
-            let a = if phase < 2e-3 {
-                a_g * 9.80665 * (std::f64::consts::PI * phase / 2e-3).sin()
-            } else {
-                0.0
-            };
-            assert_eq!(set(i, 2, a), fmi3Status_fmi3OK);
-            assert_eq!(step(i, t, h), fmi3Status_fmi3OK);
-        }
-        let (peak, est) = (get(i, 12), get(i, 13));
-        assert!(
-            (peak / a_g - 1.0).abs() < 0.05,
-            "peak-hold {peak} g vs pulse {a_g} g"
-        );
-        assert!((est - 60.0).abs() < 5.0, "estimate {est} mm");
-        let mut alarm = false;
-        assert_eq!(
-            unsafe { fmi3GetBoolean(i, &14, 1, &mut alarm, 1) },
-            fmi3Status_fmi3OK
-        );
-        assert!(alarm, "60 mm exceeds the AAR 50.8 mm default");
-        unsafe { fmi3FreeInstance(i) };
     }
 }

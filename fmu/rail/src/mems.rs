@@ -2,7 +2,7 @@
 //! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
 //! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
 //! capacitances, bridge output voltage, stop contact.
-use railfmu::indicator::{Fits, LoadCase};
+use railfmu::indicator::{Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
 
@@ -32,7 +32,7 @@ const fn f64v(
 }
 
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
-pub static VARIABLES: [Var; 15] = [
+pub static VARIABLES: [Var; 16] = [
     f64v("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
     f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), Some(0.0), "half-bridge bias V_s (eq. 7.11)"),
     f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), None, "axle-box acceleration along the sense axis"),
@@ -45,9 +45,10 @@ pub static VARIABLES: [Var; 15] = [
     f64v("wheel_radius_m", 9, Parameter, Fixed, "Length", Some(0.475), Some(0.0), "wheel radius: one revolution is 2 pi R / v"),
     Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
     f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
-    f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor over the last completed wheel revolution (g, from the output voltage)"),
-    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the indicator (ch. 6), -1 when no length in 30-80 mm explains the peak"),
+    f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
+    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration), clamped to 30 or 80 mm beyond the calibrated range, -1 outside the calibrated speeds"),
     Var { name: "flat_alarm", vr: 14, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "estimate at or above removal_limit_mm" },
+    f64v("velocity_change_m_s", 15, Output, Discrete, "Velocity", None, None, "peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g"),
 ];
 
 #[derive(Clone)]
@@ -62,32 +63,31 @@ pub struct Mems {
     full_load: bool,
     limit_mm: f64,
     fits: Option<Fits>,
-    /// Peak |a| (g) in the running revolution, time into it (s), and the last completed revolution's.
-    running_peak: f64,
-    revolution_time: f64,
+    monitor: RevolutionMonitor,
     peak_g: f64,
+    velocity_change_m_s: f64,
     estimate_mm: f64,
     alarm: bool,
     volts_per_g: f64,
 }
 
 impl Mems {
-    /// Closes a revolution: peak-hold, estimate, alarm.
-    fn close_revolution(&mut self) {
-        self.peak_g = self.running_peak;
-        self.running_peak = 0.0;
-        self.revolution_time = 0.0;
+    /// A window closed: held features, estimate, alarm.
+    fn close_window(&mut self, f: railfmu::indicator::Features) {
+        self.peak_g = f.peak_accel_g;
+        self.velocity_change_m_s = f.velocity_change_m_s;
         let load = if self.full_load {
             LoadCase::Full
         } else {
             LoadCase::Empty
         };
+        let feature = load.recommended_feature();
         let est = self
             .fits
             .as_ref()
-            .and_then(|f| {
-                f.for_load(load)
-                    .estimate(self.peak_g, self.speed * 3.6)
+            .and_then(|fits| {
+                fits.get(feature, load)
+                    .estimate(f.get(feature), self.speed * 3.6)
                     .ok()
             })
             .map(|e| e.flat_length_mm);
@@ -122,9 +122,9 @@ impl Slave for Mems {
             full_load: true,
             limit_mm: 50.8,
             fits: None,
-            running_peak: 0.0,
-            revolution_time: 0.0,
+            monitor: RevolutionMonitor::default(),
             peak_g: 0.0,
+            velocity_change_m_s: 0.0,
             estimate_mm: -1.0,
             alarm: false,
             volts_per_g: 0.0,
@@ -141,6 +141,7 @@ impl Slave for Mems {
             11 => Ok(self.limit_mm),
             12 => Ok(self.peak_g),
             13 => Ok(self.estimate_mm),
+            15 => Ok(self.velocity_change_m_s),
             _ => Err(format!("no Float64 variable with value reference {vr}")),
         }
     }
@@ -191,12 +192,14 @@ impl Slave for Mems {
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
         // The sensed acceleration (from the output voltage, so saturation and the stops count).
-        self.running_peak = self.running_peak.max((r.output_v / self.volts_per_g).abs());
-        self.revolution_time += h_s;
-        if self.speed > 0.0
-            && self.revolution_time >= 2.0 * std::f64::consts::PI * self.radius / self.speed
-        {
-            self.close_revolution();
+        let sensed_m_s2 = r.output_v / self.volts_per_g * railfmu::units::STANDARD_GRAVITY_M_S2;
+        let revolution_s = if self.speed > 0.0 {
+            2.0 * std::f64::consts::PI * self.radius / self.speed
+        } else {
+            f64::INFINITY
+        };
+        if let Some(f) = self.monitor.update(sensed_m_s2, h_s, revolution_s) {
+            self.close_window(f);
         }
         Ok(())
     }
