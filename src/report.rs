@@ -41,7 +41,7 @@ fn indicator_section() -> Result<String> {
         md,
         "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`; the thesis-settings fit is `fit.json`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points at thesis settings: `tests/indicator.rs`). The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
     );
-    let _ = writeln!(md, "| sweep | feature | load | R² | rms residual | within 5 mm | beyond 30–80 mm | recommended |\n|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "| sweep | feature | load | R² | rms residual | cond(AᵀA) scaled / monomial | within 5 mm | beyond 30–80 mm | recommended |\n|---|---|---|---|---|---|---|---|---|");
     for (name, what, csv) in COMMITTED_SWEEPS {
         for feature in Feature::ALL {
             let samples = read_sweep(csv, name, feature)?;
@@ -50,11 +50,13 @@ fn indicator_section() -> Result<String> {
                 let rt = f.round_trip(samples.for_load(load))?;
                 let _ = writeln!(
                     md,
-                    "| {what} | {} | {load:?} | {} | {} {} | {:.0} % | {:.0} % | {} |",
+                    "| {what} | {} | {load:?} | {} | {} {} | {} / {} | {:.0} % | {:.0} % | {} |",
                     feature.name(),
                     sig4(f.r_squared),
                     sig4(f.rms_residual),
                     feature.unit(),
+                    sig4(f.condition_number_scaled),
+                    sig4(f.condition_number_monomial),
                     100.0 * rt.within_5mm,
                     100.0 * rt.beyond_range,
                     if load.recommended_feature() == feature {

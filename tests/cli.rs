@@ -167,3 +167,63 @@ fn validate_lists_every_case_as_json() {
     let bad = bin().args(["validate", "--case", "nope"]).output().unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("known"));
 }
+
+/// `indicator estimate`: either feature, JSON keys, the bound beyond the range, clear errors.
+#[test]
+fn indicator_estimate_takes_either_feature() {
+    let run = |args: &[&str]| {
+        bin()
+            .args([
+                "indicator",
+                "estimate",
+                "--speed-kmh",
+                "80",
+                "--load",
+                "full",
+            ])
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out = run(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let v = json(&["--velocity-change-m-s", "0.22", "--json"]);
+    assert_eq!(v["feature"], "velocity-change");
+    assert!(
+        (v["flat_length_mm"].as_f64().unwrap() - 60.0).abs() < 5.0,
+        "{v}"
+    );
+    assert!(v["bound"].is_null());
+    let a = json(&["--accel-g", "1000", "--json"]);
+    assert_eq!(
+        (
+            a["feature"].as_str(),
+            a["bound"].as_str(),
+            a["alarm"].as_bool()
+        ),
+        (Some("peak-accel"), Some("at-least"), Some(true))
+    );
+    for bad in [
+        &[][..],
+        &["--accel-g", "3", "--velocity-change-m-s", "0.2"],
+        &["--velocity-change-m-s", "NaN"],
+    ] {
+        let out = run(bad);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && !err.contains("panicked"),
+            "{bad:?}: {err}"
+        );
+    }
+    assert!(
+        String::from_utf8_lossy(&run(&["--velocity-change-m-s", "NaN"]).stderr)
+            .contains("wheel_velocity_change_m_s")
+    );
+}

@@ -187,11 +187,18 @@ fn estimate(
         "limit_source": lim.source,
         "calibrated_range_mm": [FLAT_RANGE_MM.0, FLAT_RANGE_MM.1],
     });
+    if feature != load.recommended_feature() {
+        eprintln!(
+            "note: for the {} car the {} indicator is the more accurate one (README, \"Smart-wheelset indicator\")",
+            if load == LoadCase::Full { "full" } else { "empty" },
+            load.recommended_feature().name()
+        );
+    }
     if as_json {
         println!("{}", serde_json::to_string_pretty(&out).expect("json"));
     } else {
         println!(
-            "flat length {}{:.1} mm{} — {} ({} limit {} mm)",
+            "flat length {}{:.1} mm{} ({} indicator) — {} ({} limit {} mm)",
             match e.bound {
                 Some(Bound::AtMost) => "at most ",
                 Some(Bound::AtLeast) => "at least ",
@@ -205,6 +212,7 @@ fn estimate(
             } else {
                 String::new()
             },
+            feature.name(),
             if out["alarm"] == true {
                 "ALARM: remove the wheel"
             } else {
