@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
-# bindings, the pinned Python FMI master), packages the FMUs, runs the Rust tests of the whole
+# bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
 # workspace (release-mode test profile) and checks the FMUs with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -10,6 +10,7 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev
 fi
 python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip install -q --break-system-packages -r requirements.txt
 export INSTA_UPDATE=no
+if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rustfmt defaults
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
 python3 fmu/tests/fmpy_check.py
