@@ -26,19 +26,19 @@ const DEFAULT_FITS: &str = include_str!("../validation/indicator/fit.json");
 /// Every fit (feature × load case), as `railfmu indicator fit` writes them.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Fits {
-    pub peak_accel: LoadFits,
-    pub velocity_change: LoadFits,
+    pub peak_accel: ByLoad<Fit>,
+    pub velocity_change: ByLoad<Fit>,
 }
 
-/// Both load cases' fits of one feature.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct LoadFits {
-    pub full: Fit,
-    pub empty: Fit,
+/// One value per load case.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct ByLoad<T> {
+    pub full: T,
+    pub empty: T,
 }
 
-impl LoadFits {
-    pub fn for_load(&self, load: LoadCase) -> &Fit {
+impl<T> ByLoad<T> {
+    pub fn for_load(&self, load: LoadCase) -> &T {
         match load {
             LoadCase::Full => &self.full,
             LoadCase::Empty => &self.empty,
@@ -471,20 +471,7 @@ impl Fit {
 }
 
 /// Calibration samples of one feature, split by load case (103 kN full, 5 kN empty).
-#[derive(Debug, Clone, Default)]
-pub struct LoadSamples {
-    pub full: Vec<Sample>,
-    pub empty: Vec<Sample>,
-}
-
-impl LoadSamples {
-    pub fn for_load(&self, load: LoadCase) -> &[Sample] {
-        match load {
-            LoadCase::Full => &self.full,
-            LoadCase::Empty => &self.empty,
-        }
-    }
-}
+pub type LoadSamples = ByLoad<Vec<Sample>>;
 
 /// The committed calibration sweeps (`validation/indicator/`): name, description, CSV text. The first
 /// (thesis settings) is the one `fit.json` is fitted to; the others are the same grid in the converged

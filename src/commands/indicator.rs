@@ -3,7 +3,7 @@ use super::{io, write};
 use clap::Subcommand;
 use railfmu::error::Result;
 use railfmu::indicator::{
-    read_sweep, removal_limit, Basis, Bound, Feature, Fit, Fits, LoadCase, LoadFits, FLAT_RANGE_MM,
+    read_sweep, removal_limit, Basis, Bound, ByLoad, Feature, Fit, Fits, LoadCase, FLAT_RANGE_MM,
     ROUND_TRIP_MIN_SPEED_KMH,
 };
 use railfmu::plot::lines;
@@ -77,11 +77,11 @@ pub fn run(cmd: &Indicator) -> Result<()> {
 }
 
 /// Fits both load cases of `feature` and plots them into `dir`.
-fn fit_feature(dir: &Path, feature: Feature) -> Result<LoadFits> {
+fn fit_feature(dir: &Path, feature: Feature) -> Result<ByLoad<Fit>> {
     let path = dir.join("sweep.csv");
     let text = std::fs::read_to_string(&path).map_err(io(format!("reading {}", path.display())))?;
     let data = read_sweep(&text, &path.display().to_string(), feature)?;
-    let fits = LoadFits {
+    let fits = ByLoad {
         full: Fit::calibrate(feature, LoadCase::Full, &data.full)?,
         empty: Fit::calibrate(feature, LoadCase::Empty, &data.empty)?,
     };
