@@ -2,7 +2,7 @@
 //! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
 //! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
 //! capacitances, bridge output voltage, stop contact.
-use railfmu::indicator::{Fits, LoadCase, RevolutionMonitor};
+use railfmu::indicator::{Features, Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
 
@@ -64,8 +64,8 @@ pub struct Mems {
     limit_mm: f64,
     fits: Option<Fits>,
     monitor: RevolutionMonitor,
-    peak_g: f64,
-    velocity_change_m_s: f64,
+    /// Features of the last closed windows (what `peak_accel_g` and `velocity_change_m_s` report).
+    held: Features,
     estimate_mm: f64,
     alarm: bool,
     volts_per_g: f64,
@@ -73,9 +73,8 @@ pub struct Mems {
 
 impl Mems {
     /// A window closed: held features, estimate, alarm.
-    fn close_window(&mut self, f: railfmu::indicator::Features) {
-        self.peak_g = f.peak_accel_g;
-        self.velocity_change_m_s = f.velocity_change_m_s;
+    fn close_window(&mut self, f: Features) {
+        self.held = f;
         let load = if self.full_load {
             LoadCase::Full
         } else {
@@ -123,8 +122,7 @@ impl Slave for Mems {
             limit_mm: 50.8,
             fits: None,
             monitor: RevolutionMonitor::default(),
-            peak_g: 0.0,
-            velocity_change_m_s: 0.0,
+            held: Features::default(),
             estimate_mm: -1.0,
             alarm: false,
             volts_per_g: 0.0,
@@ -139,9 +137,9 @@ impl Slave for Mems {
             8 => Ok(self.speed),
             9 => Ok(self.radius),
             11 => Ok(self.limit_mm),
-            12 => Ok(self.peak_g),
+            12 => Ok(self.held.peak_accel_g),
             13 => Ok(self.estimate_mm),
-            15 => Ok(self.velocity_change_m_s),
+            15 => Ok(self.held.velocity_change_m_s),
             _ => Err(format!("no Float64 variable with value reference {vr}")),
         }
     }
