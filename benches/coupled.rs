@@ -1,10 +1,10 @@
 //! Cost of one RK4 step of the Sun–Dhanasekar nonlinear case (617 DOF at thesis settings) and of the
 //! converged configuration. Per simulated second: multiply by the steps per second (1/dt).
 use criterion::{criterion_group, criterion_main, Criterion};
-use railfmu::integrate::Rk4;
-use railfmu::model::Model;
-use railfmu::statics::initial_state;
-use railfmu::testing::sun_dhanasekar_config;
+use railfmu::coupled::model::Model;
+use railfmu::coupled::statics::initial_state;
+use railfmu::input::reference::sun_dhanasekar_config;
+use railfmu::numerics::integrate::Rk4;
 
 fn step_bench(c: &mut Criterion, name: &str, modes: usize, cutoff: Option<f64>, dt: f64) {
     let mut cfg = sun_dhanasekar_config(modes);

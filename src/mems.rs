@@ -3,7 +3,7 @@
 //! with squeeze-film damping, exact discretisation, Brownian noise floor, mechanical stop, output
 //! saturation).
 use crate::error::{positive, InputError, Result};
-use crate::units::STANDARD_GRAVITY_M_S2;
+use crate::input::units::STANDARD_GRAVITY_M_S2;
 use nalgebra::Matrix2;
 use serde::Serialize;
 use std::f64::consts::PI;

@@ -1,4 +1,10 @@
-//! The verification suite of railfmu. The cases live in `railfmu::cases` (one registry for the CLI,
-//! the report and these tests); this crate's tests snapshot them (`tests/snapshots.rs`) and check that
-//! the committed `validation/REPORT.md` is current.
-pub use railfmu::cases::registry;
+//! The verification suite of railfmu: every number the thesis prints, as a built-in case ([`cases`]),
+//! the generated report with its figures ([`report`], [`plot`]) and the committed evidence
+//! ([`evidence`]). The CLI's `validate` command and this crate's tests (`tests/snapshots.rs`: insta
+//! snapshots of every case, the staleness check of `validation/REPORT.md`) share the one registry.
+pub mod cases;
+pub mod evidence;
+pub mod plot;
+pub mod report;
+
+pub use cases::registry;

@@ -1,10 +1,10 @@
 //! Every built-in case, evaluated once at thesis and converged settings: its metrics (4 significant
 //! digits) and, for the Fig 4.1 and sec. 4.3 cases, down-sampled histories, as insta snapshots; and
 //! the committed report must equal a fresh one. CI runs with `INSTA_UPDATE=no`.
-use railfmu::cases::Evaluation;
-use railfmu::report::{self, sig4};
-use railfmu::scenario::Settings;
+use railfmu::input::scenario::Settings;
 use std::sync::OnceLock;
+use validation::cases::Evaluation;
+use validation::report::{self, sig4};
 
 fn evaluations() -> &'static [(&'static str, Evaluation)] {
     static E: OnceLock<Vec<(&'static str, Evaluation)>> = OnceLock::new();
@@ -81,7 +81,7 @@ fn every_thesis_value_has_a_row_with_a_reason_when_not_reproduced() {
     for (name, e) in evaluations() {
         assert!(!e.rows.is_empty(), "{name} has no rows");
         for r in &e.rows {
-            if r.status == railfmu::cases::Status::NotReproduced {
+            if r.status == validation::cases::Status::NotReproduced {
                 assert!(
                     !r.note.is_empty(),
                     "{name}: `{}` is not reproduced and gives no reason",

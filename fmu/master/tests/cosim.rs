@@ -3,9 +3,9 @@
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::import;
-use railfmu::cosim::UnitParams;
-use railfmu::model::Model;
-use railfmu::simulate::{run, RunOptions};
+use railfmu::coupled::cosim::UnitParams;
+use railfmu::coupled::model::Model;
+use railfmu::coupled::simulate::{run, RunOptions};
 use railfmu_fmi3::Slave;
 use railfmu_rail_fmus::{Track, Vehicle};
 use std::path::PathBuf;

@@ -1,11 +1,11 @@
 //! `RailVehicle` and `RailTrack`: the two halves of the core model coupled across the Hertz contact
 //! (recommended scheme: the track extrapolates each contact-point displacement with its velocity and
-//! returns the step-averaged force; see `railfmu::cosim` and `validation/cosim.md`). Both expose the
-//! same scenario parameters ([`railfmu::cosim::UnitParams`]) so a pair starts from one static state.
-use railfmu::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
-use railfmu::integrate::Rk4;
-use railfmu::model::{Drive, Model};
-use railfmu::statics::initial_state;
+//! returns the step-averaged force; see `railfmu::coupled::cosim` and `validation/cosim.md`). Both expose the
+//! same scenario parameters ([`railfmu::coupled::cosim::UnitParams`]) so a pair starts from one static state.
+use railfmu::coupled::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
+use railfmu::coupled::model::{Drive, Model};
+use railfmu::coupled::statics::initial_state;
+use railfmu::numerics::integrate::Rk4;
 use railfmu::vehicle::{dof, side_sign, VehicleParams, NWHEELS, WHEEL_NAMES};
 use railfmu_fmi3::{Causality, Info, Kind, Slave, Var, Variability};
 use std::sync::OnceLock;

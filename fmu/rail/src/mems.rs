@@ -190,7 +190,8 @@ impl Slave for Mems {
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
         // The sensed acceleration (from the output voltage, so saturation and the stops count).
-        let sensed_m_s2 = r.output_v / self.volts_per_g * railfmu::units::STANDARD_GRAVITY_M_S2;
+        let sensed_m_s2 =
+            r.output_v / self.volts_per_g * railfmu::input::units::STANDARD_GRAVITY_M_S2;
         let revolution_s = if self.speed > 0.0 {
             2.0 * std::f64::consts::PI * self.radius / self.speed
         } else {

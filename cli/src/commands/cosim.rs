@@ -1,0 +1,68 @@
+//! `railfmu cosim`: coupling error of the partitioned vehicle/track run against the monolithic one.
+use clap::Args;
+use railfmu::coupled::cosim::{run_partitioned, Scheme};
+use railfmu::coupled::model::{Model, ModelConfig};
+use railfmu::coupled::simulate::{self, RunOptions};
+use railfmu::error::Result;
+use rayon::prelude::*;
+use validation::cases;
+
+#[derive(Args)]
+pub struct Cosim {
+    /// A built-in simulation case.
+    #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
+    case: String,
+    /// Communication steps (s).
+    #[arg(long, value_delimiter = ',', default_value = "1e-5,2e-5,4.615e-5,1e-4")]
+    steps: Vec<f64>,
+}
+
+pub fn run(c: &Cosim) -> Result<()> {
+    let (cfg, opts) = cases::simulation_scenario(&c.case)?.build()?;
+    println!(
+        "case {} (thesis settings; errors against the monolithic run at the same internal step)\n",
+        c.case
+    );
+    print!("{}", error_table(&cfg, &opts, &c.steps)?);
+    Ok(())
+}
+
+/// Coupling error table: impact factor and peak wheel acceleration of the defective wheel, partitioned
+/// against monolithic at the same internal step, for each communication step and scheme (markdown).
+pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Result<String> {
+    let wheel = railfmu::vehicle::WHEEL_NAMES[cfg.reference_wheel];
+    let rows: Vec<String> = steps
+        .par_iter()
+        .map(|&h| {
+            let sub = (h / opts.dt_s - 1e-9).ceil().max(1.0);
+            let o = RunOptions {
+                dt_s: h / sub,
+                record_every: 1,
+                ..opts.clone()
+            };
+            let mono = simulate::run(&mut Model::new(cfg.clone()), &o)?.summary;
+            let (mi, ma) = (mono.impact_factor, mono.peak_wheel_accel_g[wheel]);
+            let mut line = format!("| {h:.3e} | {:.3e} | {mi:.4} | {ma:.2} |", h / sub);
+            for scheme in [Scheme::ZeroOrderHold, Scheme::ExtrapolatedAverage] {
+                match run_partitioned(cfg.clone(), opts, h, scheme) {
+                    Ok(r) => {
+                        let i = cfg.reference_wheel;
+                        line += &format!(
+                            " {:+.2} | {:+.2} |",
+                            100.0 * (r.impact_factor / mi - 1.0),
+                            100.0 * (r.peak_wheel_accel_g[i] / ma - 1.0)
+                        );
+                    }
+                    Err(e) => line += &format!(" {e} | |"),
+                }
+            }
+            Ok(line)
+        })
+        .collect::<Result<_>>()?;
+    let mut out = String::from("| h (s) | internal dt (s) | monolithic IF | monolithic peak wheel accel (g) | hold: IF error % | hold: accel error % | extrapolated-average: IF error % | extrapolated-average: accel error % |\n|---|---|---|---|---|---|---|---|\n");
+    for r in rows {
+        out += &r;
+        out.push('\n');
+    }
+    Ok(out)
+}

@@ -1,0 +1,226 @@
+//! `railfmu indicator calibrate|fit|estimate`: the smart-wheelset flat-size indicator (thesis ch. 6).
+use super::{io, write};
+use clap::Subcommand;
+use railfmu::error::Result;
+use railfmu::indicator::{
+    read_sweep, removal_limit, Basis, Bound, ByLoad, Feature, Fit, Fits, LoadCase, FLAT_RANGE_MM,
+    ROUND_TRIP_MIN_SPEED_KMH,
+};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use validation::plot::lines;
+
+#[derive(Subcommand)]
+pub enum Indicator {
+    /// Run the calibration sweep (speed × flat length × load) in parallel: DIR/sweep.csv.
+    Calibrate {
+        sweep: PathBuf,
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
+    /// Fit the compound polynomials to DIR/sweep.csv: DIR/fit.json and plots.
+    Fit { dir: PathBuf },
+    /// Flat length from a measured axle-box velocity change (default indicator) or peak acceleration.
+    Estimate {
+        /// Peak-to-peak axle-box vertical velocity across the strike (m/s): the accurate indicator.
+        #[arg(long, required_unless_present = "accel_g", conflicts_with = "accel_g")]
+        velocity_change_m_s: Option<f64>,
+        /// Peak axle-box acceleration (g): the thesis' indicator (ambiguous at full load, see README).
+        #[arg(long)]
+        accel_g: Option<f64>,
+        #[arg(long)]
+        speed_kmh: f64,
+        /// `full` (103 kN) or `empty` (5 kN).
+        #[arg(long)]
+        load: String,
+        /// A fit.json from `indicator fit` (default: the committed calibration).
+        #[arg(long)]
+        fit: Option<PathBuf>,
+        /// Removal limit for the alarm: aar (50.8 mm), transport-canada (63.5 mm), swedish (40 mm).
+        #[arg(long, default_value = "aar")]
+        limit: String,
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+pub fn run(cmd: &Indicator) -> Result<()> {
+    match cmd {
+        Indicator::Calibrate { sweep, out, jobs } => crate::run_sweep(sweep, out, *jobs, None),
+        Indicator::Fit { dir } => fit(dir),
+        Indicator::Estimate {
+            velocity_change_m_s,
+            accel_g,
+            speed_kmh,
+            load,
+            fit,
+            limit,
+            json,
+        } => {
+            let (feature, measured) = match (velocity_change_m_s, accel_g) {
+                (Some(d), _) => (Feature::VelocityChange, *d),
+                (None, a) => (Feature::PeakAccel, a.unwrap_or(f64::NAN)), // clap requires one of them
+            };
+            estimate(
+                feature,
+                measured,
+                *speed_kmh,
+                load,
+                fit.as_deref(),
+                limit,
+                *json,
+            )
+        }
+    }
+}
+
+/// Fits both load cases of `feature` and plots them into `dir`.
+fn fit_feature(dir: &Path, feature: Feature) -> Result<ByLoad<Fit>> {
+    let path = dir.join("sweep.csv");
+    let text = std::fs::read_to_string(&path).map_err(io(format!("reading {}", path.display())))?;
+    let data = read_sweep(&text, &path.display().to_string(), feature)?;
+    let fits = ByLoad {
+        full: Fit::calibrate(feature, LoadCase::Full, &data.full)?,
+        empty: Fit::calibrate(feature, LoadCase::Empty, &data.empty)?,
+    };
+    let unit = feature.unit();
+    for (f, data, name) in [
+        (&fits.full, &data.full, "full"),
+        (&fits.empty, &data.empty, "empty"),
+    ] {
+        println!(
+            "{} {name}: {} samples, R² = {:.5}, rms {:.4} {unit}, max {:.4} {unit}; cond(AᵀA) scaled {:.3e}, monomial {:.3e}",
+            feature.name(),
+            f.samples,
+            f.r_squared,
+            f.rms_residual,
+            f.max_residual,
+            f.condition_number_scaled,
+            f.condition_number_monomial
+        );
+        let rt = f.round_trip(data)?;
+        println!(
+            "  round trip at v >= {ROUND_TRIP_MIN_SPEED_KMH} km/h: {:.0} % of {} grid points within 5 mm, {:.0} % beyond the calibrated lengths",
+            100.0 * rt.within_5mm,
+            rt.points,
+            100.0 * rt.beyond_range
+        );
+        let mut lengths: Vec<f64> = data.iter().map(|s| s.flat_length_mm).collect();
+        lengths.sort_by(f64::total_cmp);
+        lengths.dedup();
+        let v: Vec<f64> = (0..=140).map(f64::from).collect();
+        let names: Vec<String> = lengths.iter().map(|l| format!("fit {l} mm")).collect();
+        let ys: Vec<(&str, Vec<f64>)> = names
+            .iter()
+            .zip(&lengths)
+            .map(|(n, &l)| {
+                (
+                    n.as_str(),
+                    v.iter()
+                        .map(|&v| f.value_in(Basis::ThesisMonomials, v, l))
+                        .collect(),
+                )
+            })
+            .collect();
+        let (file, label) = match feature {
+            Feature::PeakAccel => (format!("fit_{name}.svg"), "peak axle-box acceleration (g)"),
+            Feature::VelocityChange => (
+                format!("fit_velocity_{name}.svg"),
+                "axle-box velocity change (m/s)",
+            ),
+        };
+        lines(
+            &dir.join(file),
+            &format!("Indicator fit ({}), {name} load", feature.name()),
+            "v (km/h)",
+            label,
+            &v,
+            &ys,
+        )?;
+    }
+    Ok(fits)
+}
+
+fn fit(dir: &Path) -> Result<()> {
+    let fits = Fits {
+        peak_accel: fit_feature(dir, Feature::PeakAccel)?,
+        velocity_change: fit_feature(dir, Feature::VelocityChange)?,
+    };
+    write(
+        &dir.join("fit.json"),
+        &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"),
+    )?;
+    eprintln!("wrote {}", dir.join("fit.json").display());
+    Ok(())
+}
+
+fn estimate(
+    feature: Feature,
+    measured: f64,
+    v: f64,
+    load: &str,
+    fit: Option<&Path>,
+    limit: &str,
+    as_json: bool,
+) -> Result<()> {
+    let fits = match fit {
+        Some(p) => Fits::from_json(
+            &std::fs::read_to_string(p).map_err(io(format!("reading {}", p.display())))?,
+        )?,
+        None => Fits::committed()?,
+    };
+    let load = LoadCase::parse(load)?;
+    let lim = removal_limit(limit)?;
+    let e = fits.get(feature, load).estimate(measured, v)?;
+    let out = json!({
+        "flat_length_mm": e.flat_length_mm,
+        "feature": feature.name(),
+        "flat_depth_mm": e.flat_length_mm.powi(2) / (16.0 * 475.0), // eq. 3.51, R = 475 mm
+        "roots_mm": e.roots_mm,
+        "ambiguous": e.ambiguous,
+        "bound": e.bound,
+        "alarm": e.flat_length_mm >= lim.length_mm,
+        "limit": lim.name,
+        "limit_mm": lim.length_mm,
+        "limit_source": lim.source,
+        "calibrated_range_mm": [FLAT_RANGE_MM.0, FLAT_RANGE_MM.1],
+    });
+    if feature != load.recommended_feature() {
+        eprintln!(
+            "note: for the {} car the {} indicator is the more accurate one (README, \"Smart-wheelset indicator\")",
+            if load == LoadCase::Full { "full" } else { "empty" },
+            load.recommended_feature().name()
+        );
+    }
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&out).expect("json"));
+    } else {
+        println!(
+            "flat length {}{:.1} mm{} ({} indicator) — {} ({} limit {} mm)",
+            match e.bound {
+                Some(Bound::AtMost) => "at most ",
+                Some(Bound::AtLeast) => "at least ",
+                None => "",
+            },
+            e.flat_length_mm,
+            if e.ambiguous {
+                format!(" (ambiguous: {:?})", e.roots_mm)
+            } else if e.bound.is_some() {
+                " (beyond the calibrated range)".into()
+            } else {
+                String::new()
+            },
+            feature.name(),
+            if out["alarm"] == true {
+                "ALARM: remove the wheel"
+            } else {
+                "within limit"
+            },
+            lim.name,
+            lim.length_mm
+        );
+    }
+    Ok(())
+}

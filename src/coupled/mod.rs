@@ -1,0 +1,9 @@
+//! Sec. 3.4–3.5: the coupled vehicle–track model, its contact and flats, static equilibrium, time
+//! integration and the partitioned (co-simulation) run the FMUs use.
+pub mod contact;
+pub mod cosim;
+pub mod flat;
+pub mod model;
+pub mod pad_basis;
+pub mod simulate;
+pub mod statics;

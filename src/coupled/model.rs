@@ -1,0 +1,708 @@
+//! The coupled vehicle–track model (thesis sec. 3.2–3.5): its state layout and the allocation-free
+//! right-hand side `ẏ = f(t, y)` that the integrator, the static solver, the CLI and the FMUs share.
+//!
+//! Rails (sec. 3.5, corrected): with `w = Σ sin(α_k x) q_k`, `ψ = Σ cos(α_k x) p_k`, `α_k = kπ/L`, the
+//! Galerkin projection of eq. 3.35–3.38 onto each mode gives
+//!
+//! ```text
+//! q̈_k + [(κGA + k₁) α_k² q_k − κGA α_k p_k] / ρA = 2/(ρA L) · [ Σ_j P_j sin α_k x_j − Σ_i F_i sin α_k x_i ]
+//! p̈_k + [(κGA + EI α_k²) p_k − κGA α_k q_k] / ρI = 0
+//! ```
+//!
+//! (eq. 3.57–3.58 with the modal normalisation 2/(ρAL) the printed version omits, ρI instead of ρA in the
+//! rotational inertia of eq. 3.36, and cos instead of sin for the rotation shape so the projection
+//! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
+//! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
+use crate::coupled::contact::hertz_force;
+use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
+use crate::coupled::pad_basis::{dots, PadBasis};
+use crate::track::laws::{Support, SupportLaw};
+use crate::track::{ForceLaw, Law, TrackParams};
+use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
+use std::f64::consts::PI;
+
+/// Everything that defines one coupled model.
+#[derive(Debug, Clone)]
+pub struct ModelConfig {
+    pub vehicle: VehicleParams,
+    pub track: TrackParams,
+    pub pad: Law,
+    pub ballast: Law,
+    pub force_law: ForceLaw,
+    /// Deflection modes per rail K.
+    pub modes: usize,
+    /// Rotation modes whose uncoupled frequency exceeds this (Hz) are condensed statically.
+    pub rotary_cutoff_hz: Option<f64>,
+    /// Hertz constant C_H (N/m^1.5).
+    pub hertz_n_m15: f64,
+    /// Constant forward speed v (m/s).
+    pub speed_m_s: f64,
+    /// Static wheel load P₀ (N); gravity on the vehicle masses is scaled to produce it.
+    pub static_wheel_load_n: f64,
+    pub flats: Vec<Flat>,
+    pub contact_input: ContactInput,
+    /// Rail position (m) where the reference wheel stands at the phase-0 strike instant.
+    pub impact_position_m: f64,
+    /// Wheel whose position defines the timeline (the first flat's wheel).
+    pub reference_wheel: usize,
+    /// Distance (m) the reference wheel travels from t = 0 to the phase-0 strike.
+    pub lead_in_m: f64,
+}
+
+/// Index ranges of the state vector `y = [x, ẋ]`.
+#[derive(Debug, Clone, Copy)]
+pub struct Layout {
+    /// Deflection modes per rail.
+    pub modes: usize,
+    /// Dynamic rotation modes per rail (the first `rot` modes).
+    pub rot: usize,
+    /// Sleepers.
+    pub sleepers: usize,
+}
+
+impl Layout {
+    pub fn q(&self, rail: usize) -> usize {
+        NDOF + rail * self.modes
+    }
+    pub fn p(&self, rail: usize) -> usize {
+        NDOF + 2 * self.modes + rail * self.rot
+    }
+    pub fn zs(&self) -> usize {
+        NDOF + 2 * self.modes + 2 * self.rot
+    }
+    pub fn phis(&self) -> usize {
+        self.zs() + self.sleepers
+    }
+    /// Number of displacement coordinates (half the state).
+    pub fn npos(&self) -> usize {
+        self.phis() + self.sleepers
+    }
+}
+
+/// Per-mode constants of the rail (divided by ρA or ρI).
+#[derive(Debug, Clone)]
+struct RailModes {
+    alpha: Vec<f64>,
+    a_qq: Vec<f64>,
+    a_qp: Vec<f64>,
+    b_pp: Vec<f64>,
+    b_pq: Vec<f64>,
+    /// Deflection stiffness with the rotation condensed statically.
+    a_eff: Vec<f64>,
+    /// 2 / (ρ A L).
+    load_scale: f64,
+}
+
+impl RailModes {
+    fn new(t: &TrackParams, modes: usize) -> Self {
+        let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
+        let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+        let rho_i = t.rail_density_kg_m3() * t.rail_second_moment_m4;
+        let m = t.rail_mass_kg_m;
+        let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
+        let a_qq: Vec<f64> = alpha
+            .iter()
+            .map(|a| (ka + t.foundation_shear_n) * a * a / m)
+            .collect();
+        let a_qp: Vec<f64> = alpha.iter().map(|a| ka * a / m).collect();
+        let b_pp: Vec<f64> = alpha.iter().map(|a| (ka + ei * a * a) / rho_i).collect();
+        let b_pq: Vec<f64> = alpha.iter().map(|a| ka * a / rho_i).collect();
+        let a_eff = (0..modes)
+            .map(|k| a_qq[k] - a_qp[k] * b_pq[k] / b_pp[k])
+            .collect();
+        Self {
+            alpha,
+            a_qq,
+            a_qp,
+            b_pp,
+            b_pq,
+            a_eff,
+            load_scale: 2.0 / (m * t.length_m),
+        }
+    }
+}
+
+/// Vehicle coordinates padded to whole 4-lane SIMD vectors.
+const NDOF_PAD: usize = NDOF.div_ceil(4) * 4;
+
+/// The vehicle equations solved for the accelerations, a = M⁻¹ (g − K x − C v − p), stored column by
+/// column so the product runs as axpys over whole SIMD vectors.
+#[derive(Debug, Clone)]
+struct VehicleAccel {
+    /// Columns of −M⁻¹K (the first NDOF) and −M⁻¹C.
+    cols: [[f64; NDOF_PAD]; 2 * NDOF],
+    /// M⁻¹ g.
+    gravity: [f64; NDOF_PAD],
+    inv_mass: [f64; NDOF],
+}
+
+impl VehicleAccel {
+    fn new(
+        mass: &[f64; NDOF],
+        k: &[[f64; NDOF]; NDOF],
+        c: &[[f64; NDOF]; NDOF],
+        gravity: &[f64; NDOF],
+    ) -> Self {
+        let mut cols = [[0.0; NDOF_PAD]; 2 * NDOF];
+        let mut g = [0.0; NDOF_PAD];
+        for r in 0..NDOF {
+            for j in 0..NDOF {
+                cols[j][r] = -k[r][j] / mass[r];
+                cols[NDOF + j][r] = -c[r][j] / mass[r];
+            }
+            g[r] = gravity[r] / mass[r];
+        }
+        Self {
+            cols,
+            gravity: g,
+            inv_mass: mass.map(|m| 1.0 / m),
+        }
+    }
+
+    /// Accelerations for displacements `x`, velocities `v` and contact loads `p` (N, on the wheelset
+    /// bounce and roll coordinates) into `out`.
+    #[inline(always)]
+    fn eval(&self, x: &[f64], v: &[f64], p: &[f64; NDOF], out: &mut [f64]) {
+        let mut acc = self.gravity;
+        for (col, &s) in self.cols.iter().zip(x[..NDOF].iter().chain(&v[..NDOF])) {
+            for r in 0..NDOF_PAD {
+                acc[r] += col[r] * s;
+            }
+        }
+        for r in 0..NDOF {
+            out[r] = acc[r] - p[r] * self.inv_mass[r];
+        }
+    }
+}
+
+/// Sleeper constants for the pad/ballast loop.
+struct Sleepers {
+    /// Half distance between the railpads L_s (m).
+    half_gauge_m: f64,
+    inv_mass: f64,
+    /// L_s / J_s.
+    half_gauge_over_inertia: f64,
+}
+
+/// What the pad/ballast loop reads: rail deflection and rate at the pads, sleeper bounce and roll.
+struct SleeperState<'a> {
+    rail: [&'a [f64]; 2],
+    rail_rate: [&'a [f64]; 2],
+    bounce: &'a [f64],
+    roll: &'a [f64],
+    bounce_rate: &'a [f64],
+    roll_rate: &'a [f64],
+}
+
+impl Sleepers {
+    /// Pad forces per rail and sleeper bounce/roll accelerations (eq. 3.39, 3.46), for one law pair:
+    /// monomorphised, branch-free, so it runs on SIMD lanes.
+    #[inline(always)]
+    fn forces<P: SupportLaw, B: SupportLaw>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        let n = s.bounce.len();
+        let (f_l, f_r, a_bounce, a_roll) = (
+            &mut f_l[..n],
+            &mut f_r[..n],
+            &mut a_bounce[..n],
+            &mut a_roll[..n],
+        );
+        let (zl, zr, zld, zrd) = (
+            &s.rail[0][..n],
+            &s.rail[1][..n],
+            &s.rail_rate[0][..n],
+            &s.rail_rate[1][..n],
+        );
+        let (zs, ph, zsd, phd) = (
+            &s.bounce[..n],
+            &s.roll[..n],
+            &s.bounce_rate[..n],
+            &s.roll_rate[..n],
+        );
+        let ls = self.half_gauge_m;
+        for i in 0..n {
+            let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
+            let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
+            let fl = pad.force(zl[i] - seat_l, zld[i] - seat_ld);
+            let fr = pad.force(zr[i] - seat_r, zrd[i] - seat_rd);
+            let bl = ballast.force(seat_l, seat_ld);
+            let br = ballast.force(seat_r, seat_rd);
+            f_l[i] = fl;
+            f_r[i] = fr;
+            a_bounce[i] = (fl + fr - bl - br) * self.inv_mass; // eq. 3.39
+            a_roll[i] = (fr - fl + bl - br) * self.half_gauge_over_inertia; // eq. 3.46
+        }
+    }
+}
+
+/// Instantaneous interface quantities the right-hand side leaves behind (for outputs and recording).
+#[derive(Debug, Clone, Default)]
+pub struct Interface {
+    /// Contact force per wheel (N).
+    pub contact_force_n: [f64; NWHEELS],
+    /// Rail deflection under each wheel (m).
+    pub rail_under_wheel_m: [f64; NWHEELS],
+    /// Wheel contact-point displacement (m), without the flat.
+    pub wheel_m: [f64; NWHEELS],
+    /// Flat irregularity at each wheel's contact (m).
+    pub irregularity_m: [f64; NWHEELS],
+    /// Rail position of each wheelset (m).
+    pub wheelset_x_m: [f64; 4],
+}
+
+/// What drives the wheel–rail contact in the right-hand side. The monolithic model uses `Coupled`;
+/// a partitioned (co-simulation) run gives each unit one of the external drives, so both units run
+/// this same right-hand side (no equation written twice).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive {
+    /// Vehicle and track integrated together.
+    Coupled,
+    /// Track unit: each wheel's contact-point displacement (wheel minus flat profile, m) is
+    /// `z_m + zdot_m_s·(t − t0_s)`, the first-order extrapolation from the last exchange, and each
+    /// wheelset rolls from `x_m` (m) at `speed_m_s`; the vehicle block is frozen (zero derivatives).
+    Wheels {
+        z_m: [f64; NWHEELS],
+        zdot_m_s: [f64; NWHEELS],
+        t0_s: f64,
+        x_m: [f64; 4],
+        speed_m_s: f64,
+    },
+    /// Vehicle unit: the contact forces (N) are given; the track block is frozen.
+    Forces([f64; NWHEELS]),
+}
+
+/// The coupled model with its work buffers.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub cfg: ModelConfig,
+    pub layout: Layout,
+    modes_c: RailModes,
+    veh_k: [[f64; NDOF]; NDOF],
+    veh_accel: VehicleAccel,
+    gravity: [f64; NDOF],
+    /// Wheelset positions at t = 0 (m).
+    x0: [f64; 4],
+    profiles: Vec<WheelProfile>,
+    pad: Support,
+    ballast: Support,
+    /// Sleeper mode shapes sin(α_k x_i), folded.
+    basis: PadBasis,
+    // Work buffers.
+    z: [Vec<f64>; 2],
+    zd: [Vec<f64>; 2],
+    f: [Vec<f64>; 2],
+    g: [Vec<f64>; 2],
+    shape: [Vec<f64>; 4],
+    /// Interface values of the last right-hand-side evaluation.
+    pub iface: Interface,
+    /// Contact drive (default: coupled).
+    pub drive: Drive,
+}
+
+impl Model {
+    /// Builds the model; the configuration must have been validated.
+    pub fn new(cfg: ModelConfig) -> Self {
+        let t = &cfg.track;
+        let v = &cfg.vehicle;
+        let modes_c = RailModes::new(t, cfg.modes);
+        let rot = match cfg.rotary_cutoff_hz {
+            None => cfg.modes,
+            Some(fc) => modes_c
+                .b_pp
+                .iter()
+                .take_while(|b| b.sqrt() / (2.0 * PI) <= fc)
+                .count(),
+        };
+        let layout = Layout {
+            modes: cfg.modes,
+            rot,
+            sleepers: t.sleepers,
+        };
+        let (kd, cd) = v.stiffness_damping();
+        let veh_k = std::array::from_fn(|i| std::array::from_fn(|j| kd[(i, j)]));
+        let g_eff = NWHEELS as f64 * cfg.static_wheel_load_n / v.total_mass_kg();
+        let gravity = v.gravity_load(g_eff);
+        let veh_accel = VehicleAccel::new(
+            &v.mass_diagonal(),
+            &veh_k,
+            &std::array::from_fn(|i| std::array::from_fn(|j| cd[(i, j)])),
+            &gravity,
+        );
+        let ref_ws = cfg.reference_wheel / 2;
+        let car_x0 = cfg.impact_position_m - cfg.lead_in_m - v.wheelset_offset_m(ref_ws);
+        let x0 = [0, 1, 2, 3].map(|w| car_x0 + v.wheelset_offset_m(w));
+        let profiles = (0..NWHEELS)
+            .map(|i| {
+                let fl: Vec<Flat> = cfg.flats.iter().filter(|f| f.wheel == i).cloned().collect();
+                WheelProfile::new(v.wheel_radius_m, fl, cfg.contact_input)
+            })
+            .collect();
+        let n = t.sleepers;
+        let k = cfg.modes;
+        let xs: Vec<f64> = (0..n).map(|i| t.sleeper_position_m(i)).collect();
+        let basis = PadBasis::new(&modes_c.alpha, &xs, t.length_m);
+        Self {
+            layout,
+            veh_k,
+            veh_accel,
+            gravity,
+            x0,
+            profiles,
+            pad: Support::pad(t, cfg.pad, cfg.force_law),
+            ballast: Support::ballast(t, cfg.ballast, cfg.force_law),
+            basis,
+            z: [vec![0.0; n], vec![0.0; n]],
+            zd: [vec![0.0; n], vec![0.0; n]],
+            f: [vec![0.0; n], vec![0.0; n]],
+            g: [vec![0.0; k], vec![0.0; k]],
+            shape: std::array::from_fn(|_| vec![0.0; k]),
+            iface: Interface::default(),
+            drive: Drive::Coupled,
+            modes_c,
+            cfg,
+        }
+    }
+
+    /// Length of the state vector.
+    pub fn nstate(&self) -> usize {
+        2 * self.layout.npos()
+    }
+
+    /// Sets the wheelset positions at t = 0 (m), e.g. from a vehicle FMU's initial outputs.
+    pub fn set_start_positions(&mut self, x0_m: [f64; 4]) {
+        self.x0 = x0_m;
+    }
+
+    /// Rail position of wheelset `w` at time `t_s` (m).
+    pub fn wheelset_x(&self, w: usize, t_s: f64) -> f64 {
+        self.x0[w] + self.cfg.speed_m_s * t_s
+    }
+
+    /// Time of the phase-0 strike (s).
+    pub fn strike_time_s(&self) -> f64 {
+        self.cfg.lead_in_m / self.cfg.speed_m_s
+    }
+
+    /// Flat irregularity seen by `wheel` at time `t_s` (m).
+    pub fn irregularity(&self, wheel: usize, t_s: f64) -> f64 {
+        self.profiles[wheel].irregularity(self.cfg.speed_m_s * t_s - self.cfg.lead_in_m)
+    }
+
+    /// Whether `wheel` carries a flat.
+    pub fn has_flat(&self, wheel: usize) -> bool {
+        self.profiles[wheel].has_flats()
+    }
+
+    /// Gravity load on the vehicle coordinates (N).
+    pub fn gravity(&self) -> &[f64; NDOF] {
+        &self.gravity
+    }
+
+    /// Vehicle suspension stiffness matrix.
+    pub fn vehicle_stiffness(&self) -> &[[f64; NDOF]; NDOF] {
+        &self.veh_k
+    }
+
+    /// Railpad and ballast laws.
+    pub fn supports(&self) -> (Support, Support) {
+        (self.pad, self.ballast)
+    }
+
+    /// Mode shapes sin(α_k x) at `x_m` into `out` (Chebyshev recurrence, no allocation).
+    pub fn fill_shape(&self, x_m: f64, out: &mut [f64]) {
+        self.fill_shapes([x_m], [out]);
+    }
+
+    /// [`Model::fill_shape`] at W positions, the W recurrences interleaved (independent chains).
+    #[inline(always)]
+    fn fill_shapes<const W: usize>(&self, x_m: [f64; W], out: [&mut [f64]; W]) {
+        let th = x_m.map(|x| PI * x / self.cfg.track.length_m);
+        let c2 = th.map(|t| 2.0 * t.cos());
+        let (mut prev, mut cur) = ([0.0; W], th.map(f64::sin));
+        let len = out.iter().map(|o| o.len()).min().unwrap_or(0);
+        for k in 0..len {
+            for w in 0..W {
+                out[w][k] = cur[w];
+                let next = c2[w] * cur[w] - prev[w];
+                prev[w] = cur[w];
+                cur[w] = next;
+            }
+        }
+    }
+
+    /// Per-mode static deflection stiffness (rotation condensed) and the load scale 2/(ρAL).
+    pub fn static_modal_stiffness(&self) -> (&[f64], f64) {
+        (&self.modes_c.a_eff, self.modes_c.load_scale)
+    }
+
+    /// Static rotation amplitude per unit deflection amplitude of mode k.
+    pub fn static_rotation_ratio(&self, k: usize) -> f64 {
+        self.modes_c.b_pq[k] / self.modes_c.b_pp[k]
+    }
+
+    /// Highest uncoupled rail-mode angular frequency (rad/s).
+    pub fn rail_mode_omega_max(&self) -> f64 {
+        let l = self.layout;
+        let mut w2 = 0.0_f64;
+        for k in 0..l.modes {
+            if k < l.rot {
+                // Eigenvalues of the 2×2 block [[a_qq, −a_qp], [−b_pq, b_pp]].
+                let (a, b, c, d) = (
+                    self.modes_c.a_qq[k],
+                    self.modes_c.a_qp[k],
+                    self.modes_c.b_pq[k],
+                    self.modes_c.b_pp[k],
+                );
+                let tr = a + d;
+                let det = a * d - b * c;
+                w2 = w2.max(0.5 * (tr + (tr * tr - 4.0 * det).max(0.0).sqrt()));
+            } else {
+                w2 = w2.max(self.modes_c.a_eff[k]);
+            }
+        }
+        w2.sqrt()
+    }
+
+    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA too and chosen at run
+    /// time (the results differ only in rounding).
+    pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.basis.fma() {
+            // SAFETY: the basis detected the features at construction.
+            return unsafe { self.rhs_fma(t_s, y, dy) };
+        }
+        self.rhs_inline(t_s, y, dy)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_inline(t_s, y, dy)
+    }
+
+    #[inline(always)]
+    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        let l = self.layout;
+        let np = l.npos();
+        let (x, v) = y.split_at(np);
+        let (dx, dv) = dy.split_at_mut(np);
+        dx.copy_from_slice(v);
+        let (k, n) = (l.modes, l.sleepers);
+        let tp = &self.cfg.track;
+        if let Drive::Forces(p) = self.drive {
+            self.iface.contact_force_n = p;
+            dx[NDOF..].fill(0.0); // the track block stays frozen
+            dv[NDOF..].fill(0.0);
+            self.vehicle_accelerations(x, v, dv);
+            return;
+        }
+
+        // Rail displacement and velocity at the pads.
+        {
+            let [z0, z1] = &mut self.z;
+            let [zd0, zd1] = &mut self.zd;
+            self.basis.gather4(
+                [
+                    &x[l.q(0)..l.q(0) + k],
+                    &x[l.q(1)..l.q(1) + k],
+                    &v[l.q(0)..l.q(0) + k],
+                    &v[l.q(1)..l.q(1) + k],
+                ],
+                [z0, z1, zd0, zd1],
+            );
+        }
+
+        // Pads, ballast and sleepers, compiled per law pair.
+        let sl = Sleepers {
+            half_gauge_m: tp.half_pad_gauge_m,
+            inv_mass: 1.0 / tp.sleeper_mass_kg,
+            half_gauge_over_inertia: tp.half_pad_gauge_m / tp.sleeper_roll_inertia_kg_m2,
+        };
+        {
+            let (zs0, ph0) = (l.zs(), l.phis());
+            let (dv_zs, dv_ph) = dv[zs0..zs0 + 2 * n].split_at_mut(n);
+            let state = SleeperState {
+                rail: [&self.z[0], &self.z[1]],
+                rail_rate: [&self.zd[0], &self.zd[1]],
+                bounce: &x[zs0..zs0 + n],
+                roll: &x[ph0..ph0 + n],
+                bounce_rate: &v[zs0..zs0 + n],
+                roll_rate: &v[ph0..ph0 + n],
+            };
+            let [f0, f1] = &mut self.f;
+            let out = (&mut f0[..], &mut f1[..], dv_zs, dv_ph);
+            match (self.pad, self.ballast) {
+                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (p, b) => sl.forces(p, b, &state, out),
+            }
+        }
+        {
+            let [g0, g1] = &mut self.g;
+            self.basis.scatter2([&self.f[0], &self.f[1]], [g0, g1]);
+        }
+
+        // Wheel–rail contact (eq. 3.61, 3.67).
+        let mut xw = [0.0; 4];
+        for (w, xw) in xw.iter_mut().enumerate() {
+            *xw = match self.drive {
+                Drive::Wheels {
+                    t0_s,
+                    x_m,
+                    speed_m_s,
+                    ..
+                } => x_m[w] + speed_m_s * (t_s - t0_s),
+                _ => self.wheelset_x(w, t_s),
+            };
+        }
+        self.iface.wheelset_x_m = xw;
+        let mut shape = std::mem::take(&mut self.shape);
+        {
+            let [s0, s1, s2, s3] = &mut shape;
+            self.fill_shapes(xw, [s0, s1, s2, s3]);
+        }
+        self.shape = shape;
+        let (q_l, q_r) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
+        let [s0, s1, s2, s3] = &self.shape;
+        let rail_under = dots([s0, s1, s2, s3], [q_l, q_r]);
+        let lp = self.cfg.vehicle.half_primary_gauge_m;
+        for i in 0..NWHEELS {
+            let (w, rail) = (i / 2, i % 2);
+            let zr = rail_under[w][rail];
+            let (zw, irr) = match self.drive {
+                Drive::Wheels {
+                    z_m,
+                    zdot_m_s,
+                    t0_s,
+                    ..
+                } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
+                _ => (
+                    x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)],
+                    self.irregularity(i, t_s),
+                ),
+            };
+            let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);
+            self.iface.contact_force_n[i] = p;
+            self.iface.rail_under_wheel_m[i] = zr;
+            self.iface.wheel_m[i] = zw;
+            self.iface.irregularity_m[i] = irr;
+        }
+
+        // Rail modes: dynamic rotation for the first `rot`, condensed above.
+        let mc = &self.modes_c;
+        let scale = mc.load_scale;
+        for rail in 0..2 {
+            let (q0, p0) = (l.q(rail), l.p(rail));
+            let pw = [0, 1, 2, 3].map(|w| scale * self.iface.contact_force_n[2 * w + rail]);
+            let g = &self.g[rail][..k];
+            let (s0, s1, s2, s3) = (&s0[..k], &s1[..k], &s2[..k], &s3[..k]);
+            let load = |m: usize| {
+                pw[0] * s0[m] + pw[1] * s1[m] + pw[2] * s2[m] + pw[3] * s3[m] - scale * g[m]
+            };
+            let (q, p) = (&x[q0..q0 + k], &x[p0..p0 + l.rot]);
+            let (dv_q, dv_rest) = dv[q0..].split_at_mut(k);
+            let dv_p = &mut dv_rest[p0 - q0 - k..][..l.rot];
+            for m in 0..l.rot {
+                dv_p[m] = mc.b_pq[m] * q[m] - mc.b_pp[m] * p[m];
+                dv_q[m] = mc.a_qp[m] * p[m] - mc.a_qq[m] * q[m] + load(m);
+            }
+            for m in l.rot..k {
+                dv_q[m] = load(m) - mc.a_eff[m] * q[m];
+            }
+        }
+
+        if matches!(self.drive, Drive::Wheels { .. }) {
+            dx[..NDOF].fill(0.0); // the vehicle block stays frozen
+            dv[..NDOF].fill(0.0);
+            return;
+        }
+        self.vehicle_accelerations(x, v, dv);
+    }
+
+    /// Vehicle accelerations (eq. 3.1–3.34 assembled spring by spring) under the contact forces of
+    /// `iface.contact_force_n`.
+    #[inline(always)]
+    fn vehicle_accelerations(&self, x: &[f64], v: &[f64], dv: &mut [f64]) {
+        let lp = self.cfg.vehicle.half_primary_gauge_m;
+        let mut p = [0.0; NDOF];
+        for i in 0..NWHEELS {
+            let w = i / 2;
+            let f = self.iface.contact_force_n[i];
+            p[dof::zw(w)] += f;
+            p[dof::phi_w(w)] += vehicle::side_sign(i) * lp * f;
+        }
+        self.veh_accel
+            .eval(&x[..NDOF], &v[..NDOF], &p, &mut dv[..NDOF]);
+    }
+
+    /// Pad forces (N) of the last evaluation, rail 0 = left.
+    pub fn pad_forces(&self, rail: usize) -> &[f64] {
+        &self.f[rail]
+    }
+
+    /// Ballast force (N) under the seat of sleeper `i` on `rail` for state `y`.
+    pub fn ballast_force(&self, y: &[f64], i: usize, rail: usize) -> f64 {
+        let l = self.layout;
+        let np = l.npos();
+        let s = if rail == 0 { -1.0 } else { 1.0 };
+        let ls = self.cfg.track.half_pad_gauge_m;
+        let seat = y[l.zs() + i] + s * ls * y[l.phis() + i];
+        let seat_d = y[np + l.zs() + i] + s * ls * y[np + l.phis() + i];
+        self.ballast.force(seat, seat_d)
+    }
+
+    /// Rail deflection-mode vector `q` of `rail` in state slice `x`.
+    pub fn rail_q<'a>(&self, x: &'a [f64], rail: usize) -> &'a [f64] {
+        let l = self.layout;
+        &x[l.q(rail)..l.q(rail) + l.modes]
+    }
+
+    /// Mode-shape vector under wheelset `w` from the last evaluation.
+    pub fn wheelset_shape(&self, w: usize) -> &[f64] {
+        &self.shape[w]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Simply supported Timoshenko beam, no foundation, midspan point load P:
+    /// w(L/2) = P L³ / (48 EI) + P L / (4 κGA). The modal series converges like 1/K (shear kink).
+    #[test]
+    fn modal_static_deflection_matches_timoshenko_closed_form() {
+        let mut t = TrackParams::thesis_4_1();
+        t.foundation_shear_n = 0.0;
+        t.length_m = 6.0;
+        let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
+        let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
+        let exact = t.length_m.powi(3) / (48.0 * ei) + t.length_m / (4.0 * ka);
+        let k = 40_000;
+        let rm = RailModes::new(&t, k);
+        let w: f64 = (0..k)
+            .map(|m| (rm.alpha[m] * 0.5 * t.length_m).sin().powi(2) * rm.load_scale / rm.a_eff[m])
+            .sum();
+        assert!(
+            (w / exact - 1.0).abs() < 1e-4,
+            "modal {w:e} vs closed form {exact:e}"
+        );
+    }
+
+    #[test]
+    fn shape_recurrence_matches_sine() {
+        let m = crate::input::reference::small_model(400);
+        let mut s = vec![0.0; 400];
+        m.fill_shape(29.37, &mut s);
+        for (k, v) in s.iter().enumerate() {
+            let exact = ((k + 1) as f64 * PI * 29.37 / 60.0).sin();
+            assert!((v - exact).abs() < 1e-11, "mode {}: {v} vs {exact}", k + 1);
+        }
+    }
+}

@@ -1,0 +1,403 @@
+//! Scenario files (TOML): the user-facing description of one run, converted to SI at this edge.
+//!
+//! ```toml
+//! vehicle = "sun-dhanasekar"          # or a table: [vehicle] preset = "freight", car_mass_kg = 70000
+//! track = "thesis-4.1"                # or [track] preset = "thesis-4.1", rail_shear_modulus_pa = 8.1e10
+//! pad = "nonlinear"                   # "linear" | "nonlinear"
+//! ballast = "nonlinear"
+//! force_law = "tangent"               # "tangent" | "secant"
+//! settings = "thesis"                 # "thesis" | "converged"
+//! speed_kmh = 117
+//! static_wheel_load_kn = 82
+//! [[flat]]
+//! wheel = "1L"
+//! length_mm = 150
+//! depth_mm = 2.15                     # optional: L²/16R by default
+//! phase_deg = 0                       # optional
+//! shape = "haversine"                 # or "chord"
+//! ```
+use crate::coupled::flat::{ContactInput, Flat, FlatShape};
+use crate::coupled::model::ModelConfig;
+use crate::coupled::simulate::RunOptions;
+use crate::error::{finite, non_negative, positive, Error, InputError, Result};
+use crate::input::units::{deg_to_rad, kmh_to_m_s, kn_to_n, mm_to_m};
+use crate::track::{ForceLaw, Law, TrackParams};
+use crate::vehicle::{wheel_index, VehicleParams};
+use serde::{Deserialize, Serialize};
+
+/// Numerical settings: reproduce the thesis, or the finest configuration we recommend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Settings {
+    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2).
+    #[default]
+    Thesis,
+    /// 1600 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s: doubling the modes
+    /// again changes the impact factor by < 1 % (validation/convergence-*.md).
+    Converged,
+}
+
+impl Settings {
+    /// (modes, dt_s, rotary cut-off Hz).
+    pub fn numerics(self) -> (usize, f64, Option<f64>) {
+        match self {
+            Settings::Thesis => (100, 4.615e-5, None),
+            Settings::Converged => (1600, 2e-5, Some(5_000.0)),
+        }
+    }
+}
+
+/// A preset name, or a table with an optional `preset` key and field overrides.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PresetOr {
+    Name(String),
+    Table(toml::Table),
+}
+
+/// One flat as written in a scenario.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlatSpec {
+    pub wheel: String,
+    pub length_mm: f64,
+    pub depth_mm: Option<f64>,
+    #[serde(default)]
+    pub phase_deg: f64,
+    #[serde(default = "haversine")]
+    pub shape: FlatShape,
+}
+
+fn haversine() -> FlatShape {
+    FlatShape::Haversine
+}
+
+/// A run as written in a scenario file (units in the key names).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    #[serde(default = "default_vehicle")]
+    pub vehicle: PresetOr,
+    #[serde(default = "default_track")]
+    pub track: PresetOr,
+    #[serde(default = "nonlinear")]
+    pub pad: Law,
+    #[serde(default = "nonlinear")]
+    pub ballast: Law,
+    #[serde(default = "tangent")]
+    pub force_law: ForceLaw,
+    #[serde(default)]
+    pub settings: Settings,
+    pub speed_kmh: f64,
+    pub static_wheel_load_kn: f64,
+    pub dt_s: Option<f64>,
+    pub modes: Option<usize>,
+    pub rotary_cutoff_hz: Option<f64>,
+    #[serde(default)]
+    pub contact_input: ContactInput,
+    /// Distance the reference wheel runs before the phase-0 strike (m).
+    #[serde(default = "default_lead_in")]
+    pub lead_in_m: f64,
+    /// Rail position of the reference wheel at the phase-0 strike (m).
+    #[serde(default = "default_impact")]
+    pub impact_position_m: f64,
+    /// Simulated time (s); default: lead-in plus 1.2 wheel revolutions.
+    pub duration_s: Option<f64>,
+    /// Sleepers (1-based) whose pad and ballast forces are recorded.
+    #[serde(default = "default_obs")]
+    pub observe_sleepers: Vec<usize>,
+    /// Fixed rail point for rail deflection / acceleration (m); default: the impact position.
+    pub observe_x_m: Option<f64>,
+    #[serde(default = "one")]
+    pub record_every: usize,
+    #[serde(default, rename = "flat")]
+    pub flats: Vec<FlatSpec>,
+}
+
+fn default_vehicle() -> PresetOr {
+    PresetOr::Name("freight".into())
+}
+fn default_track() -> PresetOr {
+    PresetOr::Name("thesis-4.3".into())
+}
+fn nonlinear() -> Law {
+    Law::Nonlinear
+}
+fn tangent() -> ForceLaw {
+    ForceLaw::Tangent
+}
+fn default_lead_in() -> f64 {
+    1.0
+}
+fn default_impact() -> f64 {
+    30.0
+}
+fn default_obs() -> Vec<usize> {
+    vec![50, 51]
+}
+fn one() -> usize {
+    1
+}
+
+fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
+    spec: &PresetOr,
+    field: &str,
+    preset: impl Fn(&str) -> Result<T, InputError>,
+    default: &str,
+) -> Result<T, InputError> {
+    match spec {
+        PresetOr::Name(n) => preset(n),
+        PresetOr::Table(t) => {
+            let mut t = t.clone();
+            let name = match t.remove("preset") {
+                Some(toml::Value::String(s)) => s,
+                Some(_) => {
+                    return Err(InputError::Invalid {
+                        field: format!("{field}.preset"),
+                        reason: "must be a string".into(),
+                    })
+                }
+                None => default.to_string(),
+            };
+            let base = preset(&name)?;
+            let mut merged = toml::Table::try_from(&base).map_err(|e| InputError::Invalid {
+                field: field.into(),
+                reason: e.to_string(),
+            })?;
+            for (k, v) in t {
+                if !merged.contains_key(&k) {
+                    return Err(InputError::Invalid {
+                        field: format!("{field}.{k}"),
+                        reason: "unknown key".into(),
+                    });
+                }
+                merged.insert(k, v);
+            }
+            T::deserialize(toml::Value::Table(merged)).map_err(|e| InputError::Invalid {
+                field: field.into(),
+                reason: e.to_string(),
+            })
+        }
+    }
+}
+
+impl FlatSpec {
+    /// A haversine flat of `length_mm` on `wheel` (`1L` … `4R`), depth L²/16R, phase 0.
+    pub fn new(wheel: &str, length_mm: f64) -> Self {
+        Self {
+            wheel: wheel.into(),
+            length_mm,
+            depth_mm: None,
+            phase_deg: 0.0,
+            shape: FlatShape::Haversine,
+        }
+    }
+
+    /// The same flat with an explicit depth (mm).
+    pub fn depth_mm(mut self, depth_mm: f64) -> Self {
+        self.depth_mm = Some(depth_mm);
+        self
+    }
+
+    /// The same flat at a phase angle (degrees).
+    pub fn phase_deg(mut self, phase_deg: f64) -> Self {
+        self.phase_deg = phase_deg;
+        self
+    }
+}
+
+impl Scenario {
+    /// A run of the `vehicle` preset on the `track` preset at `speed_kmh` and `static_wheel_load_kn`,
+    /// every other key at its default (nonlinear pad and ballast, tangent law, no flat).
+    pub fn new(vehicle: &str, track: &str, speed_kmh: f64, static_wheel_load_kn: f64) -> Self {
+        Self {
+            vehicle: PresetOr::Name(vehicle.into()),
+            track: PresetOr::Name(track.into()),
+            pad: nonlinear(),
+            ballast: nonlinear(),
+            force_law: tangent(),
+            settings: Settings::default(),
+            speed_kmh,
+            static_wheel_load_kn,
+            dt_s: None,
+            modes: None,
+            rotary_cutoff_hz: None,
+            contact_input: ContactInput::default(),
+            lead_in_m: default_lead_in(),
+            impact_position_m: default_impact(),
+            duration_s: None,
+            observe_sleepers: default_obs(),
+            observe_x_m: None,
+            record_every: one(),
+            flats: Vec::new(),
+        }
+    }
+
+    /// Parses TOML text; errors name the offending key.
+    pub fn from_toml(text: &str, path: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| Error::Scenario {
+            path: path.into(),
+            message: e.to_string(),
+        })
+    }
+
+    /// Reads a scenario file.
+    pub fn load(path: &std::path::Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            context: format!("reading {}", path.display()),
+            source,
+        })?;
+        Self::from_toml(&text, &path.display().to_string())
+    }
+
+    /// Validates and converts to SI: the model configuration and the run options.
+    pub fn build(&self) -> Result<(ModelConfig, RunOptions), InputError> {
+        let vehicle = with_overrides(&self.vehicle, "vehicle", VehicleParams::preset, "freight")?;
+        vehicle.validate()?;
+        let track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
+        track.validate()?;
+        let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
+        let static_wheel_load_n =
+            kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
+        let (modes0, dt0, cut0) = self.settings.numerics();
+        let modes = self.modes.unwrap_or(modes0);
+        if modes == 0 {
+            return Err(InputError::NotPositive {
+                field: "modes".into(),
+                value: 0.0,
+            });
+        }
+        let dt_s = positive("dt_s", self.dt_s.unwrap_or(dt0))?;
+        let rotary_cutoff_hz = match self.rotary_cutoff_hz {
+            Some(c) => Some(positive("rotary_cutoff_hz", c)?),
+            None => cut0,
+        };
+        let r = vehicle.wheel_radius_m;
+        let mut flats = Vec::with_capacity(self.flats.len());
+        for (i, f) in self.flats.iter().enumerate() {
+            let wheel = wheel_index(&f.wheel)?;
+            let depth = f
+                .depth_mm
+                .map(|d| finite(&format!("flat[{i}].depth_mm"), d).map(mm_to_m))
+                .transpose()?;
+            let flat = Flat::new(
+                wheel,
+                mm_to_m(f.length_mm),
+                depth,
+                deg_to_rad(f.phase_deg),
+                f.shape,
+                r,
+            )
+            .map_err(|e| e.with_field_prefix("flat.", &format!("flat[{i}].")))?;
+            flats.push(flat);
+        }
+        let reference_wheel = flats.first().map_or(0, |f| f.wheel);
+        let lead_in_m = positive("lead_in_m", self.lead_in_m)?;
+        let impact_position_m = positive("impact_position_m", self.impact_position_m)?;
+        let duration_s = match self.duration_s {
+            Some(d) => positive("duration_s", d)?,
+            None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
+        };
+        for &s in &self.observe_sleepers {
+            if s == 0 || s > track.sleepers {
+                return Err(InputError::Invalid {
+                    field: "observe_sleepers".into(),
+                    reason: format!("sleeper {s} is not in 1..={}", track.sleepers),
+                });
+            }
+        }
+        let observe_x_m =
+            non_negative("observe_x_m", self.observe_x_m.unwrap_or(impact_position_m))?;
+        if self.record_every == 0 {
+            return Err(InputError::NotPositive {
+                field: "record_every".into(),
+                value: 0.0,
+            });
+        }
+        let cfg = ModelConfig {
+            vehicle,
+            track,
+            pad: self.pad,
+            ballast: self.ballast,
+            force_law: self.force_law,
+            modes,
+            rotary_cutoff_hz,
+            hertz_n_m15: crate::coupled::contact::HERTZ_CONSTANT_N_M15,
+            speed_m_s,
+            static_wheel_load_n,
+            flats,
+            contact_input: self.contact_input,
+            impact_position_m,
+            reference_wheel,
+            lead_in_m,
+        };
+        let opts = RunOptions {
+            dt_s,
+            duration_s,
+            record_every: self.record_every,
+            observe_sleepers: self.observe_sleepers.iter().map(|s| s - 1).collect(),
+            observe_x_m,
+        };
+        Ok((cfg, opts))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nspeed_kmh = 117\nstatic_wheel_load_kn = 82\n";
+
+    fn err(extra: &str) -> String {
+        match Scenario::from_toml(&format!("{BASE}{extra}"), "t.toml") {
+            Err(e) => e.to_string(),
+            Ok(s) => s
+                .build()
+                .map(|_| String::from("ok"))
+                .unwrap_or_else(|e| e.to_string()),
+        }
+    }
+
+    #[test]
+    fn good_scenario_builds() {
+        let s = Scenario::from_toml(
+            &format!("{BASE}[[flat]]\nwheel = \"1L\"\nlength_mm = 150\ndepth_mm = 2.15\n"),
+            "t",
+        )
+        .unwrap();
+        let (cfg, opts) = s.build().unwrap();
+        assert_eq!(cfg.modes, 100);
+        assert!((opts.dt_s - 4.615e-5).abs() < 1e-18);
+        assert!((cfg.flats[0].depth_m - 2.15e-3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_input_names_the_field() {
+        assert!(err("[[flat]]\nwheel = \"5L\"\nlength_mm = 50\n").contains("5L"));
+        assert!(err("[[flat]]\nwheel = \"1L\"\nlength_mm = 3000\n").contains("flat[0].length_mm"));
+        assert!(err("[[flat]]\nwheel = \"1L\"\nlength_mm = nan\n").contains("flat[0].length_mm"));
+        assert!(err("colour = 3\n").contains("colour"));
+        let neg = Scenario::from_toml("speed_kmh = -5\nstatic_wheel_load_kn = 82\n", "t")
+            .unwrap()
+            .build()
+            .unwrap_err()
+            .to_string();
+        assert!(neg.contains("speed_kmh"), "{neg}");
+    }
+
+    #[test]
+    fn overrides_apply_and_unknown_overrides_fail() {
+        let s = Scenario::from_toml("speed_kmh = 100\nstatic_wheel_load_kn = 103\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e10\n", "t").unwrap();
+        assert_eq!(s.build().unwrap().0.track.rail_shear_modulus_pa, 8.1e10);
+        let s = Scenario::from_toml(
+            "speed_kmh = 100\nstatic_wheel_load_kn = 103\n[vehicle]\ncar_mas = 1\n",
+            "t",
+        )
+        .unwrap();
+        assert!(s
+            .build()
+            .unwrap_err()
+            .to_string()
+            .contains("vehicle.car_mas"));
+    }
+}

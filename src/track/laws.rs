@@ -1,0 +1,302 @@
+//! Railpad and ballast laws (thesis eq. 3.40–3.45) as spring–damper forces.
+//!
+//! Each law is its own type so the sleeper loop of the right-hand side is compiled once per law
+//! combination, with no branch on the law inside it; the forces are branch-free (selects, the
+//! vectorisable [`crate::numerics::fast_exp::exp`]), so that loop runs on SIMD lanes.
+use crate::numerics::fast_exp::exp;
+use crate::track::TrackParams;
+use serde::{Deserialize, Serialize};
+
+/// Which railpad / ballast law to use (eq. 3.40–3.45 or the linear values of Table 4.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Law {
+    Linear,
+    Nonlinear,
+}
+
+/// How the nonlinear stiffness K(z) of eq. 3.40 / 3.43 becomes a force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ForceLaw {
+    /// F = ∫₀ᶻ K(s) ds: K is the tangent (dynamic) stiffness at preload, as measured in ref. [105]. Default.
+    Tangent,
+    /// F = K(z)·z, as eq. 3.59 reads literally.
+    Secant,
+}
+
+/// A spring–damper law: compression `z_m` positive, compression rate `zdot_m_s`.
+pub trait SupportLaw: Copy {
+    /// The stiffness K(z) the law prints (N/m).
+    fn stiffness(&self, z_m: f64) -> f64;
+    /// Elastic force (N).
+    fn elastic_force(&self, z_m: f64) -> f64;
+    /// Damping coefficient (N s/m).
+    fn damping(&self, z_m: f64) -> f64;
+    /// Elastic plus viscous force (N), evaluating the stiffness once.
+    fn force(&self, z_m: f64, zdot_m_s: f64) -> f64;
+}
+
+/// Constant stiffness and damping (Table 4.1 values).
+#[derive(Debug, Clone, Copy)]
+pub struct LinearLaw {
+    pub k_n_m: f64,
+    pub c_n_s_m: f64,
+}
+
+/// Eq. 3.40–3.41: K = k₀ e^{bz}, C = η √(m K).
+#[derive(Debug, Clone, Copy)]
+pub struct PadLaw {
+    pub k0_n_m: f64,
+    pub b_1_m: f64,
+    pub eta: f64,
+    /// Effective mass of eq. 3.42 (kg).
+    pub mass_kg: f64,
+    /// η √(m k₀), the damping at zero compression (precomputed).
+    c0_n_s_m: f64,
+    /// k₀/b (precomputed: no division per pad).
+    k0_over_b_n: f64,
+    pub law: ForceLaw,
+}
+
+/// Eq. 3.43–3.44: K = k₀ + k₂ z², C = η √(m K).
+#[derive(Debug, Clone, Copy)]
+pub struct BallastLaw {
+    pub k0_n_m: f64,
+    pub k2_n_m3: f64,
+    pub eta: f64,
+    /// Effective mass of eq. 3.45 (kg).
+    pub mass_kg: f64,
+    /// k₂/3, the cubic coefficient of the tangent force (precomputed).
+    k2_over_3_n_m3: f64,
+    pub law: ForceLaw,
+}
+
+/// The law of one support layer, as the track configuration selects it.
+#[derive(Debug, Clone, Copy)]
+pub enum Support {
+    Linear(LinearLaw),
+    Pad(PadLaw),
+    Ballast(BallastLaw),
+}
+
+impl Support {
+    /// Railpad law of the track.
+    pub fn pad(t: &TrackParams, law: Law, force: ForceLaw) -> Self {
+        match law {
+            Law::Linear => Support::Linear(LinearLaw {
+                k_n_m: t.pad_stiffness_n_m,
+                c_n_s_m: t.pad_damping_n_s_m,
+            }),
+            Law::Nonlinear => {
+                let (ms, mr) = (t.sleeper_mass_kg, t.bay_rail_mass_kg());
+                let mass_kg = ms * mr / (ms + mr); // eq. 3.42
+                Support::Pad(PadLaw {
+                    k0_n_m: t.pad_k0_n_m,
+                    b_1_m: t.pad_exponent_1_m,
+                    eta: t.pad_loss_factor,
+                    mass_kg,
+                    c0_n_s_m: t.pad_loss_factor * (mass_kg * t.pad_k0_n_m).sqrt(),
+                    k0_over_b_n: if t.pad_exponent_1_m == 0.0 {
+                        0.0
+                    } else {
+                        t.pad_k0_n_m / t.pad_exponent_1_m
+                    },
+                    law: force,
+                })
+            }
+        }
+    }
+
+    /// Ballast law of the track (one spring–damper under each rail seat).
+    pub fn ballast(t: &TrackParams, law: Law, force: ForceLaw) -> Self {
+        match law {
+            Law::Linear => Support::Linear(LinearLaw {
+                k_n_m: t.ballast_stiffness_n_m,
+                c_n_s_m: t.ballast_damping_n_s_m,
+            }),
+            Law::Nonlinear => Support::Ballast(BallastLaw {
+                k0_n_m: t.ballast_k0_n_m,
+                k2_n_m3: t.ballast_k2_n_m3,
+                eta: t.ballast_loss_factor,
+                mass_kg: t.sleeper_mass_kg + t.bay_rail_mass_kg(), // eq. 3.45
+                k2_over_3_n_m3: t.ballast_k2_n_m3 / 3.0,
+                law: force,
+            }),
+        }
+    }
+}
+
+impl SupportLaw for LinearLaw {
+    #[inline(always)]
+    fn stiffness(&self, _z_m: f64) -> f64 {
+        self.k_n_m
+    }
+    #[inline(always)]
+    fn elastic_force(&self, z_m: f64) -> f64 {
+        self.k_n_m * z_m
+    }
+    #[inline(always)]
+    fn damping(&self, _z_m: f64) -> f64 {
+        self.c_n_s_m
+    }
+    #[inline(always)]
+    fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
+        self.k_n_m * z_m + self.c_n_s_m * zdot_m_s
+    }
+}
+
+impl SupportLaw for PadLaw {
+    fn stiffness(&self, z_m: f64) -> f64 {
+        self.k0_n_m * (self.b_1_m * z_m).exp()
+    }
+    fn elastic_force(&self, z_m: f64) -> f64 {
+        match self.law {
+            ForceLaw::Secant => self.stiffness(z_m) * z_m,
+            ForceLaw::Tangent if self.b_1_m == 0.0 => self.k0_n_m * z_m,
+            ForceLaw::Tangent => self.k0_n_m * (self.b_1_m * z_m).exp_m1() / self.b_1_m,
+        }
+    }
+    fn damping(&self, z_m: f64) -> f64 {
+        self.eta * (self.mass_kg * self.stiffness(z_m)).sqrt()
+    }
+    /// One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
+    #[inline(always)]
+    fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
+        let bz = self.b_1_m * z_m;
+        let e = exp(0.5 * bz);
+        let e2 = e * e;
+        // Tangent: (k₀/b)(e^{bz} − 1), by its series where the difference cancels (|bz| ≤ 1e-3:
+        // truncation < 2e-18, cancellation above < 1e-12 relative).
+        let series = self.k0_n_m
+            * z_m
+            * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))));
+        let tangent = if bz.abs() > 1e-3 {
+            self.k0_over_b_n * (e2 - 1.0)
+        } else {
+            series
+        };
+        let elastic = if self.law == ForceLaw::Tangent {
+            tangent
+        } else {
+            self.k0_n_m * e2 * z_m
+        };
+        elastic + self.c0_n_s_m * e * zdot_m_s
+    }
+}
+
+impl SupportLaw for BallastLaw {
+    fn stiffness(&self, z_m: f64) -> f64 {
+        self.k0_n_m + self.k2_n_m3 * z_m * z_m
+    }
+    fn elastic_force(&self, z_m: f64) -> f64 {
+        match self.law {
+            ForceLaw::Secant => self.stiffness(z_m) * z_m,
+            ForceLaw::Tangent => (self.k0_n_m + self.k2_over_3_n_m3 * z_m * z_m) * z_m,
+        }
+    }
+    fn damping(&self, z_m: f64) -> f64 {
+        self.eta * (self.mass_kg * self.stiffness(z_m)).sqrt()
+    }
+    #[inline(always)]
+    fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
+        let z2 = z_m * z_m;
+        let k = self.k0_n_m + self.k2_n_m3 * z2;
+        let elastic = if self.law == ForceLaw::Tangent {
+            (self.k0_n_m + self.k2_over_3_n_m3 * z2) * z_m
+        } else {
+            k * z_m
+        };
+        elastic + self.eta * (self.mass_kg * k).sqrt() * zdot_m_s
+    }
+}
+
+macro_rules! delegate {
+    ($self:ident, $s:ident => $e:expr) => {
+        match $self {
+            Support::Linear($s) => $e,
+            Support::Pad($s) => $e,
+            Support::Ballast($s) => $e,
+        }
+    };
+}
+
+impl SupportLaw for Support {
+    fn stiffness(&self, z_m: f64) -> f64 {
+        delegate!(self, s => s.stiffness(z_m))
+    }
+    fn elastic_force(&self, z_m: f64) -> f64 {
+        delegate!(self, s => s.elastic_force(z_m))
+    }
+    fn damping(&self, z_m: f64) -> f64 {
+        delegate!(self, s => s.damping(z_m))
+    }
+    fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
+        delegate!(self, s => s.force(z_m, zdot_m_s))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tangent_law_derivative_is_printed_stiffness() {
+        let t = TrackParams::thesis_4_1();
+        for s in [
+            Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent),
+            Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent),
+        ] {
+            for z in [-2e-4, 0.0, 1e-4, 5e-4, 1.5e-3] {
+                let h = 1e-8;
+                let d = (s.elastic_force(z + h) - s.elastic_force(z - h)) / (2.0 * h);
+                assert!(
+                    (d / s.stiffness(z) - 1.0).abs() < 1e-6,
+                    "z={z}: dF/dz={d}, K={}",
+                    s.stiffness(z)
+                );
+            }
+        }
+    }
+
+    /// The fused, branch-free force against the separate elastic (libm exp / expm1) and viscous parts,
+    /// on both sides of the series switch at |bz| = 1e-3 (z ≈ 1.3e-7 m for the thesis pad).
+    #[test]
+    fn fused_force_equals_elastic_plus_viscous() {
+        let t = TrackParams::thesis_4_1();
+        for law in [ForceLaw::Tangent, ForceLaw::Secant] {
+            for s in [
+                Support::pad(&t, Law::Nonlinear, law),
+                Support::ballast(&t, Law::Nonlinear, law),
+                Support::pad(&t, Law::Linear, law),
+            ] {
+                for z in [
+                    -3e-4, -1.3e-7, -1e-9, 0.0, 2e-9, 1.33e-7, 1.34e-7, 1e-4, 8e-4,
+                ] {
+                    let want = s.elastic_force(z) + s.damping(z) * 0.37;
+                    let got = s.force(z, 0.37);
+                    assert!(
+                        (got - want).abs() <= 1e-12 * want.abs().max(1e-3),
+                        "z={z}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn secant_law_is_k_times_z() {
+        let t = TrackParams::thesis_4_1();
+        let s = Support::pad(&t, Law::Nonlinear, ForceLaw::Secant);
+        let z = 3e-4;
+        assert!((s.elastic_force(z) - s.stiffness(z) * z).abs() < 1e-9);
+    }
+
+    #[test]
+    fn pad_damping_follows_eq_3_41() {
+        let t = TrackParams::thesis_4_1();
+        let s = Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent);
+        let m1 = 270.0 * 36.384 / (270.0 + 36.384);
+        assert!((s.damping(0.0) - 0.25 * (m1 * 115.2e6_f64).sqrt()).abs() < 1e-6);
+    }
+}
