@@ -11,6 +11,14 @@ pub enum InputError {
     NotPositive { field: String, value: f64 },
     #[error("`{field}` must be >= 0, got {value}")]
     Negative { field: String, value: f64 },
+    #[error("`{field}` = {value} is outside [{min}, {max}] {unit}")]
+    OutOfRange {
+        field: String,
+        value: f64,
+        min: f64,
+        max: f64,
+        unit: &'static str,
+    },
     #[error("`{field}`: {reason}")]
     Invalid { field: String, reason: String },
     #[error("unknown wheel `{0}`: wheels are named 1L, 1R, 2L, 2R, 3L, 3R, 4L, 4R")]
@@ -46,6 +54,19 @@ impl InputError {
             InputError::Invalid { field, reason } => InputError::Invalid {
                 field: fix(field),
                 reason,
+            },
+            InputError::OutOfRange {
+                field,
+                value,
+                min,
+                max,
+                unit,
+            } => InputError::OutOfRange {
+                field: fix(field),
+                value,
+                min,
+                max,
+                unit,
             },
             InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset {
                 field: fix(field),

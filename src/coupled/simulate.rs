@@ -183,20 +183,7 @@ fn channel_names(obs_sleepers: &[usize]) -> Vec<String> {
 /// Runs the model from its static equilibrium for `opts.duration_s`.
 pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
     let wall = Instant::now();
-    let tp = model.cfg.track.clone();
-    for &i in &opts.observe_sleepers {
-        if i >= tp.sleepers {
-            return Err(crate::error::InputError::Invalid {
-                field: "observe_sleepers".into(),
-                reason: format!(
-                    "sleeper {} does not exist (track has {})",
-                    i + 1,
-                    tp.sleepers
-                ),
-            }
-            .into());
-        }
-    }
+    opts.validate(&model.cfg)?;
     check_on_track(model, opts.duration_s)?;
     let init = initial_state(model)?;
     let omega = highest_omega(model, 0.0, &init.y);

@@ -2,4 +2,5 @@
 //! of the thesis as typed scenarios.
 pub mod reference;
 pub mod scenario;
+pub mod table;
 pub mod units;

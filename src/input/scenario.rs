@@ -20,6 +20,7 @@ use crate::coupled::flat::{ContactInput, Flat, FlatShape};
 use crate::coupled::model::ModelConfig;
 use crate::coupled::simulate::RunOptions;
 use crate::error::{finite, non_negative, positive, Error, InputError, Result};
+use crate::input::table::Table;
 use crate::input::units::{deg_to_rad, kmh_to_m_s, kn_to_n, mm_to_m};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{wheel_index, VehicleParams};
@@ -139,46 +140,43 @@ fn one() -> usize {
     1
 }
 
-fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
+/// A preset, with a table's fields set through the parameter table `T::TABLE` (units in the keys).
+fn with_overrides<T: Table>(
     spec: &PresetOr,
     field: &str,
     preset: impl Fn(&str) -> Result<T, InputError>,
     default: &str,
 ) -> Result<T, InputError> {
-    match spec {
-        PresetOr::Name(n) => preset(n),
-        PresetOr::Table(t) => {
-            let mut t = t.clone();
-            let name = match t.remove("preset") {
-                Some(toml::Value::String(s)) => s,
-                Some(_) => {
-                    return Err(InputError::Invalid {
-                        field: format!("{field}.preset"),
-                        reason: "must be a string".into(),
-                    })
-                }
-                None => default.to_string(),
-            };
-            let base = preset(&name)?;
-            let mut merged = toml::Table::try_from(&base).map_err(|e| InputError::Invalid {
-                field: field.into(),
-                reason: e.to_string(),
-            })?;
-            for (k, v) in t {
-                if !merged.contains_key(&k) {
-                    return Err(InputError::Invalid {
-                        field: format!("{field}.{k}"),
-                        reason: "unknown key".into(),
-                    });
-                }
-                merged.insert(k, v);
-            }
-            T::deserialize(toml::Value::Table(merged)).map_err(|e| InputError::Invalid {
-                field: field.into(),
-                reason: e.to_string(),
+    let table = match spec {
+        PresetOr::Name(n) => return preset(n),
+        PresetOr::Table(t) => t,
+    };
+    let name = match table.get("preset") {
+        Some(toml::Value::String(s)) => s.as_str(),
+        Some(_) => {
+            return Err(InputError::Invalid {
+                field: format!("{field}.preset"),
+                reason: "must be a string".into(),
             })
         }
+        None => default,
+    };
+    let mut params = preset(name)?;
+    let prefix = format!("{field}.");
+    for (k, v) in table.iter().filter(|(k, _)| *k != "preset") {
+        let value = match v {
+            toml::Value::Float(x) => *x,
+            toml::Value::Integer(i) => *i as f64,
+            _ => {
+                return Err(InputError::Invalid {
+                    field: format!("{prefix}{k}"),
+                    reason: "must be a number".into(),
+                })
+            }
+        };
+        params.set_param(&prefix, k, value)?;
     }
+    Ok(params)
 }
 
 impl FlatSpec {
@@ -253,9 +251,7 @@ impl Scenario {
     /// Validates and converts to SI: the model configuration and the run options.
     pub fn build(&self) -> Result<(ModelConfig, RunOptions), InputError> {
         let vehicle = with_overrides(&self.vehicle, "vehicle", VehicleParams::preset, "freight")?;
-        vehicle.validate()?;
         let track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
-        track.validate()?;
         let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
         let static_wheel_load_n =
             kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
@@ -298,22 +294,14 @@ impl Scenario {
             Some(d) => positive("duration_s", d)?,
             None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
         };
-        for &s in &self.observe_sleepers {
-            if s == 0 || s > track.sleepers {
-                return Err(InputError::Invalid {
-                    field: "observe_sleepers".into(),
-                    reason: format!("sleeper {s} is not in 1..={}", track.sleepers),
-                });
-            }
+        if let Some(&s) = self.observe_sleepers.iter().find(|&&s| s == 0) {
+            return Err(InputError::Invalid {
+                field: "observe_sleepers".into(),
+                reason: format!("sleeper {s}: sleepers are numbered from 1"),
+            });
         }
         let observe_x_m =
             non_negative("observe_x_m", self.observe_x_m.unwrap_or(impact_position_m))?;
-        if self.record_every == 0 {
-            return Err(InputError::NotPositive {
-                field: "record_every".into(),
-                value: 0.0,
-            });
-        }
         let cfg = ModelConfig {
             vehicle,
             track,
@@ -338,6 +326,8 @@ impl Scenario {
             observe_sleepers: self.observe_sleepers.iter().map(|s| s - 1).collect(),
             observe_x_m,
         };
+        cfg.validate()?;
+        opts.validate(&cfg)?;
         Ok((cfg, opts))
     }
 }

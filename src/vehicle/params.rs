@@ -11,7 +11,8 @@
 //! Sign convention: vertical displacements positive **downwards** (so a positive wheel–rail overlap
 //! compresses the Hertz spring), pitch positive when the front goes down, roll positive when the right side
 //! goes down.
-use crate::error::{positive, InputError};
+use crate::error::InputError;
+use crate::input::table::{param, Param, Table};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -175,54 +176,9 @@ impl VehicleParams {
         }
     }
 
-    /// Checks every parameter is finite and positive.
+    /// Checks every parameter against [`VehicleParams::TABLE`] and that the bogies do not overlap.
     pub fn validate(&self) -> Result<(), InputError> {
-        let fields = [
-            ("vehicle.car_mass_kg", self.car_mass_kg),
-            ("vehicle.bogie_mass_kg", self.bogie_mass_kg),
-            ("vehicle.wheelset_mass_kg", self.wheelset_mass_kg),
-            (
-                "vehicle.car_roll_inertia_kg_m2",
-                self.car_roll_inertia_kg_m2,
-            ),
-            (
-                "vehicle.car_pitch_inertia_kg_m2",
-                self.car_pitch_inertia_kg_m2,
-            ),
-            (
-                "vehicle.bogie_roll_inertia_kg_m2",
-                self.bogie_roll_inertia_kg_m2,
-            ),
-            (
-                "vehicle.bogie_pitch_inertia_kg_m2",
-                self.bogie_pitch_inertia_kg_m2,
-            ),
-            (
-                "vehicle.wheelset_roll_inertia_kg_m2",
-                self.wheelset_roll_inertia_kg_m2,
-            ),
-            ("vehicle.primary_stiffness_n_m", self.primary_stiffness_n_m),
-            (
-                "vehicle.secondary_stiffness_n_m",
-                self.secondary_stiffness_n_m,
-            ),
-            ("vehicle.half_bogie_spacing_m", self.half_bogie_spacing_m),
-            ("vehicle.half_wheelbase_m", self.half_wheelbase_m),
-            (
-                "vehicle.half_secondary_gauge_m",
-                self.half_secondary_gauge_m,
-            ),
-            ("vehicle.half_primary_gauge_m", self.half_primary_gauge_m),
-            ("vehicle.wheel_radius_m", self.wheel_radius_m),
-        ];
-        for (name, v) in fields {
-            positive(name, v)?;
-        }
-        crate::error::non_negative("vehicle.primary_damping_n_s_m", self.primary_damping_n_s_m)?;
-        crate::error::non_negative(
-            "vehicle.secondary_damping_n_s_m",
-            self.secondary_damping_n_s_m,
-        )?;
+        self.check_table("vehicle.")?;
         if self.half_wheelbase_m >= self.half_bogie_spacing_m {
             return Err(InputError::Invalid {
                 field: "vehicle.half_wheelbase_m".into(),
@@ -355,6 +311,147 @@ impl VehicleParams {
             (dof::phi_w(w), side_sign(wheel) * self.half_primary_gauge_m),
         ]
     }
+}
+
+impl Table for VehicleParams {
+    const TABLE: &'static [Param<Self>] = &[
+        param!(
+            VehicleParams,
+            car_mass_kg,
+            "kg",
+            100.0,
+            1e6,
+            "car body mass M_c"
+        ),
+        param!(
+            VehicleParams,
+            bogie_mass_kg,
+            "kg",
+            10.0,
+            1e5,
+            "bogie frame mass M_b"
+        ),
+        param!(
+            VehicleParams,
+            wheelset_mass_kg,
+            "kg",
+            10.0,
+            1e5,
+            "wheelset mass M_w"
+        ),
+        param!(
+            VehicleParams,
+            car_roll_inertia_kg_m2,
+            "kg.m2",
+            0.1,
+            1e8,
+            "car body roll inertia J_cx"
+        ),
+        param!(
+            VehicleParams,
+            car_pitch_inertia_kg_m2,
+            "kg.m2",
+            0.1,
+            1e8,
+            "car body pitch inertia J_cy"
+        ),
+        param!(
+            VehicleParams,
+            bogie_roll_inertia_kg_m2,
+            "kg.m2",
+            0.1,
+            1e7,
+            "bogie roll inertia J_bx"
+        ),
+        param!(
+            VehicleParams,
+            bogie_pitch_inertia_kg_m2,
+            "kg.m2",
+            0.1,
+            1e7,
+            "bogie pitch inertia J_by"
+        ),
+        param!(
+            VehicleParams,
+            wheelset_roll_inertia_kg_m2,
+            "kg.m2",
+            0.1,
+            1e6,
+            "wheelset roll inertia J_wx"
+        ),
+        param!(
+            VehicleParams,
+            primary_stiffness_n_m,
+            "N/m",
+            1e3,
+            1e11,
+            "primary suspension stiffness K_p per spring"
+        ),
+        param!(
+            VehicleParams,
+            primary_damping_n_s_m,
+            "N.s/m",
+            0.0,
+            1e8,
+            "primary suspension damping C_p per damper"
+        ),
+        param!(
+            VehicleParams,
+            secondary_stiffness_n_m,
+            "N/m",
+            1e3,
+            1e11,
+            "secondary suspension stiffness K_s per spring"
+        ),
+        param!(
+            VehicleParams,
+            secondary_damping_n_s_m,
+            "N.s/m",
+            0.0,
+            1e8,
+            "secondary suspension damping C_s per damper"
+        ),
+        param!(
+            VehicleParams,
+            half_bogie_spacing_m,
+            "m",
+            0.5,
+            50.0,
+            "half distance between bogie centres l_c"
+        ),
+        param!(
+            VehicleParams,
+            half_wheelbase_m,
+            "m",
+            0.2,
+            10.0,
+            "half wheelbase of a bogie l_b"
+        ),
+        param!(
+            VehicleParams,
+            half_secondary_gauge_m,
+            "m",
+            0.1,
+            2.0,
+            "half lateral spacing of the secondary springs l_s"
+        ),
+        param!(
+            VehicleParams,
+            half_primary_gauge_m,
+            "m",
+            0.1,
+            2.0,
+            "half lateral spacing of the primary springs l_p, the contact arm (eq. 3.62)"
+        ),
+        param!(
+            VehicleParams,
+            wheel_radius_m,
+            "m",
+            0.1,
+            2.0,
+            "nominal wheel radius R"
+        ),
+    ];
 }
 
 #[cfg(test)]
