@@ -19,6 +19,9 @@
 //! equilibrium ([`coupled::statics`]) and integrates with fixed-step RK4 ([`numerics::integrate`]).
 //!
 //! Units are SI everywhere inside; [`input::units`] converts at the edges.
+// Index loops over modes, sleepers and wheels read like the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
 pub mod beam;
 pub mod coupled;
 pub mod error;

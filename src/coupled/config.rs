@@ -52,9 +52,8 @@ impl ModelConfig {
         )?;
         positive("lead_in_m", self.lead_in_m)?;
         let len = self.track.length_m;
-        if !(finite("impact_position_m", self.impact_position_m)? > 0.0
-            && self.impact_position_m < len)
-        {
+        let x = finite("impact_position_m", self.impact_position_m)?;
+        if x <= 0.0 || x >= len {
             return Err(InputError::OutOfRange {
                 field: "impact_position_m".into(),
                 value: self.impact_position_m,

@@ -131,6 +131,7 @@ pub fn advance_track(
     unit.impulse.map(|j| j / h)
 }
 
+#[allow(clippy::too_many_arguments)] // the FMU's step: unit, integrator, state, time window, forces, probe
 /// Advances a vehicle unit under the constant contact forces `forces` over [t, t + h]; `each(k, ẏ)`
 /// sees the state derivative at the start of every sub-step.
 pub fn advance_vehicle(

@@ -310,8 +310,6 @@ impl Fit {
     }
 }
 
-/// Calibration samples of one feature, split by load case (103 kN full, 5 kN empty).
-
 /// Lowest speed of the round-trip statistics (km/h): the line speeds a smart wheelset monitors; below
 /// it the strikes are weak and both features depend little on the flat.
 pub const ROUND_TRIP_MIN_SPEED_KMH: f64 = 60.0;

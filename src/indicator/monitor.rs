@@ -64,6 +64,7 @@ impl RevolutionMonitor {
             w.high_m_s = w.high_m_s.max(w.velocity_m_s);
         }
         self.elapsed_s += h_s;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN speed must not close the window
         if !(self.elapsed_s >= 0.5 * revolution_s) {
             return None;
         }

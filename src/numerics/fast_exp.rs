@@ -8,7 +8,9 @@
 
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
 /// ln 2 split so `n · LN2_HI` is exact for |n| < 2¹¹.
+#[allow(clippy::excessive_precision)] // fdlibm's split of ln 2, as published
 const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
+#[allow(clippy::excessive_precision)]
 const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
 /// 1.5 · 2⁵²: adding it rounds to an integer held in the low mantissa bits.
 const SHIFT: f64 = 6_755_399_441_055_744.0;
@@ -16,7 +18,8 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 /// e^x, branch-free (see the module docs).
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    // Comparisons, not min/max, so NaN passes through.
+    // Comparisons, not min/max or clamp, so NaN passes through.
+    #[allow(clippy::manual_clamp)]
     let x = if x > 709.0 {
         709.0
     } else if x < -708.0 {

@@ -19,7 +19,7 @@ pub fn lines(
     );
     let all = ys.iter().flat_map(|(_, v)| v.iter().cloned());
     let (mut y0, mut y1) = all.fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
-    if !(y1 > y0) {
+    if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y0 -= 1.0;
         y1 += 1.0;
     }

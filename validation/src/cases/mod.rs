@@ -19,7 +19,7 @@ pub type Extract = fn(&RunResult) -> f64;
 /// How a case computes its numbers.
 pub enum Compute {
     /// A coupled simulation of this scenario; each quantity reads the run with its [`Read::Run`].
-    Run(Scenario),
+    Run(Box<Scenario>),
     /// A direct computation giving one value per quantity ([`Read::Value`] indexes it).
     Direct(fn(Settings) -> Result<Vec<f64>>),
 }
@@ -226,7 +226,7 @@ pub fn registry() -> Vec<Case> {
         Case {
             name,
             source: "Sec. 4.2, Table 4.1, Fig 4.1",
-            compute: Compute::Run(reference::sun_dhanasekar(pad, ballast)),
+            compute: Compute::Run(Box::new(reference::sun_dhanasekar(pad, ballast))),
             quantities,
             tolerance_pct: 10.0,
         }
@@ -258,7 +258,7 @@ pub fn registry() -> Vec<Case> {
         Case {
             name: "single-flat-100kmh",
             source: "Sec. 4.3, Tables 4.2-4.3, Figs 4.4-4.16",
-            compute: Compute::Run(reference::section_4_3()),
+            compute: Compute::Run(Box::new(reference::section_4_3())),
             quantities: sec43(),
             tolerance_pct: 10.0,
         },
@@ -295,7 +295,7 @@ fn multi_flat(name: &'static str, flats: Vec<FlatSpec>, quantities: Vec<Quantity
     Case {
         name,
         source: "Ch. 5, Figs 5.1-5.20",
-        compute: Compute::Run(scenario),
+        compute: Compute::Run(Box::new(scenario)),
         quantities,
         tolerance_pct: 10.0,
     }
