@@ -147,167 +147,28 @@ impl TrackParams {
 }
 
 impl Table for TrackParams {
+    #[rustfmt::skip]
     const TABLE: &'static [Param<Self>] = &[
-        param!(
-            TrackParams,
-            rail_mass_kg_m,
-            "kg/m",
-            1.0,
-            500.0,
-            "rail mass per unit length m_r"
-        ),
-        param!(
-            TrackParams,
-            rail_youngs_modulus_pa,
-            "Pa",
-            1e9,
-            1e12,
-            "rail Young's modulus E"
-        ),
-        param!(
-            TrackParams,
-            rail_second_moment_m4,
-            "m4",
-            1e-7,
-            1e-2,
-            "rail second moment of area I"
-        ),
-        param!(
-            TrackParams,
-            rail_area_m2,
-            "m2",
-            1e-4,
-            0.1,
-            "rail cross-section area A"
-        ),
-        param!(
-            TrackParams,
-            rail_shear_modulus_pa,
-            "Pa",
-            1e8,
-            1e12,
-            "rail shear modulus G (printed 8.1e9; steel 8.1e10)"
-        ),
-        param!(
-            TrackParams,
-            rail_shear_coefficient,
-            "-",
-            0.01,
-            1.0,
-            "Timoshenko shear coefficient kappa"
-        ),
-        param!(
-            TrackParams,
-            foundation_shear_n,
-            "N",
-            0.0,
-            1e9,
-            "Pasternak shear-layer parameter k_1 under each rail"
-        ),
-        param!(
-            TrackParams,
-            sleeper_mass_kg,
-            "kg",
-            1.0,
-            5000.0,
-            "sleeper mass M_s"
-        ),
-        param!(
-            TrackParams,
-            sleeper_roll_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e4,
-            "sleeper roll inertia J_s"
-        ),
-        param!(
-            TrackParams,
-            pad_stiffness_n_m,
-            "N/m",
-            1e5,
-            1e11,
-            "linear railpad stiffness"
-        ),
-        param!(
-            TrackParams,
-            pad_damping_n_s_m,
-            "N.s/m",
-            0.0,
-            1e8,
-            "linear railpad damping"
-        ),
-        param!(
-            TrackParams,
-            ballast_stiffness_n_m,
-            "N/m",
-            1e5,
-            1e11,
-            "linear ballast stiffness per rail seat"
-        ),
-        param!(
-            TrackParams,
-            ballast_damping_n_s_m,
-            "N.s/m",
-            0.0,
-            1e8,
-            "linear ballast damping per rail seat"
-        ),
-        param!(
-            TrackParams,
-            pad_k0_n_m,
-            "N/m",
-            1e5,
-            1e11,
-            "unloaded railpad stiffness k_0 (eq. 3.40)"
-        ),
-        param!(
-            TrackParams,
-            pad_exponent_1_m,
-            "1/m",
-            0.0,
-            1e6,
-            "railpad stiffening exponent b (eq. 3.40)"
-        ),
-        param!(
-            TrackParams,
-            pad_loss_factor,
-            "-",
-            0.0,
-            10.0,
-            "railpad loss factor eta_1 (eq. 3.41)"
-        ),
-        param!(
-            TrackParams,
-            ballast_k0_n_m,
-            "N/m",
-            1e5,
-            1e11,
-            "ballast stiffness constant term (eq. 3.43)"
-        ),
-        param!(
-            TrackParams,
-            ballast_k2_n_m3,
-            "N/m3",
-            0.0,
-            1e20,
-            "ballast stiffness quadratic coefficient (eq. 3.43)"
-        ),
-        param!(
-            TrackParams,
-            ballast_loss_factor,
-            "-",
-            0.0,
-            10.0,
-            "ballast loss factor eta_2 (eq. 3.44)"
-        ),
-        param!(
-            TrackParams,
-            length_m,
-            "m",
-            1.0,
-            1000.0,
-            "rail length L between the simple supports"
-        ),
+        param!(TrackParams, rail_mass_kg_m, "kg/m", 1.0, 500.0, "rail mass per unit length m_r"),
+        param!(TrackParams, rail_youngs_modulus_pa, "Pa", 1e9, 1e12, "rail Young's modulus E"),
+        param!(TrackParams, rail_second_moment_m4, "m4", 1e-7, 1e-2, "rail second moment of area I"),
+        param!(TrackParams, rail_area_m2, "m2", 1e-4, 0.1, "rail cross-section area A"),
+        param!(TrackParams, rail_shear_modulus_pa, "Pa", 1e8, 1e12, "rail shear modulus G (printed 8.1e9; steel 8.1e10)"),
+        param!(TrackParams, rail_shear_coefficient, "-", 0.01, 1.0, "Timoshenko shear coefficient kappa"),
+        param!(TrackParams, foundation_shear_n, "N", 0.0, 1e9, "Pasternak shear-layer parameter k_1 under each rail"),
+        param!(TrackParams, sleeper_mass_kg, "kg", 1.0, 5000.0, "sleeper mass M_s"),
+        param!(TrackParams, sleeper_roll_inertia_kg_m2, "kg.m2", 0.1, 1e4, "sleeper roll inertia J_s"),
+        param!(TrackParams, pad_stiffness_n_m, "N/m", 1e5, 1e11, "linear railpad stiffness"),
+        param!(TrackParams, pad_damping_n_s_m, "N.s/m", 0.0, 1e8, "linear railpad damping"),
+        param!(TrackParams, ballast_stiffness_n_m, "N/m", 1e5, 1e11, "linear ballast stiffness per rail seat"),
+        param!(TrackParams, ballast_damping_n_s_m, "N.s/m", 0.0, 1e8, "linear ballast damping per rail seat"),
+        param!(TrackParams, pad_k0_n_m, "N/m", 1e5, 1e11, "unloaded railpad stiffness k_0 (eq. 3.40)"),
+        param!(TrackParams, pad_exponent_1_m, "1/m", 0.0, 1e6, "railpad stiffening exponent b (eq. 3.40)"),
+        param!(TrackParams, pad_loss_factor, "-", 0.0, 10.0, "railpad loss factor eta_1 (eq. 3.41)"),
+        param!(TrackParams, ballast_k0_n_m, "N/m", 1e5, 1e11, "ballast stiffness constant term (eq. 3.43)"),
+        param!(TrackParams, ballast_k2_n_m3, "N/m3", 0.0, 1e20, "ballast stiffness quadratic coefficient (eq. 3.43)"),
+        param!(TrackParams, ballast_loss_factor, "-", 0.0, 10.0, "ballast loss factor eta_2 (eq. 3.44)"),
+        param!(TrackParams, length_m, "m", 1.0, 1000.0, "rail length L between the simple supports"),
         Param {
             name: "sleepers",
             unit: "1",
@@ -317,30 +178,9 @@ impl Table for TrackParams {
             get: |p| p.sleepers as f64,
             set: |p, v| p.sleepers = v as usize,
         },
-        param!(
-            TrackParams,
-            sleeper_spacing_m,
-            "m",
-            0.1,
-            5.0,
-            "sleeper spacing"
-        ),
-        param!(
-            TrackParams,
-            first_sleeper_m,
-            "m",
-            1e-3,
-            100.0,
-            "position of the first sleeper"
-        ),
-        param!(
-            TrackParams,
-            half_pad_gauge_m,
-            "m",
-            0.1,
-            2.0,
-            "half distance between the left and right railpads L_s"
-        ),
+        param!(TrackParams, sleeper_spacing_m, "m", 0.1, 5.0, "sleeper spacing"),
+        param!(TrackParams, first_sleeper_m, "m", 1e-3, 100.0, "position of the first sleeper"),
+        param!(TrackParams, half_pad_gauge_m, "m", 0.1, 2.0, "half distance between the left and right railpads L_s"),
     ];
 }
 

@@ -314,143 +314,25 @@ impl VehicleParams {
 }
 
 impl Table for VehicleParams {
+    #[rustfmt::skip]
     const TABLE: &'static [Param<Self>] = &[
-        param!(
-            VehicleParams,
-            car_mass_kg,
-            "kg",
-            100.0,
-            1e6,
-            "car body mass M_c"
-        ),
-        param!(
-            VehicleParams,
-            bogie_mass_kg,
-            "kg",
-            10.0,
-            1e5,
-            "bogie frame mass M_b"
-        ),
-        param!(
-            VehicleParams,
-            wheelset_mass_kg,
-            "kg",
-            10.0,
-            1e5,
-            "wheelset mass M_w"
-        ),
-        param!(
-            VehicleParams,
-            car_roll_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e8,
-            "car body roll inertia J_cx"
-        ),
-        param!(
-            VehicleParams,
-            car_pitch_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e8,
-            "car body pitch inertia J_cy"
-        ),
-        param!(
-            VehicleParams,
-            bogie_roll_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e7,
-            "bogie roll inertia J_bx"
-        ),
-        param!(
-            VehicleParams,
-            bogie_pitch_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e7,
-            "bogie pitch inertia J_by"
-        ),
-        param!(
-            VehicleParams,
-            wheelset_roll_inertia_kg_m2,
-            "kg.m2",
-            0.1,
-            1e6,
-            "wheelset roll inertia J_wx"
-        ),
-        param!(
-            VehicleParams,
-            primary_stiffness_n_m,
-            "N/m",
-            1e3,
-            1e11,
-            "primary suspension stiffness K_p per spring"
-        ),
-        param!(
-            VehicleParams,
-            primary_damping_n_s_m,
-            "N.s/m",
-            0.0,
-            1e8,
-            "primary suspension damping C_p per damper"
-        ),
-        param!(
-            VehicleParams,
-            secondary_stiffness_n_m,
-            "N/m",
-            1e3,
-            1e11,
-            "secondary suspension stiffness K_s per spring"
-        ),
-        param!(
-            VehicleParams,
-            secondary_damping_n_s_m,
-            "N.s/m",
-            0.0,
-            1e8,
-            "secondary suspension damping C_s per damper"
-        ),
-        param!(
-            VehicleParams,
-            half_bogie_spacing_m,
-            "m",
-            0.5,
-            50.0,
-            "half distance between bogie centres l_c"
-        ),
-        param!(
-            VehicleParams,
-            half_wheelbase_m,
-            "m",
-            0.2,
-            10.0,
-            "half wheelbase of a bogie l_b"
-        ),
-        param!(
-            VehicleParams,
-            half_secondary_gauge_m,
-            "m",
-            0.1,
-            2.0,
-            "half lateral spacing of the secondary springs l_s"
-        ),
-        param!(
-            VehicleParams,
-            half_primary_gauge_m,
-            "m",
-            0.1,
-            2.0,
-            "half lateral spacing of the primary springs l_p, the contact arm (eq. 3.62)"
-        ),
-        param!(
-            VehicleParams,
-            wheel_radius_m,
-            "m",
-            0.1,
-            2.0,
-            "nominal wheel radius R"
-        ),
+        param!(VehicleParams, car_mass_kg, "kg", 100.0, 1e6, "car body mass M_c"),
+        param!(VehicleParams, bogie_mass_kg, "kg", 10.0, 1e5, "bogie frame mass M_b"),
+        param!(VehicleParams, wheelset_mass_kg, "kg", 10.0, 1e5, "wheelset mass M_w"),
+        param!(VehicleParams, car_roll_inertia_kg_m2, "kg.m2", 0.1, 1e8, "car body roll inertia J_cx"),
+        param!(VehicleParams, car_pitch_inertia_kg_m2, "kg.m2", 0.1, 1e8, "car body pitch inertia J_cy"),
+        param!(VehicleParams, bogie_roll_inertia_kg_m2, "kg.m2", 0.1, 1e7, "bogie roll inertia J_bx"),
+        param!(VehicleParams, bogie_pitch_inertia_kg_m2, "kg.m2", 0.1, 1e7, "bogie pitch inertia J_by"),
+        param!(VehicleParams, wheelset_roll_inertia_kg_m2, "kg.m2", 0.1, 1e6, "wheelset roll inertia J_wx"),
+        param!(VehicleParams, primary_stiffness_n_m, "N/m", 1e3, 1e11, "primary suspension stiffness K_p per spring"),
+        param!(VehicleParams, primary_damping_n_s_m, "N.s/m", 0.0, 1e8, "primary suspension damping C_p per damper"),
+        param!(VehicleParams, secondary_stiffness_n_m, "N/m", 1e3, 1e11, "secondary suspension stiffness K_s per spring"),
+        param!(VehicleParams, secondary_damping_n_s_m, "N.s/m", 0.0, 1e8, "secondary suspension damping C_s per damper"),
+        param!(VehicleParams, half_bogie_spacing_m, "m", 0.5, 50.0, "half distance between bogie centres l_c"),
+        param!(VehicleParams, half_wheelbase_m, "m", 0.2, 10.0, "half wheelbase of a bogie l_b"),
+        param!(VehicleParams, half_secondary_gauge_m, "m", 0.1, 2.0, "half lateral spacing of the secondary springs l_s"),
+        param!(VehicleParams, half_primary_gauge_m, "m", 0.1, 2.0, "half lateral spacing of the primary springs l_p, the contact arm (eq. 3.62)"),
+        param!(VehicleParams, wheel_radius_m, "m", 0.1, 2.0, "nominal wheel radius R"),
     ];
 }
 
