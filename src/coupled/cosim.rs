@@ -14,7 +14,7 @@ use crate::coupled::simulate::RunOptions;
 use crate::coupled::statics::initial_state;
 use crate::error::{positive, Error, InputError, Result};
 use crate::numerics::integrate::{Rk4, System};
-use crate::vehicle::{self, dof, NWHEELS};
+use crate::vehicle::{self, NWHEELS};
 use serde::Serialize;
 
 /// Coupling scheme.
@@ -42,6 +42,12 @@ pub struct CosimResult {
     pub steps: usize,
 }
 
+/// Internal steps per communication step h for a largest internal step dt: m = ⌈h/dt⌉ (1 for h ≤ dt),
+/// so each unit integrates h in m equal steps of h/m ≤ dt.
+pub fn substeps(h_s: f64, dt_s: f64) -> usize {
+    (h_s / dt_s - 1e-9).ceil().max(1.0) as usize
+}
+
 /// Interface mobility W = B M⁻¹ Bᵀ of the contact points (1/kg).
 fn mobility(model: &Model) -> [[f64; NWHEELS]; NWHEELS] {
     let v = &model.cfg.vehicle;
@@ -66,17 +72,15 @@ fn mobility(model: &Model) -> [[f64; NWHEELS]; NWHEELS] {
 pub fn contact_point(model: &Model, y: &[f64], t_s: f64) -> ([f64; NWHEELS], [f64; NWHEELS]) {
     let np = model.layout.npos();
     let (x, v) = y.split_at(np);
-    let lp = model.cfg.vehicle.half_primary_gauge_m;
+    let veh = &model.cfg.vehicle;
     let dt = 1e-7; // profile rate by central difference (the profile is C¹ in time)
     let mut z = [0.0; NWHEELS];
     let mut zd = [0.0; NWHEELS];
     for i in 0..NWHEELS {
-        let w = i / 2;
-        let s = vehicle::side_sign(i) * lp;
         let r = model.irregularity(i, t_s);
         let rd = (model.irregularity(i, t_s + dt) - model.irregularity(i, t_s - dt)) / (2.0 * dt);
-        z[i] = x[dof::zw(w)] + s * x[dof::phi_w(w)] - r;
-        zd[i] = v[dof::zw(w)] + s * v[dof::phi_w(w)] - rd;
+        z[i] = veh.contact_point(i, x) - r;
+        zd[i] = veh.contact_point(i, v) - rd;
     }
     (z, zd)
 }
@@ -160,7 +164,7 @@ pub fn run_partitioned(
     scheme: Scheme,
 ) -> Result<CosimResult> {
     positive("communication_step_s", h_s)?;
-    let substeps = (h_s / opts.dt_s - 1e-9).ceil().max(1.0) as usize;
+    let substeps = substeps(h_s, opts.dt_s);
     let dt = h_s / substeps as f64;
     let mut veh = Model::new(cfg.clone());
     let mut trk = Model::new(cfg);
@@ -177,7 +181,7 @@ pub fn run_partitioned(
     let wheel = veh.cfg.reference_wheel;
     let w = mobility(&veh);
     let np = veh.layout.npos();
-    let lp = veh.cfg.vehicle.half_primary_gauge_m;
+    let vehicle = veh.cfg.vehicle.clone();
     let mut p_sub = vec![[0.0; NWHEELS]; substeps];
     let mut peak_acc = [0.0_f64; NWHEELS];
     for s in 0..steps {
@@ -220,9 +224,7 @@ pub fn run_partitioned(
             |k, dy| {
                 let pk = p_sub[k];
                 for i in 0..NWHEELS {
-                    let ws = i / 2;
-                    let a =
-                        dy[np + dof::zw(ws)] + vehicle::side_sign(i) * lp * dy[np + dof::phi_w(ws)];
+                    let a = vehicle.contact_point(i, &dy[np..]);
                     let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
                     peak_acc[i] = peak_acc[i].max((a - corr).abs());
                 }
@@ -394,7 +396,7 @@ mod tests {
             s3.impact_factor
         );
         let h = 1e-4;
-        let sub = (h / opts.dt_s).ceil();
+        let sub = substeps(h, opts.dt_s) as f64;
         let mono = monolithic_if(&cfg, &opts, h / sub);
         let s3 = run_partitioned(cfg.clone(), &opts, h, Scheme::ExtrapolatedAverage).unwrap();
         let zoh = run_partitioned(cfg, &opts, h, Scheme::ZeroOrderHold)

@@ -205,7 +205,6 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
     let mut series = Series::with_names(names, steps / opts.record_every.max(1) + 2);
     let mut obs_shape = vec![0.0; k];
     model.fill_shape(opts.observe_x_m, &mut obs_shape);
-    let lp = model.cfg.vehicle.half_primary_gauge_m;
     let mut y = init.y.clone();
     let mut rk = Rk4::new(y.len());
     let record = |m: &Model, t: f64, y: &[f64], dy: &[f64], s: &mut Series| {
@@ -219,8 +218,7 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
         }
         for q in [x, v, a] {
             for i in 0..NWHEELS {
-                let w = i / 2;
-                push(q[dof::zw(w)] + crate::vehicle::side_sign(i) * lp * q[dof::phi_w(w)]);
+                push(m.cfg.vehicle.contact_point(i, q));
             }
         }
         for z in m.iface.rail_under_wheel_m {
@@ -409,10 +407,7 @@ fn summarise(
         })
         .collect();
     let strike = model.strike_time_s();
-    let w = defective / 2;
-    let lp = model.cfg.vehicle.half_primary_gauge_m;
-    let static_wheel =
-        init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
+    let static_wheel = model.cfg.vehicle.contact_point(defective, &init.y);
     Summary {
         impact_factor: peak_abs(force) / p0,
         defective_wheel: dname.to_string(),

@@ -304,12 +304,29 @@ impl VehicleParams {
     }
 
     /// Contact-point kinematics: vertical displacement of wheel `i` = Σ_d B[i][d] q_d (eq. 3.62, 3.68).
+    #[inline(always)]
     pub fn contact_row(&self, wheel: usize) -> [(usize, f64); 2] {
         let w = wheel / 2;
         [
             (dof::zw(w), 1.0),
             (dof::phi_w(w), side_sign(wheel) * self.half_primary_gauge_m),
         ]
+    }
+
+    /// B x: the contact point of `wheel` (z_w ± l_p φ_w, eq. 3.62) from the vehicle coordinates `x`
+    /// (displacements, velocities or accelerations alike).
+    #[inline(always)]
+    pub fn contact_point(&self, wheel: usize, x: &[f64]) -> f64 {
+        let [(a, ca), (b, cb)] = self.contact_row(wheel);
+        ca * x[a] + cb * x[b]
+    }
+
+    /// Bᵀ P: adds the generalised loads of the contact force `force_n` on `wheel` to `load`.
+    #[inline(always)]
+    pub fn add_contact_load(&self, wheel: usize, force_n: f64, load: &mut [f64]) {
+        for (d, c) in self.contact_row(wheel) {
+            load[d] += c * force_n;
+        }
     }
 }
 

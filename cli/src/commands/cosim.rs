@@ -1,6 +1,6 @@
 //! `railfmu cosim`: coupling error of the partitioned vehicle/track run against the monolithic one.
 use clap::Args;
-use railfmu::coupled::cosim::{run_partitioned, Scheme};
+use railfmu::coupled::cosim::{run_partitioned, substeps, Scheme};
 use railfmu::coupled::model::{Model, ModelConfig};
 use railfmu::coupled::simulate::{self, RunOptions};
 use railfmu::error::Result;
@@ -34,7 +34,7 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
     let rows: Vec<String> = steps
         .par_iter()
         .map(|&h| {
-            let sub = (h / opts.dt_s - 1e-9).ceil().max(1.0);
+            let sub = substeps(h, opts.dt_s) as f64;
             let o = RunOptions {
                 dt_s: h / sub,
                 record_every: 1,
