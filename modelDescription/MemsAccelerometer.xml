@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="MemsAccelerometer" instantiationToken="{6c1f0a52-3b7e-4d8a-9a41-7d2b5c0e1f01}" description="Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7), dynamic model" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="MemsAccelerometer" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="MemsAccelerometer" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -30,8 +30,9 @@
     <Float64Type name="Capacitance" unit="F"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError"/>
-    <Category name="logStatusFatal"/>
+    <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
+    <Category name="logStatusError" description="errors: the message names the function and the variable"/>
+    <Category name="logStatusFatal" description="internal errors (a contained panic)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.01" stepSize="1e-5"/>
   <ModelVariables>

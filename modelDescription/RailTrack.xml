@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="RailTrack" instantiationToken="{5d2e7c91-8a4b-4f3e-b6d0-1e2f3a4b5c62}" description="Two Timoshenko rails on discrete pads, sleepers and ballast with nonlinear Hertz contact (thesis 3.3-3.5); inputs per wheel: position, contact-point displacement and velocity; outputs the step-averaged contact force" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="RailTrack" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="RailTrack" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -26,8 +26,9 @@
     <Float64Type name="Force" unit="N"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError"/>
-    <Category name="logStatusFatal"/>
+    <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
+    <Category name="logStatusError" description="errors: the message names the function and the variable"/>
+    <Category name="logStatusFatal" description="internal errors (a contained panic)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="2e-5"/>
   <ModelVariables>

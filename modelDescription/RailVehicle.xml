@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="RailVehicle" instantiationToken="{0b6f8a3e-2c1d-4e5f-9a7b-3c4d5e6f7a81}" description="17-DOF freight car with wheel flats (thesis 3.2, 3.4); couples to RailTrack through the contact-point displacement and the contact force" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="RailVehicle" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="RailVehicle" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -46,8 +46,9 @@
     <Float64Type name="Damping" unit="N.s/m"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError"/>
-    <Category name="logStatusFatal"/>
+    <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
+    <Category name="logStatusError" description="errors: the message names the function and the variable"/>
+    <Category name="logStatusFatal" description="internal errors (a contained panic)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="2e-5"/>
   <ModelVariables>

@@ -735,6 +735,49 @@ pub struct RevolutionMonitor {
 }
 
 impl RevolutionMonitor {
+    /// The monitor's state as numbers (for saving a co-simulation state): both windows, both closed
+    /// features, the time into the half revolution and the half revolutions completed.
+    pub fn to_values(&self) -> [f64; 14] {
+        let w = |k: usize| self.windows[k];
+        let c = |k: usize| self.closed[k];
+        [
+            w(0).peak_m_s2,
+            w(0).velocity_m_s,
+            w(0).low_m_s,
+            w(0).high_m_s,
+            w(1).peak_m_s2,
+            w(1).velocity_m_s,
+            w(1).low_m_s,
+            w(1).high_m_s,
+            c(0).peak_accel_g,
+            c(0).velocity_change_m_s,
+            c(1).peak_accel_g,
+            c(1).velocity_change_m_s,
+            self.elapsed_s,
+            self.halves as f64,
+        ]
+    }
+
+    /// The monitor of [`RevolutionMonitor::to_values`].
+    pub fn from_values(v: [f64; 14]) -> Self {
+        let w = |k: usize| Window {
+            peak_m_s2: v[4 * k],
+            velocity_m_s: v[4 * k + 1],
+            low_m_s: v[4 * k + 2],
+            high_m_s: v[4 * k + 3],
+        };
+        let c = |k: usize| Features {
+            peak_accel_g: v[8 + 2 * k],
+            velocity_change_m_s: v[9 + 2 * k],
+        };
+        Self {
+            windows: [w(0), w(1)],
+            closed: [c(0), c(1)],
+            elapsed_s: v[12],
+            halves: v[13] as u64,
+        }
+    }
+
     /// Feeds `accel_m_s2` held over `h_s`; `revolution_s` is the current revolution period (2πR/v,
     /// infinite at standstill). Returns the features when a window closes.
     pub fn update(&mut self, accel_m_s2: f64, h_s: f64, revolution_s: f64) -> Option<Features> {

@@ -1,13 +1,34 @@
-//! Generic implementations of the exported functions: the instance, its state machine, logging, and
-//! panic containment.
+//! Generic implementations of the exported functions: the instance, its state machine, logging,
+//! validation of every value set, FMU states, and panic containment.
+//!
+//! # Safety
+//! Every `unsafe fn` here has the contract of the FMI 3.0 function it implements: `instance` is
+//! NULL or was returned by [`instantiate`] for the same model type and not freed, and every array
+//! and pointer argument is valid for the sizes passed (NULL where the standard allows it).
+#![allow(clippy::missing_safety_doc)]
+use crate::bytes::{Reader, Writer};
 use crate::sys::*;
-use crate::{var, Causality, Kind, Slave, Variability};
+use crate::{var, Causality, Error, Kind, Slave, Value, Var, Variability};
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const OK: fmi3Status = fmi3Status_fmi3OK;
 const ERROR: fmi3Status = fmi3Status_fmi3Error;
 const FATAL: fmi3Status = fmi3Status_fmi3Fatal;
+
+/// The log categories of every FMU (`<LogCategories>`): errors, fatal errors, and the debug
+/// messages enabled by `fmi3SetDebugLogging`.
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    (
+        "logEvents",
+        "initialization, steps refused, FMU states (debug logging)",
+    ),
+    (
+        "logStatusError",
+        "errors: the message names the function and the variable",
+    ),
+    ("logStatusFatal", "internal errors (a contained panic)"),
+];
 
 /// FMI 3.0 Co-Simulation states used here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,8 +37,25 @@ pub enum State {
     Initialization,
     Step,
     Terminated,
-    /// After an error: only get, reset, free are allowed.
+    /// After an error: only get, FMU-state restore, reset, free are allowed.
     Failed,
+}
+
+impl State {
+    fn code(self) -> u64 {
+        self as u64
+    }
+    fn from_code(c: u64) -> Option<Self> {
+        [
+            Self::Instantiated,
+            Self::Initialization,
+            Self::Step,
+            Self::Terminated,
+            Self::Failed,
+        ]
+        .get(c as usize)
+        .copied()
+    }
 }
 
 /// One FMU instance.
@@ -26,25 +64,38 @@ pub struct Instance<M: Slave> {
     pub state: State,
     pub time_s: f64,
     stop_time_s: Option<f64>,
+    /// A value was set since the Initialization-Mode outputs were computed.
+    init_outputs_stale: bool,
     name: CString,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
     logging_on: bool,
+    /// Debug categories enabled (indices into [`LOG_CATEGORIES`]).
+    categories: [bool; LOG_CATEGORIES.len()],
 }
 
 impl<M: Slave> Instance<M> {
     fn log(&self, status: fmi3Status, category: &str, message: &str) {
-        if let Some(cb) = self.log {
-            if self.logging_on || status != OK {
-                let (c, m) = (
-                    CString::new(category).unwrap_or_default(),
-                    CString::new(format!("{}: {message}", self.name.to_string_lossy()))
-                        .unwrap_or_default(),
-                );
-                // SAFETY: the callback was given by the master for this instance.
-                unsafe { cb(self.env, status, c.as_ptr(), m.as_ptr()) };
-            }
+        let Some(cb) = self.log else { return };
+        let enabled = status != OK
+            || (self.logging_on
+                && LOG_CATEGORIES
+                    .iter()
+                    .zip(self.categories)
+                    .any(|((c, _), on)| on && *c == category));
+        if enabled {
+            let (c, m) = (
+                CString::new(category).unwrap_or_default(),
+                CString::new(format!("{}: {message}", self.name.to_string_lossy()))
+                    .unwrap_or_default(),
+            );
+            // SAFETY: the callback was given by the master for this instance.
+            unsafe { cb(self.env, status, c.as_ptr(), m.as_ptr()) };
         }
+    }
+
+    fn debug(&self, message: &str) {
+        self.log(OK, "logEvents", message);
     }
 
     fn error(&mut self, message: &str) -> fmi3Status {
@@ -112,10 +163,11 @@ fn log_without_instance(env: fmi3InstanceEnvironment, log: fmi3LogMessageCallbac
     }
 }
 
+/// `fmi3InstantiateCoSimulation`; Booleans by value arrive as bytes (any non-zero is true).
 pub unsafe fn instantiate<M: Slave>(
     name: fmi3String,
     token: fmi3String,
-    event_mode_used: fmi3Boolean,
+    event_mode_used: u8,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
 ) -> fmi3Instance {
@@ -133,7 +185,7 @@ pub unsafe fn instantiate<M: Slave>(
             );
             return std::ptr::null_mut();
         }
-        if event_mode_used {
+        if event_mode_used != 0 {
             log_without_instance(
                 env,
                 log,
@@ -146,10 +198,12 @@ pub unsafe fn instantiate<M: Slave>(
             state: State::Instantiated,
             time_s: 0.0,
             stop_time_s: None,
+            init_outputs_stale: true,
             name: CString::new(c_str(name)).unwrap_or_default(),
             env,
             log,
             logging_on: false,
+            categories: [true; LOG_CATEGORIES.len()],
         };
         Box::into_raw(Box::new(inst)) as fmi3Instance
     }));
@@ -173,9 +227,6 @@ pub unsafe fn unsupported_instantiate<M: Slave>(
 }
 
 pub unsafe fn unsupported<M: Slave>(instance: fmi3Instance, function: &str) -> fmi3Status {
-    if instance.is_null() {
-        return ERROR;
-    }
     with::<M>(instance, function, |i| {
         i.error(&format!("{function} is not supported by this FMU"))
     })
@@ -189,9 +240,34 @@ pub unsafe fn free_instance<M: Slave>(instance: fmi3Instance) {
     }
 }
 
-pub unsafe fn set_debug_logging<M: Slave>(instance: fmi3Instance, on: fmi3Boolean) -> fmi3Status {
+/// `fmi3SetDebugLogging`: every category must be one of [`LOG_CATEGORIES`]; none given means all.
+pub unsafe fn set_debug_logging<M: Slave>(
+    instance: fmi3Instance,
+    on: u8,
+    n_categories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
     with::<M>(instance, "fmi3SetDebugLogging", |i| {
-        i.logging_on = on;
+        let mut enabled = [n_categories == 0; LOG_CATEGORIES.len()];
+        if n_categories > 0 {
+            if categories.is_null() {
+                return i.error("fmi3SetDebugLogging: NULL category array");
+            }
+            for &c in std::slice::from_raw_parts(categories, n_categories) {
+                let name = c_str(c);
+                match LOG_CATEGORIES.iter().position(|(n, _)| *n == name) {
+                    Some(k) => enabled[k] = true,
+                    None => {
+                        return i.error(&format!(
+                            "fmi3SetDebugLogging: unknown log category `{name}` (known: {})",
+                            LOG_CATEGORIES.map(|c| c.0).join(", ")
+                        ))
+                    }
+                }
+            }
+        }
+        i.logging_on = on != 0;
+        i.categories = enabled;
         OK
     })
 }
@@ -199,19 +275,23 @@ pub unsafe fn set_debug_logging<M: Slave>(instance: fmi3Instance, on: fmi3Boolea
 pub unsafe fn enter_initialization<M: Slave>(
     instance: fmi3Instance,
     start: f64,
-    stop_defined: fmi3Boolean,
+    stop_defined: u8,
     stop: f64,
 ) -> fmi3Status {
     with::<M>(instance, "fmi3EnterInitializationMode", |i| {
         if let Err(s) = i.require(&[State::Instantiated], "fmi3EnterInitializationMode") {
             return s;
         }
+        let stop_defined = stop_defined != 0;
         if !start.is_finite() || (stop_defined && !(stop.is_finite() && stop >= start)) {
-            return i.error(&format!("invalid start/stop time {start} / {stop}"));
+            return i.error(&format!(
+                "fmi3EnterInitializationMode: invalid start/stop time {start} / {stop}"
+            ));
         }
         i.time_s = start;
         i.stop_time_s = stop_defined.then_some(stop);
         i.state = State::Initialization;
+        i.init_outputs_stale = true;
         OK
     })
 }
@@ -224,6 +304,7 @@ pub unsafe fn exit_initialization<M: Slave>(instance: fmi3Instance) -> fmi3Statu
         match i.model.initialize(i.time_s) {
             Ok(()) => {
                 i.state = State::Step;
+                i.debug("initialized");
                 OK
             }
             Err(e) => {
@@ -249,18 +330,106 @@ pub unsafe fn reset<M: Slave>(instance: fmi3Instance) -> fmi3Status {
         i.model = M::new();
         i.state = State::Instantiated;
         i.time_s = 0.0;
+        i.stop_time_s = None;
+        i.init_outputs_stale = true;
         OK
     })
 }
 
-/// Setting is allowed for parameters before initialization ends, inputs at any live state.
-fn may_set(state: State, c: Causality, v: Variability) -> bool {
-    match (c, state) {
-        (Causality::Input, State::Instantiated | State::Initialization | State::Step) => true,
-        (Causality::Parameter, State::Instantiated | State::Initialization) => true,
-        (Causality::Parameter, State::Step) => v == Variability::Tunable,
-        _ => false,
+/// Why `v` cannot be set in `state`, if it cannot: parameters before initialization ends (tunable
+/// ones also in Step Mode), inputs in every live state, never outputs, locals or the time.
+fn set_refusal(state: State, v: &Var) -> Option<String> {
+    let live = matches!(
+        state,
+        State::Instantiated | State::Initialization | State::Step
+    );
+    match v.causality {
+        Causality::Independent => Some("(it is the independent variable)".into()),
+        Causality::Output => Some("(it is an output)".into()),
+        Causality::Local => Some("(it is a local variable)".into()),
+        Causality::Input if live => None,
+        Causality::Parameter
+            if matches!(state, State::Instantiated | State::Initialization)
+                || (state == State::Step && v.variability == Variability::Tunable) =>
+        {
+            None
+        }
+        Causality::Parameter if state == State::Step => {
+            Some("after initialization (a fixed parameter)".into())
+        }
+        _ => Some(format!("in state {state:?}")),
     }
+}
+
+/// The table's check of one value: finiteness, `min`/`max`, enumeration items.
+fn check_value(v: &Var, value: Value) -> Result<(), Error> {
+    let outside = |x: String, min: Option<String>, max: Option<String>| {
+        Error::invalid(
+            v.name,
+            format!(
+                "{x} is outside [{}, {}]",
+                min.unwrap_or_else(|| "-inf".into()),
+                max.unwrap_or_else(|| "inf".into())
+            ),
+        )
+    };
+    match (v.kind, value) {
+        (Kind::Float64 { min, max, .. }, Value::Float64(x)) => {
+            if !x.is_finite() {
+                return Err(Error::invalid(
+                    v.name,
+                    format!("{x}: values must be finite"),
+                ));
+            }
+            if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                return Err(outside(
+                    format!("{x:?}"),
+                    min.map(|m| format!("{m:?}")),
+                    max.map(|m| format!("{m:?}")),
+                ));
+            }
+        }
+        (Kind::Int32 { min, max, .. }, Value::Int(x)) => {
+            if min.is_some_and(|m| x < m as i64) || max.is_some_and(|m| x > m as i64) {
+                return Err(outside(
+                    x.to_string(),
+                    min.map(|m| m.to_string()),
+                    max.map(|m| m.to_string()),
+                ));
+            }
+        }
+        (Kind::Enumeration { ty, min, max, .. }, Value::Int(x)) => {
+            if ty.item(x).is_none() {
+                return Err(Error::invalid(
+                    v.name,
+                    format!(
+                        "{x} is not an item of {} ({})",
+                        ty.name,
+                        ty.items
+                            .iter()
+                            .map(|(n, k, _)| format!("{k} = {n}"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                ));
+            }
+            if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                return Err(outside(
+                    x.to_string(),
+                    min.map(|m| m.to_string()),
+                    max.map(|m| m.to_string()),
+                ));
+            }
+        }
+        (Kind::Boolean { .. }, Value::Boolean(_)) => {}
+        _ => {
+            return Err(Error::invalid(
+                v.name,
+                "value of the wrong type (layer bug)",
+            ))
+        }
+    }
+    Ok(())
 }
 
 unsafe fn slices<'a, T>(
@@ -274,11 +443,11 @@ unsafe fn slices<'a, T>(
             "{n_vr} value references but {n_values} values (arrays are not used)"
         ));
     }
-    if n_vr > 0 && (vrs.is_null() || values.is_null()) {
-        return Err("NULL value reference or value array".into());
-    }
     if n_vr == 0 {
         return Ok((&[], &[]));
+    }
+    if vrs.is_null() || values.is_null() {
+        return Err("NULL value reference or value array".into());
     }
     Ok((
         std::slice::from_raw_parts(vrs, n_vr),
@@ -286,29 +455,107 @@ unsafe fn slices<'a, T>(
     ))
 }
 
-/// `fmi3Get*`: `read(model, vr)` for every value reference (vr 0 is the time for Float64).
-unsafe fn get_values<M: Slave, T: Copy>(
+/// The value types of the get/set functions.
+#[derive(Clone, Copy)]
+enum Type {
+    Float64,
+    Int32,
+    /// `fmi3GetInt64`/`fmi3SetInt64`: the Enumerations.
+    Int64,
+    Boolean,
+}
+
+impl Type {
+    fn matches(self, k: &Kind) -> bool {
+        matches!(
+            (self, k),
+            (Type::Float64, Kind::Float64 { .. })
+                | (Type::Int32, Kind::Int32 { .. })
+                | (Type::Int64, Kind::Enumeration { .. })
+                | (Type::Boolean, Kind::Boolean { .. })
+        )
+    }
+    fn name(self) -> &'static str {
+        match self {
+            Type::Float64 => "Float64",
+            Type::Int32 => "Int32",
+            Type::Int64 => "Int64 (Enumeration)",
+            Type::Boolean => "Boolean",
+        }
+    }
+}
+
+fn lookup<M: Slave>(ty: Type, vr: u32) -> Result<&'static Var, Error> {
+    var::<M>(vr)
+        .filter(|d| ty.matches(&d.kind))
+        .ok_or(Error::UnknownVariable {
+            vr,
+            kind: ty.name(),
+        })
+}
+
+/// One value read from the model: outputs only once they exist, computed in Initialization Mode
+/// on demand; Float64 values must be finite.
+fn read<M: Slave>(i: &mut Instance<M>, ty: Type, vr: u32) -> Result<Value, Error> {
+    let d = lookup::<M>(ty, vr)?;
+    let computed = matches!(d.causality, Causality::Output | Causality::Local);
+    if computed && i.state == State::Instantiated {
+        return Err(Error::invalid(
+            d.name,
+            "outputs are computed from fmi3EnterInitializationMode on",
+        ));
+    }
+    if computed && i.state == State::Initialization && i.init_outputs_stale {
+        i.model.outputs_in_initialization(i.time_s)?;
+        i.init_outputs_stale = false;
+    }
+    Ok(match ty {
+        Type::Float64 => {
+            let x = if d.causality == Causality::Independent {
+                i.time_s
+            } else {
+                i.model.get_f64(vr)?
+            };
+            if !x.is_finite() {
+                return Err(Error::NonFinite {
+                    name: d.name,
+                    value: x,
+                });
+            }
+            Value::Float64(x)
+        }
+        Type::Int32 => {
+            let x = i.model.get_i64(vr)?;
+            if i32::try_from(x).is_err() {
+                return Err(Error::invalid(d.name, format!("{x} exceeds Int32")));
+            }
+            Value::Int(x)
+        }
+        Type::Int64 => Value::Int(i.model.get_i64(vr)?),
+        Type::Boolean => Value::Boolean(i.model.get_bool(vr)?),
+    })
+}
+
+/// `fmi3Get*`: reads every value reference into `values` via `store`.
+unsafe fn get_values<M: Slave, T>(
     instance: fmi3Instance,
-    function: &str,
+    ty: Type,
     vrs: *const fmi3ValueReference,
     n_vr: usize,
     values: *mut T,
     n_values: usize,
-    read: impl Fn(&Instance<M>, u32) -> Result<T, String>,
+    store: impl Fn(Value) -> T,
 ) -> fmi3Status {
-    with::<M>(instance, function, |i| {
+    let function = format!("fmi3Get{}", ty.name());
+    with::<M>(instance, &function, |i| {
         let (vr, _) = match slices(vrs, n_vr, values as *const T, n_values) {
             Ok(s) => s,
-            Err(e) => return i.error(&e),
-        };
-        let out = if n_values == 0 {
-            &mut [][..]
-        } else {
-            std::slice::from_raw_parts_mut(values, n_values)
+            Err(e) => return i.error(&format!("{function}: {e}")),
         };
         for (k, &r) in vr.iter().enumerate() {
-            match read(i, r) {
-                Ok(v) => out[k] = v,
+            match read(i, ty, r) {
+                // SAFETY: `values` holds n_values == n_vr elements.
+                Ok(v) => values.add(k).write(store(v)),
                 Err(e) => return i.error(&format!("{function}: {e}")),
             }
         }
@@ -316,37 +563,51 @@ unsafe fn get_values<M: Slave, T: Copy>(
     })
 }
 
-/// `fmi3Set*`: checks the variable's type (`is_kind`), causality and state, then `check` and `write`.
-#[allow(clippy::too_many_arguments)]
+/// `fmi3Set*`: all values are validated (type, causality/variability against the state, the table's
+/// checks, [`Slave::check`]) before the first is applied.
 unsafe fn set_values<M: Slave, T: Copy>(
     instance: fmi3Instance,
-    function: &str,
+    ty: Type,
     vrs: *const fmi3ValueReference,
     n_vr: usize,
     values: *const T,
     n_values: usize,
-    is_kind: fn(&Kind) -> bool,
-    check: impl Fn(&crate::Var, T) -> Result<(), String>,
-    write: impl Fn(&mut M, u32, T) -> Result<(), String>,
+    load: impl Fn(T) -> Value,
 ) -> fmi3Status {
-    with::<M>(instance, function, |i| {
+    let function = format!("fmi3Set{}", ty.name());
+    with::<M>(instance, &function, |i| {
         let (vr, val) = match slices(vrs, n_vr, values, n_values) {
             Ok(s) => s,
-            Err(e) => return i.error(&e),
+            Err(e) => return i.error(&format!("{function}: {e}")),
         };
         for (&r, &v) in vr.iter().zip(val) {
-            let Some(d) = var::<M>(r).filter(|d| is_kind(&d.kind)) else {
-                return i.error(&format!(
-                    "{function}: no variable of this type with value reference {r}"
-                ));
+            let checked = lookup::<M>(ty, r).and_then(|d| {
+                if let Some(when) = set_refusal(i.state, d) {
+                    return Err(Error::NotSettable { name: d.name, when });
+                }
+                let value = load(v);
+                check_value(d, value)?;
+                i.model.check(d, value)
+            });
+            if let Err(e) = checked {
+                return i.error(&format!("{function}: {e} (nothing was set)"));
+            }
+        }
+        for (&r, &v) in vr.iter().zip(val) {
+            let applied = match load(v) {
+                Value::Float64(x) => i.model.set_f64(r, x),
+                Value::Int(x) => i.model.set_i64(r, x),
+                Value::Boolean(x) => i.model.set_bool(r, x),
             };
-            if !may_set(i.state, d.causality, d.variability) {
-                let s = i.state;
-                return i.error(&format!("`{}` cannot be set in state {s:?}", d.name));
+            if let Err(e) = applied {
+                i.state = State::Failed;
+                return i.error(&format!(
+                    "{function}: {e} (after validation; instance failed)"
+                ));
             }
-            if let Err(e) = check(d, v).and_then(|()| write(&mut i.model, r, v)) {
-                return i.error(&format!("`{}`: {e}", d.name));
-            }
+        }
+        if n_vr > 0 {
+            i.init_outputs_stale = true;
         }
         OK
     })
@@ -361,17 +622,14 @@ pub unsafe fn get_float64<M: Slave>(
 ) -> fmi3Status {
     get_values::<M, f64>(
         instance,
-        "fmi3GetFloat64",
+        Type::Float64,
         vrs,
         n_vr,
         values,
         n_values,
-        |i, r| {
-            if r == 0 {
-                Ok(i.time_s)
-            } else {
-                i.model.get_f64(r)
-            }
+        |v| match v {
+            Value::Float64(x) => x,
+            _ => f64::NAN,
         },
     )
 }
@@ -383,31 +641,86 @@ pub unsafe fn set_float64<M: Slave>(
     values: *const f64,
     n_values: usize,
 ) -> fmi3Status {
-    let check = |d: &crate::Var, v: f64| {
-        if !v.is_finite() {
-            return Err(format!("{v}: inputs and parameters must be finite"));
-        }
-        if let Kind::Float64 { min, max, .. } = d.kind {
-            if min.is_some_and(|m| v < m) || max.is_some_and(|m| v > m) {
-                return Err(format!(
-                    "{v} is outside [{}, {}]",
-                    min.unwrap_or(f64::NEG_INFINITY),
-                    max.unwrap_or(f64::INFINITY)
-                ));
-            }
-        }
-        Ok(())
-    };
     set_values::<M, f64>(
         instance,
-        "fmi3SetFloat64",
+        Type::Float64,
         vrs,
         n_vr,
         values,
         n_values,
-        |k| matches!(k, Kind::Float64 { .. }),
-        check,
-        |m, r, v| m.set_f64(r, v),
+        Value::Float64,
+    )
+}
+
+pub unsafe fn get_int32<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut i32,
+    n_values: usize,
+) -> fmi3Status {
+    get_values::<M, i32>(
+        instance,
+        Type::Int32,
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |v| match v {
+            Value::Int(x) => x as i32,
+            _ => 0,
+        },
+    )
+}
+
+pub unsafe fn set_int32<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const i32,
+    n_values: usize,
+) -> fmi3Status {
+    set_values::<M, i32>(instance, Type::Int32, vrs, n_vr, values, n_values, |x| {
+        Value::Int(x as i64)
+    })
+}
+
+pub unsafe fn get_int64<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut i64,
+    n_values: usize,
+) -> fmi3Status {
+    get_values::<M, i64>(
+        instance,
+        Type::Int64,
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        |v| match v {
+            Value::Int(x) => x,
+            _ => 0,
+        },
+    )
+}
+
+pub unsafe fn set_int64<M: Slave>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const i64,
+    n_values: usize,
+) -> fmi3Status {
+    set_values::<M, i64>(
+        instance,
+        Type::Int64,
+        vrs,
+        n_vr,
+        values,
+        n_values,
+        Value::Int,
     )
 }
 
@@ -418,41 +731,116 @@ pub unsafe fn get_boolean<M: Slave>(
     values: *mut bool,
     n_values: usize,
 ) -> fmi3Status {
-    get_values::<M, bool>(
-        instance,
-        "fmi3GetBoolean",
-        vrs,
-        n_vr,
-        values,
-        n_values,
-        |i, r| i.model.get_bool(r),
-    )
+    get_values::<M, bool>(instance, Type::Boolean, vrs, n_vr, values, n_values, |v| {
+        v == Value::Boolean(true)
+    })
 }
 
+/// `fmi3SetBoolean`: the master's array is read as bytes (C `bool`), any non-zero byte is true.
 pub unsafe fn set_boolean<M: Slave>(
     instance: fmi3Instance,
     vrs: *const fmi3ValueReference,
     n_vr: usize,
-    values: *const bool,
+    values: *const u8,
     n_values: usize,
 ) -> fmi3Status {
-    set_values::<M, bool>(
-        instance,
-        "fmi3SetBoolean",
-        vrs,
-        n_vr,
-        values,
-        n_values,
-        |k| matches!(k, Kind::Boolean { .. }),
-        |_, _| Ok(()),
-        |m, r, v| m.set_bool(r, v),
-    )
+    set_values::<M, u8>(instance, Type::Boolean, vrs, n_vr, values, n_values, |b| {
+        Value::Boolean(b != 0)
+    })
 }
 
-/// A saved instance: the model and the time.
+/// Identifies an [`Saved`] of this model type (a pointer from another FMU is refused).
+fn tag<M: Slave>() -> u64 {
+    M::INFO
+        .instantiation_token
+        .bytes()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+            (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+        })
+}
+
+/// A saved instance: the model, the time and the state-machine state.
 struct Saved<M> {
+    tag: u64,
     model: M,
+    state: State,
     time_s: f64,
+    stop_time_s: Option<f64>,
+    /// The serialized form, computed on first request.
+    bytes: Option<Vec<u8>>,
+}
+
+const MAGIC: &[u8; 8] = b"RFMUST01";
+
+impl<M: Slave> Saved<M> {
+    fn serialize(&self) -> Vec<u8> {
+        let mut out = MAGIC.to_vec();
+        Writer(&mut out)
+            .str(M::INFO.instantiation_token)
+            .u64(self.state.code())
+            .f64(self.time_s)
+            .bool(self.stop_time_s.is_some())
+            .f64(self.stop_time_s.unwrap_or(0.0));
+        let mut model = Vec::new();
+        self.model.save(&mut model);
+        Writer(&mut out).u64(model.len() as u64);
+        out.extend_from_slice(&model);
+        out
+    }
+
+    fn deserialize(b: &[u8]) -> Result<Self, Error> {
+        let body = b
+            .strip_prefix(MAGIC)
+            .ok_or_else(|| Error::State("not a railfmu FMU state".into()))?;
+        let mut r = Reader(body);
+        let token = r.str()?;
+        if token != M::INFO.instantiation_token {
+            return Err(Error::State(format!(
+                "state of another FMU (token {token})"
+            )));
+        }
+        let state = State::from_code(r.u64()?)
+            .ok_or_else(|| Error::State("unknown instance state".into()))?;
+        let time_s = r.f64()?;
+        let (stop_defined, stop) = (r.bool()?, r.f64()?);
+        if !time_s.is_finite() || !stop.is_finite() {
+            return Err(Error::State("non-finite time".into()));
+        }
+        let n = r.u64()?;
+        if n != r.0.len() as u64 {
+            return Err(Error::State(format!(
+                "model part of {n} bytes, {} present",
+                r.0.len()
+            )));
+        }
+        let mut model = M::new();
+        model.load(r.0)?;
+        Ok(Self {
+            tag: tag::<M>(),
+            model,
+            state,
+            time_s,
+            stop_time_s: stop_defined.then_some(stop),
+            bytes: Some(b.to_vec()),
+        })
+    }
+}
+
+/// The saved state behind `state`, if it is one of this model type.
+unsafe fn saved<'a, M: Slave>(state: fmi3FMUState) -> Option<&'a mut Saved<M>> {
+    if state.is_null() {
+        return None;
+    }
+    let s = &mut *(state as *mut Saved<M>);
+    (s.tag == tag::<M>()).then_some(s)
+}
+
+/// Stores `new` at `*state`, freeing what was there.
+unsafe fn store_state<M: Slave>(state: *mut fmi3FMUState, new: Saved<M>) {
+    if saved::<M>(*state).is_some() {
+        drop(Box::from_raw(*state as *mut Saved<M>));
+    }
+    *state = Box::into_raw(Box::new(new)) as fmi3FMUState;
 }
 
 pub unsafe fn get_fmu_state<M: Slave>(
@@ -474,37 +862,30 @@ pub unsafe fn get_fmu_state<M: Slave>(
         ) {
             return s;
         }
-        let saved = Saved {
+        let new = Saved {
+            tag: tag::<M>(),
             model: i.model.clone(),
+            state: i.state,
             time_s: i.time_s,
+            stop_time_s: i.stop_time_s,
+            bytes: None,
         };
-        if !(*state).is_null() {
-            drop(Box::from_raw(*state as *mut Saved<M>));
-        }
-        *state = Box::into_raw(Box::new(saved)) as fmi3FMUState;
+        store_state(state, new);
         OK
     })
 }
 
 pub unsafe fn set_fmu_state<M: Slave>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     with::<M>(instance, "fmi3SetFMUState", |i| {
-        if state.is_null() {
-            return i.error("fmi3SetFMUState: NULL state");
-        }
-        if let Err(s) = i.require(
-            &[
-                State::Instantiated,
-                State::Initialization,
-                State::Step,
-                State::Terminated,
-            ],
-            "fmi3SetFMUState",
-        ) {
-            return s;
-        }
-        let saved = &*(state as *const Saved<M>);
-        i.model = saved.model.clone();
-        i.time_s = saved.time_s;
+        let Some(s) = saved::<M>(state) else {
+            return i.error("fmi3SetFMUState: NULL or foreign FMU state");
+        };
+        i.model = s.model.clone();
+        i.state = s.state;
+        i.time_s = s.time_s;
+        i.stop_time_s = s.stop_time_s;
+        i.init_outputs_stale = true;
+        i.debug(&format!("FMU state restored at t = {}", s.time_s));
         OK
     })
 }
@@ -513,15 +894,112 @@ pub unsafe fn free_fmu_state<M: Slave>(
     instance: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    with::<M>(instance, "fmi3FreeFMUState", |_| {
-        if !state.is_null() && !(*state).is_null() {
-            drop(Box::from_raw(*state as *mut Saved<M>));
-            *state = std::ptr::null_mut();
+    with::<M>(instance, "fmi3FreeFMUState", |i| {
+        if state.is_null() || (*state).is_null() {
+            return OK;
         }
+        if saved::<M>(*state).is_none() {
+            return i.error("fmi3FreeFMUState: foreign FMU state");
+        }
+        drop(Box::from_raw(*state as *mut Saved<M>));
+        *state = std::ptr::null_mut();
         OK
     })
 }
 
+/// The serialized bytes of `state` (computed once).
+unsafe fn serialized<'a, M: Slave>(state: fmi3FMUState) -> Option<&'a [u8]> {
+    let s = saved::<M>(state)?;
+    if s.bytes.is_none() {
+        s.bytes = Some(s.serialize());
+    }
+    s.bytes.as_deref()
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Slave>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    with::<M>(instance, "fmi3SerializedFMUStateSize", |i| {
+        if size.is_null() {
+            return i.error("fmi3SerializedFMUStateSize: NULL size pointer");
+        }
+        match serialized::<M>(state) {
+            Some(b) => {
+                *size = b.len();
+                OK
+            }
+            None => i.error("fmi3SerializedFMUStateSize: NULL or foreign FMU state"),
+        }
+    })
+}
+
+pub unsafe fn serialize_fmu_state<M: Slave>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    out: *mut u8,
+    size: usize,
+) -> fmi3Status {
+    with::<M>(instance, "fmi3SerializeFMUState", |i| {
+        let Some(b) = serialized::<M>(state) else {
+            return i.error("fmi3SerializeFMUState: NULL or foreign FMU state");
+        };
+        if out.is_null() || size != b.len() {
+            let n = b.len();
+            return i.error(&format!(
+                "fmi3SerializeFMUState: buffer of {size} bytes, the state has {n} (fmi3SerializedFMUStateSize)"
+            ));
+        }
+        std::ptr::copy_nonoverlapping(b.as_ptr(), out, size);
+        OK
+    })
+}
+
+pub unsafe fn deserialize_fmu_state<M: Slave>(
+    instance: fmi3Instance,
+    bytes: *const u8,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    with::<M>(instance, "fmi3DeserializeFMUState", |i| {
+        if state.is_null() || (bytes.is_null() && size > 0) {
+            return i.error("fmi3DeserializeFMUState: NULL pointer");
+        }
+        let b = if size == 0 {
+            &[][..]
+        } else {
+            std::slice::from_raw_parts(bytes, size)
+        };
+        match Saved::<M>::deserialize(b) {
+            Ok(s) => {
+                store_state(state, s);
+                OK
+            }
+            Err(e) => i.error(&format!("fmi3DeserializeFMUState: {e}")),
+        }
+    })
+}
+
+/// After a step: every Float64 output must be finite.
+fn first_non_finite<M: Slave>(m: &M) -> Option<Error> {
+    M::variables().iter().find_map(|v| {
+        if v.causality != Causality::Output || !matches!(v.kind, Kind::Float64 { .. }) {
+            return None;
+        }
+        match m.get_f64(v.vr) {
+            Ok(x) if x.is_finite() => None,
+            Ok(x) => Some(Error::NonFinite {
+                name: v.name,
+                value: x,
+            }),
+            Err(e) => Some(e),
+        }
+    })
+}
+
+/// `fmi3DoStep`: `t` must be finite and equal the instance's time within a relative 1e-9 (of the
+/// time or the step, whichever is larger); the step finite and > 0, not past the stop time.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Slave>(
     instance: fmi3Instance,
@@ -544,34 +1022,42 @@ pub unsafe fn do_step<M: Slave>(
         if let Err(s) = i.require(&[State::Step], "fmi3DoStep") {
             return s;
         }
-        if !(h > 0.0) || !h.is_finite() {
-            return i.error(&format!("communication step {h} must be > 0"));
-        }
-        let tol = 1e-9 * h.max(i.time_s.abs() * 1e-6);
-        if (t - i.time_s).abs() > tol.max(1e-12) {
-            let now = i.time_s;
+        if !(h.is_finite() && h > 0.0) {
             return i.error(&format!(
-                "time discontinuity: currentCommunicationPoint {t} but the FMU is at {now}"
+                "fmi3DoStep: communication step {h} must be finite and > 0"
             ));
         }
-        if i.stop_time_s.is_some_and(|s| t + h > s + 1e-9 * h) {
+        let now = i.time_s;
+        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(h) {
             return i.error(&format!(
-                "step to {} passes the stop time {}",
-                t + h,
-                i.stop_time_s.unwrap_or_default()
+                "fmi3DoStep: currentCommunicationPoint {t} but the FMU is at {now}"
             ));
         }
-        match i.model.step(i.time_s, h) {
+        let end = now + h;
+        if let Some(stop) = i.stop_time_s.filter(|s| end > s + 1e-9 * h) {
+            return i.error(&format!(
+                "fmi3DoStep: step to {end} passes the stop time {stop}"
+            ));
+        }
+        match i.model.step(now, h) {
             Ok(()) => {
-                i.time_s += h;
+                if let Some(e) = first_non_finite(&i.model) {
+                    i.state = State::Failed;
+                    return i.error(&format!("fmi3DoStep: step to t = {end}: {e}"));
+                }
+                i.time_s = end;
                 if !last_successful.is_null() {
-                    *last_successful = i.time_s;
+                    *last_successful = end;
                 }
                 OK
             }
+            Err(e @ Error::StepRefused(_)) => {
+                i.debug(&format!("step from t = {now} refused"));
+                i.error(&format!("fmi3DoStep: at t = {now}: {e}"))
+            }
             Err(e) => {
                 i.state = State::Failed;
-                i.error(&format!("step failed at t = {t}: {e}"))
+                i.error(&format!("fmi3DoStep: step failed at t = {now}: {e}"))
             }
         }
     })
@@ -602,17 +1088,30 @@ mod tests {
         fn new() -> Self {
             Boom
         }
-        fn get_f64(&self, _: u32) -> Result<f64, String> {
-            Ok(0.0)
+        fn get_f64(&self, vr: u32) -> crate::Result<f64> {
+            Err(Error::UnknownVariable {
+                vr,
+                kind: "Float64",
+            })
         }
-        fn set_f64(&mut self, _: u32, _: f64) -> Result<(), String> {
+        fn set_f64(&mut self, vr: u32, _: f64) -> crate::Result<()> {
+            Err(Error::UnknownVariable {
+                vr,
+                kind: "Float64",
+            })
+        }
+        fn outputs_in_initialization(&mut self, _: f64) -> crate::Result<()> {
             Ok(())
         }
-        fn initialize(&mut self, _: f64) -> Result<(), String> {
+        fn initialize(&mut self, _: f64) -> crate::Result<()> {
             Ok(())
         }
-        fn step(&mut self, _: f64, _: f64) -> Result<(), String> {
+        fn step(&mut self, _: f64, _: f64) -> crate::Result<()> {
             panic!("model bug")
+        }
+        fn save(&self, _: &mut Vec<u8>) {}
+        fn load(&mut self, _: &[u8]) -> crate::Result<()> {
+            Ok(())
         }
     }
 
@@ -664,12 +1163,12 @@ mod tests {
             let i = instantiate::<Boom>(
                 name.as_ptr(),
                 tok.as_ptr(),
-                false,
+                0,
                 std::ptr::null_mut(),
                 Some(record),
             );
             assert!(!i.is_null());
-            assert_eq!(enter_initialization::<Boom>(i, 0.0, false, 0.0), OK);
+            assert_eq!(enter_initialization::<Boom>(i, 0.0, 0, 0.0), OK);
             assert_eq!(exit_initialization::<Boom>(i), OK);
             let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
             assert_eq!(

@@ -1,6 +1,8 @@
 //! A conformance check every FMU runs in its tests, through the same functions its C exports call:
-//! wrong call order, non-finite and out-of-range values, bad steps, time discontinuity, wrong token,
-//! NULL logger, unsupported functions, two instances bit-identical, and rollback by FMU state.
+//! wrong call order, non-finite and out-of-range values, a multi-value set refused whole, Boolean
+//! bytes, unknown log categories, outputs in Initialization Mode, bad steps (NaN/time
+//! discontinuity), wrong token, NULL logger, unsupported functions, two instances bit-identical,
+//! rollback by FMU state and by a serialized FMU state.
 use crate::api::*;
 use crate::sys::*;
 use crate::{Causality, Kind, Slave};
@@ -23,7 +25,7 @@ fn new<M: Slave>(token: &str) -> fmi3Instance {
         CString::new("conformance").unwrap(),
         CString::new(token).unwrap(),
     );
-    unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), Some(quiet)) }
+    unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, null_mut(), Some(quiet)) }
 }
 
 /// An initialised instance; `prepare` sets what initialisation needs (e.g. wheel positions).
@@ -32,7 +34,12 @@ fn ready<M: Slave>(prepare: &dyn Fn(fmi3Instance)) -> fmi3Instance {
     assert!(!i.is_null(), "instantiation with the right token");
     prepare(i);
     unsafe {
-        assert_eq!(enter_initialization::<M>(i, 0.0, false, 0.0), OK);
+        assert_eq!(enter_initialization::<M>(i, 0.0, 0, 0.0), OK);
+        let init = outputs::<M>(i);
+        assert!(
+            init.iter().all(|b| f64::from_bits(*b).is_finite()),
+            "outputs readable and finite in Initialization Mode"
+        );
         assert_eq!(
             exit_initialization::<M>(i),
             OK,
@@ -49,6 +56,12 @@ fn step<M: Slave>(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
 
 fn set<M: Slave>(i: fmi3Instance, vr: u32, v: f64) -> fmi3Status {
     unsafe { set_float64::<M>(i, &vr, 1, &v, 1) }
+}
+
+fn get<M: Slave>(i: fmi3Instance, vr: u32) -> f64 {
+    let mut x = f64::NAN;
+    assert_eq!(unsafe { get_float64::<M>(i, &vr, 1, &mut x, 1) }, OK);
+    x
 }
 
 fn outputs<M: Slave>(i: fmi3Instance) -> Vec<u64> {
@@ -70,7 +83,7 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         CString::new("n").unwrap(),
         CString::new(M::INFO.instantiation_token).unwrap(),
     );
-    let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), false, null_mut(), None) };
+    let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, null_mut(), None) };
     assert!(!i.is_null(), "NULL logger tolerated");
     assert_eq!(step::<M>(i, 0.0, h), ERROR, "doStep before initialisation");
     assert_eq!(
@@ -78,6 +91,44 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         ERROR,
         "exit before enter"
     );
+    let (bad, good) = (
+        CString::new("logNoSuchThing").unwrap(),
+        CString::new("logEvents").unwrap(),
+    );
+    unsafe {
+        assert_eq!(
+            set_debug_logging::<M>(i, 1, 1, &bad.as_ptr()),
+            ERROR,
+            "unknown log category"
+        );
+        assert_eq!(
+            set_debug_logging::<M>(i, 1, 1, &good.as_ptr()),
+            OK,
+            "known log category"
+        );
+        assert_eq!(
+            set_debug_logging::<M>(i, 2, 0, null()),
+            OK,
+            "all categories, byte 2 = true"
+        );
+    }
+    if let Some(b) = M::variables()
+        .iter()
+        .find(|v| v.causality == Causality::Parameter && matches!(v.kind, Kind::Boolean { .. }))
+    {
+        let (two, zero) = (2u8, 0u8);
+        let mut back = false;
+        unsafe {
+            assert_eq!(set_boolean::<M>(i, &b.vr, 1, &two, 1), OK, "Boolean byte 2");
+            assert_eq!(get_boolean::<M>(i, &b.vr, 1, &mut back, 1), OK);
+            assert!(back, "a non-zero byte is true");
+            assert_eq!(set_boolean::<M>(i, &b.vr, 1, &zero, 1), OK);
+            assert_eq!(get_boolean::<M>(i, &b.vr, 1, &mut back, 1), OK);
+            assert!(!back, "byte 0 is false");
+            let start = matches!(b.kind, Kind::Boolean { start: Some(true) }) as u8;
+            assert_eq!(set_boolean::<M>(i, &b.vr, 1, &start, 1), OK);
+        }
+    }
     unsafe { free_instance::<M>(i) };
 
     let i = ready::<M>(prepare);
@@ -88,6 +139,18 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         assert_eq!(set::<M>(i, v.vr, f64::NAN), ERROR, "NaN input");
         assert_eq!(set::<M>(i, v.vr, f64::INFINITY), ERROR, "+inf input");
         assert_eq!(set::<M>(i, v.vr, f64::NEG_INFINITY), ERROR, "-inf input");
+        let before = get::<M>(i, v.vr);
+        let (vrs, vals) = ([v.vr, v.vr], [before + 1.0, f64::NAN]);
+        assert_eq!(
+            unsafe { set_float64::<M>(i, vrs.as_ptr(), 2, vals.as_ptr(), 2) },
+            ERROR,
+            "a multi-value set with one NaN"
+        );
+        assert_eq!(
+            get::<M>(i, v.vr).to_bits(),
+            before.to_bits(),
+            "nothing of a refused multi-value set is applied"
+        );
     }
     if let Some(p) = M::variables()
         .iter()
@@ -102,6 +165,9 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
     assert_eq!(step::<M>(i, 0.0, -h), ERROR, "negative step");
     assert_eq!(step::<M>(i, 0.0, 0.0), ERROR, "zero step");
     assert_eq!(step::<M>(i, 1.0, h), ERROR, "time discontinuity");
+    assert_eq!(step::<M>(i, f64::NAN, h), ERROR, "NaN communication point");
+    assert_eq!(step::<M>(i, 0.0, f64::NAN), ERROR, "NaN step");
+    assert_eq!(step::<M>(i, 0.0, f64::INFINITY), ERROR, "infinite step");
     assert_eq!(
         unsafe { unsupported::<M>(i, "fmi3GetContinuousStates") },
         ERROR,
@@ -133,7 +199,39 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
     assert_eq!(unsafe { set_fmu_state::<M>(a, saved) }, OK);
     assert_eq!(step::<M>(a, 5.0 * h, h), OK);
     assert_eq!(outputs::<M>(a), after, "rollback reproduces the step");
+    // Serialized and deserialized, the state continues identically in the other instance.
+    let mut size = 0;
+    assert_eq!(
+        unsafe { serialized_fmu_state_size::<M>(a, saved, &mut size) },
+        OK
+    );
+    let mut buf = vec![0u8; size];
+    assert_eq!(
+        unsafe { serialize_fmu_state::<M>(a, saved, buf.as_mut_ptr(), size) },
+        OK
+    );
+    let mut copy: fmi3FMUState = null_mut();
+    assert_eq!(
+        unsafe { deserialize_fmu_state::<M>(b, buf.as_ptr(), size, &mut copy) },
+        OK
+    );
+    assert_eq!(unsafe { set_fmu_state::<M>(b, copy) }, OK);
+    assert_eq!(step::<M>(b, 5.0 * h, h), OK);
+    assert_eq!(
+        outputs::<M>(b),
+        after,
+        "serialize -> deserialize -> identical continuation"
+    );
+    for cut in [0, 8, size / 2, size - 1] {
+        let mut junk: fmi3FMUState = null_mut();
+        assert_eq!(
+            unsafe { deserialize_fmu_state::<M>(b, buf.as_ptr(), cut, &mut junk) },
+            ERROR,
+            "truncated serialized state"
+        );
+    }
     unsafe {
+        assert_eq!(free_fmu_state::<M>(b, &mut copy), OK);
         assert_eq!(free_fmu_state::<M>(a, &mut saved), OK);
         assert_eq!(terminate::<M>(a), OK);
         assert_eq!(step::<M>(a, 6.0 * h, h), ERROR, "doStep after terminate");

@@ -1,6 +1,7 @@
-// Generated from the fmi-sys 0.6 bindings (all 75 FMI 3.0 functions); `fmu/fmi3/gen_exports.py`-style
-// regeneration is not needed unless the standard changes. Every signature is checked at compile time
-// against the fmi-sys function-pointer type.
+// Generated from the fmi-sys 0.6 bindings (all 75 FMI 3.0 functions). Every signature is checked at
+// compile time against the fmi-sys function-pointer type; Booleans passed by value are declared `u8`
+// (read as bytes, any non-zero is true: a byte other than 0/1 in a Rust `bool` is undefined
+// behaviour), checked against fmi-sys with `u8` in place of `fmi3Boolean` at exactly those positions.
 
 /// Exports all 75 `fmi3*` C symbols for the model type `$m` (implementing [`crate::Slave`]).
 #[macro_export]
@@ -19,20 +20,32 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetDebugLogging(
                 instance: fmi3Instance,
-                loggingOn: fmi3Boolean,
+                loggingOn: u8,
                 nCategories: usize,
                 categories: *const fmi3String,
             ) -> fmi3Status {
-                $crate::api::set_debug_logging::<$m>(instance, loggingOn)
+                $crate::api::set_debug_logging::<$m>(instance, loggingOn, nCategories, categories)
             }
-            const _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3SetDebugLoggingTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(fmi3Instance, u8, usize, *const fmi3String) -> fmi3Status,
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        fmi3Boolean,
+                        usize,
+                        *const fmi3String,
+                    ) -> fmi3Status,
+                >(fmi3SetDebugLogging)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
                 instanceName: fmi3String,
                 instantiationToken: fmi3String,
                 resourcePath: fmi3String,
-                visible: fmi3Boolean,
-                loggingOn: fmi3Boolean,
+                visible: u8,
+                loggingOn: u8,
                 instanceEnvironment: fmi3InstanceEnvironment,
                 logMessage: fmi3LogMessageCallback,
             ) -> fmi3Instance {
@@ -42,16 +55,39 @@ macro_rules! export_fmi3 {
                     "fmi3InstantiateModelExchange",
                 )
             }
-            const _: fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3InstantiateModelExchangeTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        u8,
+                        u8,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                    ) -> fmi3Instance,
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        fmi3Boolean,
+                        fmi3Boolean,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                    ) -> fmi3Instance,
+                >(fmi3InstantiateModelExchange)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 instanceName: fmi3String,
                 instantiationToken: fmi3String,
                 resourcePath: fmi3String,
-                visible: fmi3Boolean,
-                loggingOn: fmi3Boolean,
-                eventModeUsed: fmi3Boolean,
-                earlyReturnAllowed: fmi3Boolean,
+                visible: u8,
+                loggingOn: u8,
+                eventModeUsed: u8,
+                earlyReturnAllowed: u8,
                 requiredIntermediateVariables: *const fmi3ValueReference,
                 nRequiredIntermediateVariables: usize,
                 instanceEnvironment: fmi3InstanceEnvironment,
@@ -66,14 +102,47 @@ macro_rules! export_fmi3 {
                     logMessage,
                 )
             }
-            const _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3InstantiateCoSimulationTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        u8,
+                        u8,
+                        u8,
+                        u8,
+                        *const fmi3ValueReference,
+                        usize,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                        fmi3IntermediateUpdateCallback,
+                    ) -> fmi3Instance,
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        fmi3Boolean,
+                        fmi3Boolean,
+                        fmi3Boolean,
+                        fmi3Boolean,
+                        *const fmi3ValueReference,
+                        usize,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                        fmi3IntermediateUpdateCallback,
+                    ) -> fmi3Instance,
+                >(fmi3InstantiateCoSimulation)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
                 instanceName: fmi3String,
                 instantiationToken: fmi3String,
                 resourcePath: fmi3String,
-                visible: fmi3Boolean,
-                loggingOn: fmi3Boolean,
+                visible: u8,
+                loggingOn: u8,
                 instanceEnvironment: fmi3InstanceEnvironment,
                 logMessage: fmi3LogMessageCallback,
                 clockUpdate: fmi3ClockUpdateCallback,
@@ -86,8 +155,36 @@ macro_rules! export_fmi3 {
                     "fmi3InstantiateScheduledExecution",
                 )
             }
-            const _: fmi3InstantiateScheduledExecutionTYPE =
-                Some(fmi3InstantiateScheduledExecution);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3InstantiateScheduledExecutionTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        u8,
+                        u8,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                        fmi3ClockUpdateCallback,
+                        fmi3LockPreemptionCallback,
+                        fmi3UnlockPreemptionCallback,
+                    ) -> fmi3Instance,
+                    unsafe extern "C" fn(
+                        fmi3String,
+                        fmi3String,
+                        fmi3String,
+                        fmi3Boolean,
+                        fmi3Boolean,
+                        fmi3InstanceEnvironment,
+                        fmi3LogMessageCallback,
+                        fmi3ClockUpdateCallback,
+                        fmi3LockPreemptionCallback,
+                        fmi3UnlockPreemptionCallback,
+                    ) -> fmi3Instance,
+                >(fmi3InstantiateScheduledExecution)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
                 $crate::api::free_instance::<$m>(instance)
@@ -96,10 +193,10 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(
                 instance: fmi3Instance,
-                toleranceDefined: fmi3Boolean,
+                toleranceDefined: u8,
                 tolerance: fmi3Float64,
                 startTime: fmi3Float64,
-                stopTimeDefined: fmi3Boolean,
+                stopTimeDefined: u8,
                 stopTime: fmi3Float64,
             ) -> fmi3Status {
                 $crate::api::enter_initialization::<$m>(
@@ -109,7 +206,28 @@ macro_rules! export_fmi3 {
                     stopTime,
                 )
             }
-            const _: fmi3EnterInitializationModeTYPE = Some(fmi3EnterInitializationMode);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3EnterInitializationModeTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        u8,
+                        fmi3Float64,
+                        fmi3Float64,
+                        u8,
+                        fmi3Float64,
+                    ) -> fmi3Status,
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        fmi3Boolean,
+                        fmi3Float64,
+                        fmi3Float64,
+                        fmi3Boolean,
+                        fmi3Float64,
+                    ) -> fmi3Status,
+                >(fmi3EnterInitializationMode)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(
                 instance: fmi3Instance,
@@ -212,7 +330,13 @@ macro_rules! export_fmi3 {
                 values: *mut fmi3Int32,
                 nValues: usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3GetInt32")
+                $crate::api::get_int32::<$m>(
+                    instance,
+                    valueReferences,
+                    nValueReferences,
+                    values,
+                    nValues,
+                )
             }
             const _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
             #[no_mangle]
@@ -234,7 +358,13 @@ macro_rules! export_fmi3 {
                 values: *mut fmi3Int64,
                 nValues: usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3GetInt64")
+                $crate::api::get_int64::<$m>(
+                    instance,
+                    valueReferences,
+                    nValueReferences,
+                    values,
+                    nValues,
+                )
             }
             const _: fmi3GetInt64TYPE = Some(fmi3GetInt64);
             #[no_mangle]
@@ -378,7 +508,13 @@ macro_rules! export_fmi3 {
                 values: *const fmi3Int32,
                 nValues: usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3SetInt32")
+                $crate::api::set_int32::<$m>(
+                    instance,
+                    valueReferences,
+                    nValueReferences,
+                    values,
+                    nValues,
+                )
             }
             const _: fmi3SetInt32TYPE = Some(fmi3SetInt32);
             #[no_mangle]
@@ -400,7 +536,13 @@ macro_rules! export_fmi3 {
                 values: *const fmi3Int64,
                 nValues: usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3SetInt64")
+                $crate::api::set_int64::<$m>(
+                    instance,
+                    valueReferences,
+                    nValueReferences,
+                    values,
+                    nValues,
+                )
             }
             const _: fmi3SetInt64TYPE = Some(fmi3SetInt64);
             #[no_mangle]
@@ -426,7 +568,7 @@ macro_rules! export_fmi3 {
                     instance,
                     valueReferences,
                     nValueReferences,
-                    values,
+                    values as *const u8,
                     nValues,
                 )
             }
@@ -517,7 +659,7 @@ macro_rules! export_fmi3 {
                 FMUState: fmi3FMUState,
                 size: *mut usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3SerializedFMUStateSize")
+                $crate::api::serialized_fmu_state_size::<$m>(instance, FMUState, size)
             }
             const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
             #[no_mangle]
@@ -527,7 +669,7 @@ macro_rules! export_fmi3 {
                 serializedState: *mut fmi3Byte,
                 size: usize,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3SerializeFMUState")
+                $crate::api::serialize_fmu_state::<$m>(instance, FMUState, serializedState, size)
             }
             const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
             #[no_mangle]
@@ -537,7 +679,7 @@ macro_rules! export_fmi3 {
                 size: usize,
                 FMUState: *mut fmi3FMUState,
             ) -> fmi3Status {
-                $crate::api::unsupported::<$m>(instance, "fmi3DeserializeFMUState")
+                $crate::api::deserialize_fmu_state::<$m>(instance, serializedState, size, FMUState)
             }
             const _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
             #[no_mangle]
@@ -700,13 +842,30 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
                 instance: fmi3Instance,
-                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                noSetFMUStatePriorToCurrentPoint: u8,
                 enterEventMode: *mut fmi3Boolean,
                 terminateSimulation: *mut fmi3Boolean,
             ) -> fmi3Status {
                 $crate::api::unsupported::<$m>(instance, "fmi3CompletedIntegratorStep")
             }
-            const _: fmi3CompletedIntegratorStepTYPE = Some(fmi3CompletedIntegratorStep);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3CompletedIntegratorStepTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        u8,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                    ) -> fmi3Status,
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                    ) -> fmi3Status,
+                >(fmi3CompletedIntegratorStep)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetTime(
                 instance: fmi3Instance,
@@ -800,7 +959,7 @@ macro_rules! export_fmi3 {
                 instance: fmi3Instance,
                 currentCommunicationPoint: fmi3Float64,
                 communicationStepSize: fmi3Float64,
-                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                noSetFMUStatePriorToCurrentPoint: u8,
                 eventHandlingNeeded: *mut fmi3Boolean,
                 terminateSimulation: *mut fmi3Boolean,
                 earlyReturn: *mut fmi3Boolean,
@@ -816,7 +975,32 @@ macro_rules! export_fmi3 {
                     lastSuccessfulTime,
                 )
             }
-            const _: fmi3DoStepTYPE = Some(fmi3DoStep);
+            // Booleans by value are read as bytes (any non-zero is true): the signature is
+            // fmi-sys's with `u8` in place of `fmi3Boolean` at exactly those positions.
+            const _: fmi3DoStepTYPE = Some(unsafe {
+                ::std::mem::transmute::<
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        fmi3Float64,
+                        fmi3Float64,
+                        u8,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Float64,
+                    ) -> fmi3Status,
+                    unsafe extern "C" fn(
+                        fmi3Instance,
+                        fmi3Float64,
+                        fmi3Float64,
+                        fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Boolean,
+                        *mut fmi3Float64,
+                    ) -> fmi3Status,
+                >(fmi3DoStep)
+            });
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ActivateModelPartition(
                 instance: fmi3Instance,

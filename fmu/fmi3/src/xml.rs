@@ -1,7 +1,9 @@
 //! `modelDescription.xml` generated from a model's variable table. Units are declared through
 //! `<UnitDefinitions>` and `<TypeDefinitions>` and referenced by `declaredType` (importers such as the
-//! `fmi` crate reject `unit=` directly on `<Float64>`).
-use crate::{Causality, Kind, Slave, Variability};
+//! `fmi` crate reject `unit=` directly on `<Float64>`). Enumeration variables reference an
+//! `<EnumerationType>` (generated from their [`crate::EnumType`]) and carry `min`/`max` themselves
+//! (the `fmi` 0.8 importer does not accept `min`/`max` on the type).
+use crate::{Causality, EnumType, Kind, Slave, Variability};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -46,6 +48,20 @@ fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
+/// Writes ` min=".." max=".." start=".."` for the attributes given.
+fn bounds<T: std::fmt::Display>(
+    attrs: &mut String,
+    min: Option<T>,
+    max: Option<T>,
+    start: Option<T>,
+) {
+    for (name, v) in [("min", min), ("max", max), ("start", start)] {
+        if let Some(v) = v {
+            let _ = write!(attrs, " {name}=\"{v}\"");
+        }
+    }
+}
+
 /// The model description of `M`.
 pub fn model_description<M: Slave>() -> String {
     let info = &M::INFO;
@@ -61,7 +77,7 @@ pub fn model_description<M: Slave>() -> String {
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"false\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
         info.model_identifier
     );
     let used: Vec<&(&str, &str, [i32; 4])> = QUANTITIES
@@ -72,6 +88,17 @@ pub fn model_description<M: Slave>() -> String {
             )
         })
         .collect();
+    let mut enums: Vec<&EnumType> = Vec::new();
+    for v in vars {
+        if let Kind::Enumeration { ty, .. } = v.kind {
+            if !enums
+                .iter()
+                .any(|e| std::ptr::eq(*e, ty) || e.name == ty.name)
+            {
+                enums.push(ty);
+            }
+        }
+    }
     if !used.is_empty() {
         x.push_str("  <UnitDefinitions>\n");
         for (_, unit, e) in &used {
@@ -89,13 +116,41 @@ pub fn model_description<M: Slave>() -> String {
                 "    <Unit name=\"{unit}\">\n      <BaseUnit{base}/>\n    </Unit>"
             );
         }
-        x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+        x.push_str("  </UnitDefinitions>\n");
+    }
+    if !used.is_empty() || !enums.is_empty() {
+        x.push_str("  <TypeDefinitions>\n");
         for (name, unit, _) in &used {
             let _ = writeln!(x, "    <Float64Type name=\"{name}\" unit=\"{unit}\"/>");
         }
+        for e in &enums {
+            let _ = writeln!(
+                x,
+                "    <EnumerationType name=\"{}\" description=\"{}\">",
+                e.name,
+                esc(e.description)
+            );
+            for (name, value, d) in e.items {
+                let _ = writeln!(
+                    x,
+                    "      <Item name=\"{}\" value=\"{value}\" description=\"{}\"/>",
+                    esc(name),
+                    esc(d)
+                );
+            }
+            x.push_str("    </EnumerationType>\n");
+        }
         x.push_str("  </TypeDefinitions>\n");
     }
-    x.push_str("  <LogCategories>\n    <Category name=\"logStatusError\"/>\n    <Category name=\"logStatusFatal\"/>\n  </LogCategories>\n");
+    x.push_str("  <LogCategories>\n");
+    for (name, d) in crate::api::LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            esc(d)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
     let _ = writeln!(
         x,
         "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>",
@@ -144,6 +199,20 @@ pub fn model_description<M: Slave>() -> String {
                     let _ = write!(attrs, " start=\"{s}\"");
                 }
                 "Boolean"
+            }
+            Kind::Int32 { start, min, max } => {
+                bounds(&mut attrs, min, max, start);
+                "Int32"
+            }
+            Kind::Enumeration {
+                ty,
+                start,
+                min,
+                max,
+            } => {
+                let _ = write!(attrs, " declaredType=\"{}\"", ty.name);
+                bounds(&mut attrs, min, max, start);
+                "Enumeration"
             }
         };
         let _ = writeln!(x, "    <{tag} {attrs}/>");

@@ -33,10 +33,10 @@ mod abi {
                 name.as_ptr(),
                 tok.as_ptr(),
                 null(),
-                false,
-                false,
-                false,
-                false,
+                0,
+                0,
+                0,
+                0,
                 null(),
                 0,
                 null_mut(),
@@ -48,7 +48,7 @@ mod abi {
 
     fn step(i: fmi3Instance, t: f64, h: f64) -> fmi3Status {
         let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
-        unsafe { fmi3DoStep(i, t, h, false, &mut a, &mut b, &mut c, &mut d) }
+        unsafe { fmi3DoStep(i, t, h, 0, &mut a, &mut b, &mut c, &mut d) }
     }
 
     fn set(i: fmi3Instance, vr: u32, v: f64) -> fmi3Status {
@@ -89,7 +89,7 @@ mod abi {
             );
             unsafe {
                 assert_eq!(
-                    fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                    fmi3EnterInitializationMode(i, 0, 0.0, 0.0, 0, 0.0),
                     fmi3Status_fmi3OK
                 );
                 assert_eq!(fmi3ExitInitializationMode(i), fmi3Status_fmi3OK);

@@ -7,10 +7,80 @@ use railfmu::integrate::Rk4;
 use railfmu::model::{Drive, Model};
 use railfmu::statics::initial_state;
 use railfmu::vehicle::{dof, side_sign, VehicleParams, NWHEELS, WHEEL_NAMES};
-use railfmu_fmi3::{Causality, Info, Kind, Slave, Var, Variability};
+use railfmu_fmi3::bytes::{Reader, Writer};
+use railfmu_fmi3::{Causality, Error, Info, Kind, Result, Slave, Var, Variability};
 use std::sync::OnceLock;
 
 pub mod mems;
+
+fn unknown(vr: u32, kind: &'static str) -> Error {
+    Error::UnknownVariable { vr, kind }
+}
+
+fn not_initialised() -> Error {
+    Error::model("the model is not initialised")
+}
+
+/// A loaded state vector must fit the rebuilt model.
+fn check_len(y: &[f64], m: &Model) -> Result<()> {
+    let n = m.nstate();
+    if y.len() == n && y.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::State(format!(
+            "{} state values, the model has {n} (or non-finite)",
+            y.len()
+        )))
+    }
+}
+
+/// The shared parameters into an FMU state.
+fn save_params(w: &mut Writer, p: &UnitParams) {
+    w.bool(p.sun_dhanasekar_vehicle)
+        .bool(p.track_4_1)
+        .bool(p.nonlinear_pad)
+        .bool(p.nonlinear_ballast)
+        .f64(p.speed_m_s)
+        .f64(p.static_wheel_load_n)
+        .f64(p.modes)
+        .f64(p.internal_step_s)
+        .f64s(&p.flat_length_m)
+        .f64s(&p.flat_depth_m)
+        .f64s(&p.flat_phase_rad)
+        .u64(p.vehicle_overrides.len() as u64);
+    for (k, v) in &p.vehicle_overrides {
+        w.str(k).f64(*v);
+    }
+}
+
+fn load_params(r: &mut Reader) -> Result<UnitParams> {
+    let mut p = UnitParams {
+        sun_dhanasekar_vehicle: r.bool()?,
+        track_4_1: r.bool()?,
+        nonlinear_pad: r.bool()?,
+        nonlinear_ballast: r.bool()?,
+        speed_m_s: r.f64()?,
+        static_wheel_load_n: r.f64()?,
+        modes: r.f64()?,
+        internal_step_s: r.f64()?,
+        flat_length_m: r.f64_array()?,
+        flat_depth_m: r.f64_array()?,
+        flat_phase_rad: r.f64_array()?,
+        vehicle_overrides: Vec::new(),
+    };
+    let n = r.u64()?;
+    for _ in 0..n.min(vehicle_fields().len() as u64 + 1) {
+        let k = r.str()?;
+        if !vehicle_fields().iter().any(|f| f.0 == k) {
+            return Err(Error::State(format!("unknown vehicle field `{k}`")));
+        }
+        p.vehicle_overrides.push((k, r.f64()?));
+    }
+    if n > vehicle_fields().len() as u64 {
+        return Err(Error::State("too many vehicle overrides".into()));
+    }
+    Ok(p)
+}
 
 fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
@@ -331,7 +401,7 @@ impl Slave for Vehicle {
         }
     }
 
-    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+    fn get_f64(&self, vr: u32) -> Result<f64> {
         if let Some(v) = get_common(&self.p, vr) {
             return Ok(v);
         }
@@ -363,11 +433,11 @@ impl Slave for Vehicle {
                     .find(|(k, _)| k == name)
                     .map_or(preset, |(_, v)| *v)
             }
-            _ => return Err(format!("no Float64 variable with value reference {vr}")),
+            _ => return Err(unknown(vr, "Float64")),
         })
     }
 
-    fn set_f64(&mut self, vr: u32, v: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: u32, v: f64) -> Result<()> {
         if set_common(&mut self.p, vr, v) {
             return Ok(());
         }
@@ -382,39 +452,43 @@ impl Slave for Vehicle {
                 self.p.vehicle_overrides.retain(|(k, _)| k != name);
                 self.p.vehicle_overrides.push((name.to_string(), v));
             }
-            _ => return Err(format!("value reference {vr} is not settable")),
+            _ => return Err(unknown(vr, "settable Float64")),
         }
         Ok(())
     }
 
-    fn get_bool(&self, vr: u32) -> Result<bool, String> {
-        common_bool(&self.p, vr)
-            .ok_or_else(|| format!("no Boolean variable with value reference {vr}"))
+    fn get_bool(&self, vr: u32) -> Result<bool> {
+        common_bool(&self.p, vr).ok_or(unknown(vr, "Boolean"))
     }
 
-    fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
-        *common_bool_mut(&mut self.p, vr)
-            .ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v;
+    fn set_bool(&mut self, vr: u32, v: bool) -> Result<()> {
+        *common_bool_mut(&mut self.p, vr).ok_or(unknown(vr, "Boolean"))? = v;
         Ok(())
     }
 
-    fn initialize(&mut self, start: f64) -> Result<(), String> {
+    /// The static state of the configured car (the same as at `fmi3ExitInitializationMode`).
+    fn outputs_in_initialization(&mut self, start: f64) -> Result<()> {
+        self.initialize(start)
+    }
+
+    fn initialize(&mut self, start: f64) -> Result<()> {
         if start != 0.0 {
-            return Err("the start time must be 0 (the flat timeline starts at t = 0)".into());
+            return Err(Error::model(
+                "the start time must be 0 (the flat timeline starts at t = 0)",
+            ));
         }
-        let (cfg, _) = self.p.build().map_err(|e| e.to_string())?;
-        let mut m = Model::new(cfg);
-        self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
+        let mut m = Model::new(self.p.build().map_err(Error::model)?.0);
+        self.y = initial_state(&mut m).map_err(Error::model)?.y;
         self.rk = Some(Rk4::new(self.y.len()));
         self.model = Some(m);
         self.outputs(0.0);
         Ok(())
     }
 
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
         let (m, rk) = (
-            self.model.as_mut().ok_or("not initialised")?,
-            self.rk.as_mut().ok_or("not initialised")?,
+            self.model.as_mut().ok_or_else(not_initialised)?,
+            self.rk.as_mut().ok_or_else(not_initialised)?,
         );
         advance_vehicle(
             m,
@@ -427,12 +501,45 @@ impl Slave for Vehicle {
             |_, _| {},
         );
         if !self.y[0].is_finite() {
-            return Err(format!(
+            return Err(Error::model(format!(
                 "the vehicle state became non-finite at t = {}",
                 t + h
-            ));
+            )));
         }
         self.outputs(t + h);
+        Ok(())
+    }
+
+    fn save(&self, out: &mut Vec<u8>) {
+        let mut w = Writer(out);
+        save_params(&mut w, &self.p);
+        w.bool(self.model.is_some())
+            .f64s(&self.y)
+            .f64s(&self.force)
+            .f64s(&self.x)
+            .f64s(&self.z)
+            .f64s(&self.zd)
+            .f64s(&self.acc);
+    }
+
+    /// Rebuilds the core model from the parameters and takes the saved state vector.
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = Reader(bytes);
+        self.p = load_params(&mut r)?;
+        let built = r.bool()?;
+        self.y = r.f64s()?;
+        self.force = r.f64_array()?;
+        self.x = r.f64_array()?;
+        self.z = r.f64_array()?;
+        self.zd = r.f64_array()?;
+        self.acc = r.f64_array()?;
+        r.finish()?;
+        if built {
+            let m = Model::new(self.p.build().map_err(Error::model)?.0);
+            check_len(&self.y, &m)?;
+            self.rk = Some(Rk4::new(self.y.len()));
+            self.model = Some(m);
+        }
         Ok(())
     }
 }
@@ -452,6 +559,8 @@ pub struct Track {
     active: [bool; NWHEELS],
     observe_x_m: f64,
     observe_sleeper: usize,
+    /// Wheelset positions at initialization (m).
+    x0: [f64; 4],
     model: Option<Model>,
     y: Vec<f64>,
     rk: Option<Rk4>,
@@ -486,6 +595,32 @@ impl Track {
             m.pad_forces(0)[self.observe_sleeper],
             m.ballast_force(&self.y, self.observe_sleeper, 0),
         ];
+    }
+
+    /// The core model for wheelsets starting at `x0` (m), flats left to the vehicle.
+    fn build(&self, x0: [f64; 4]) -> Result<Model> {
+        let mut p = self.p.clone();
+        p.flat_length_m = [0.0; NWHEELS]; // flats belong to the vehicle
+        let (cfg, _) = p.build().map_err(Error::model)?;
+        if self.observe_sleeper >= cfg.track.sleepers {
+            return Err(Error::invalid(
+                "observe_sleeper",
+                format!(
+                    "sleeper {} does not exist (the track has {})",
+                    self.observe_sleeper + 1,
+                    cfg.track.sleepers
+                ),
+            ));
+        }
+        let mut m = Model::new(cfg);
+        let len = m.cfg.track.length_m;
+        if x0.iter().any(|x| !(0.0..=len).contains(x)) {
+            return Err(Error::model(format!(
+                "wheel positions {x0:?} m must lie on the {len} m track"
+            )));
+        }
+        m.set_start_positions(x0);
+        Ok(m)
     }
 
     fn drive(&self, t: f64) -> Drive {
@@ -638,6 +773,7 @@ impl Slave for Track {
             active: [true; NWHEELS],
             observe_x_m: 30.0,
             observe_sleeper: 49,
+            x0: [0.0; 4],
             model: None,
             y: Vec::new(),
             rk: None,
@@ -651,7 +787,7 @@ impl Slave for Track {
         }
     }
 
-    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+    fn get_f64(&self, vr: u32) -> Result<f64> {
         if let Some(v) = get_common(&self.p, vr) {
             return Ok(v);
         }
@@ -666,11 +802,11 @@ impl Slave for Track {
             210..=217 => self.peak[i],
             220..=227 => self.rail[i],
             240..=243 => self.obs[(vr - 240) as usize],
-            _ => return Err(format!("no Float64 variable with value reference {vr}")),
+            _ => return Err(unknown(vr, "Float64")),
         })
     }
 
-    fn set_f64(&mut self, vr: u32, v: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: u32, v: f64) -> Result<()> {
         if set_common(&mut self.p, vr, v) {
             return Ok(());
         }
@@ -681,44 +817,33 @@ impl Slave for Track {
             100..=107 => self.x[i] = v,
             110..=117 => self.z[i] = v,
             120..=127 => self.zd[i] = v,
-            _ => return Err(format!("value reference {vr} is not settable")),
+            _ => return Err(unknown(vr, "settable Float64")),
         }
         Ok(())
     }
 
-    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+    fn get_bool(&self, vr: u32) -> Result<bool> {
         match vr {
             130..=137 => Ok(self.active[(vr - 130) as usize]),
-            _ => common_bool(&self.p, vr)
-                .ok_or_else(|| format!("no Boolean variable with value reference {vr}")),
+            _ => common_bool(&self.p, vr).ok_or(unknown(vr, "Boolean")),
         }
     }
 
-    fn set_bool(&mut self, vr: u32, v: bool) -> Result<(), String> {
+    fn set_bool(&mut self, vr: u32, v: bool) -> Result<()> {
         match vr {
             130..=137 => self.active[(vr - 130) as usize] = v,
-            _ => {
-                *common_bool_mut(&mut self.p, vr)
-                    .ok_or_else(|| format!("value reference {vr} is not a Boolean"))? = v
-            }
+            _ => *common_bool_mut(&mut self.p, vr).ok_or(unknown(vr, "Boolean"))? = v,
         }
         Ok(())
+    }
+
+    /// The static state at the current wheel positions (the same as at `fmi3ExitInitializationMode`).
+    fn outputs_in_initialization(&mut self, start: f64) -> Result<()> {
+        self.initialize(start)
     }
 
     /// Static equilibrium of the track with the configured vehicle standing at the input positions.
-    fn initialize(&mut self, _start: f64) -> Result<(), String> {
-        let mut p = self.p.clone();
-        p.flat_length_m = [0.0; NWHEELS]; // flats belong to the vehicle
-        let (cfg, _) = p.build().map_err(|e| e.to_string())?;
-        if self.observe_sleeper >= cfg.track.sleepers {
-            return Err(format!(
-                "observe_sleeper {} does not exist (track has {})",
-                self.observe_sleeper + 1,
-                cfg.track.sleepers
-            ));
-        }
-        let mut m = Model::new(cfg);
-        let len = m.cfg.track.length_m;
+    fn initialize(&mut self, _start: f64) -> Result<()> {
         let x0: [f64; 4] = std::array::from_fn(|w| {
             if self.active[2 * w] {
                 self.x[2 * w]
@@ -726,13 +851,9 @@ impl Slave for Track {
                 self.x[2 * w + 1]
             }
         });
-        if x0.iter().any(|x| !(0.0..=len).contains(x)) {
-            return Err(format!(
-                "wheel positions {x0:?} m must lie on the {len} m track"
-            ));
-        }
-        m.set_start_positions(x0);
-        self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
+        let mut m = self.build(x0)?;
+        self.x0 = x0;
+        self.y = initial_state(&mut m).map_err(Error::model)?.y;
         self.rk = Some(Rk4::new(self.y.len()));
         let mut dy = vec![0.0; self.y.len()];
         m.rhs(0.0, &self.y, &mut dy);
@@ -743,11 +864,11 @@ impl Slave for Track {
         Ok(())
     }
 
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
         let drive = self.drive(t);
         let (m, rk) = (
-            self.model.as_mut().ok_or("not initialised")?,
-            self.rk.as_mut().ok_or("not initialised")?,
+            self.model.as_mut().ok_or_else(not_initialised)?,
+            self.rk.as_mut().ok_or_else(not_initialised)?,
         );
         m.drive = drive;
         let mut peak = [0.0_f64; NWHEELS];
@@ -766,12 +887,60 @@ impl Slave for Track {
         );
         self.peak = peak;
         if !self.avg.iter().all(|p| p.is_finite()) {
-            return Err(format!(
+            return Err(Error::model(format!(
                 "the track state became non-finite at t = {}",
                 t + h
-            ));
+            )));
         }
         self.outputs(t + h);
+        Ok(())
+    }
+
+    fn save(&self, out: &mut Vec<u8>) {
+        let mut w = Writer(out);
+        save_params(&mut w, &self.p);
+        w.bools(&self.active)
+            .f64(self.observe_x_m)
+            .u64(self.observe_sleeper as u64)
+            .bool(self.model.is_some())
+            .f64s(&self.x0)
+            .f64s(&self.y);
+        for a in [
+            &self.x, &self.z, &self.zd, &self.avg, &self.peak, &self.rail,
+        ] {
+            w.f64s(a);
+        }
+        w.f64s(&self.obs);
+    }
+
+    /// Rebuilds the core model from the parameters and start positions; takes the saved state.
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = Reader(bytes);
+        self.p = load_params(&mut r)?;
+        self.active = r.bool_array()?;
+        self.observe_x_m = r.f64()?;
+        self.observe_sleeper = r.u64()? as usize;
+        let built = r.bool()?;
+        self.x0 = r.f64_array()?;
+        self.y = r.f64s()?;
+        for a in [
+            &mut self.x,
+            &mut self.z,
+            &mut self.zd,
+            &mut self.avg,
+            &mut self.peak,
+            &mut self.rail,
+        ] {
+            *a = r.f64_array()?;
+        }
+        self.obs = r.f64_array()?;
+        r.finish()?;
+        if built {
+            let m = self.build(self.x0)?;
+            check_len(&self.y, &m)?;
+            self.rk = Some(Rk4::new(self.y.len()));
+            self.model = Some(m);
+        }
         Ok(())
     }
 }

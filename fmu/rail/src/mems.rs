@@ -4,7 +4,8 @@
 //! capacitances, bridge output voltage, stop contact.
 use railfmu::indicator::{Features, Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
-use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
+use railfmu_fmi3::bytes::{Reader, Writer};
+use railfmu_fmi3::{Causality::*, Error, Info, Kind, Result, Slave, Var, Variability::*};
 
 const fn f64v(
     name: &'static str,
@@ -72,6 +73,19 @@ pub struct Mems {
 }
 
 impl Mems {
+    /// The sensor, its sensitivity and the committed indicator fits from the parameters.
+    fn build(&mut self) -> Result<()> {
+        let s = MemsSensor::new(&self.params).map_err(Error::model)?;
+        self.volts_per_g = self
+            .params
+            .design()
+            .map_err(Error::model)?
+            .sensitivity_v_per_g;
+        self.fits = Some(Fits::committed().map_err(Error::model)?);
+        self.sensor = Some(s);
+        Ok(())
+    }
+
     /// A window closed: held features, estimate, alarm.
     fn close_window(&mut self, f: Features) {
         self.held = f;
@@ -129,7 +143,7 @@ impl Slave for Mems {
         }
     }
 
-    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+    fn get_f64(&self, vr: u32) -> Result<f64> {
         match vr {
             1 => Ok(self.params.supply_v),
             2 => Ok(self.accel),
@@ -140,53 +154,73 @@ impl Slave for Mems {
             12 => Ok(self.held.peak_accel_g),
             13 => Ok(self.estimate_mm),
             15 => Ok(self.held.velocity_change_m_s),
-            _ => Err(format!("no Float64 variable with value reference {vr}")),
+            _ => Err(Error::UnknownVariable {
+                vr,
+                kind: "Float64",
+            }),
         }
     }
 
-    fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: u32, value: f64) -> Result<()> {
         match vr {
             1 => self.params.supply_v = value,
             2 => self.accel = value,
             8 => self.speed = value,
             9 => self.radius = value,
             11 => self.limit_mm = value,
-            _ => return Err(format!("value reference {vr} is not settable")),
+            _ => {
+                return Err(Error::UnknownVariable {
+                    vr,
+                    kind: "settable Float64",
+                })
+            }
         }
         Ok(())
     }
 
-    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+    fn get_bool(&self, vr: u32) -> Result<bool> {
         match vr {
             7 => Ok(self.on_stop),
             10 => Ok(self.full_load),
             14 => Ok(self.alarm),
-            _ => Err(format!("no Boolean variable with value reference {vr}")),
+            _ => Err(Error::UnknownVariable {
+                vr,
+                kind: "Boolean",
+            }),
         }
     }
 
-    fn set_bool(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    fn set_bool(&mut self, vr: u32, value: bool) -> Result<()> {
         match vr {
             10 => self.full_load = value,
-            _ => return Err(format!("value reference {vr} is not a settable Boolean")),
+            _ => {
+                return Err(Error::UnknownVariable {
+                    vr,
+                    kind: "settable Boolean",
+                })
+            }
         }
         Ok(())
     }
 
-    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
-        let s = MemsSensor::new(&self.params).map_err(|e| e.to_string())?;
-        let d = self.params.design().map_err(|e| e.to_string())?;
-        let c = d.capacitance_f;
-        self.volts_per_g = d.sensitivity_v_per_g;
+    /// The sensor at rest (the same as at `fmi3ExitInitializationMode`).
+    fn outputs_in_initialization(&mut self, start_time_s: f64) -> Result<()> {
+        self.initialize(start_time_s)
+    }
+
+    fn initialize(&mut self, _start_time_s: f64) -> Result<()> {
+        self.build()?;
+        let c = self.params.design().map_err(Error::model)?.capacitance_f;
         self.out = [0.0, c, c, 0.0];
-        self.fits = Some(Fits::committed().map_err(|e| e.to_string())?);
-        self.sensor = Some(s);
         Ok(())
     }
 
-    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<(), String> {
-        let s = self.sensor.as_mut().ok_or("not initialised")?;
-        let r = s.step(self.accel, h_s).map_err(|e| e.to_string())?;
+    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<()> {
+        let s = self
+            .sensor
+            .as_mut()
+            .ok_or_else(|| Error::model("the sensor is not initialised"))?;
+        let r = s.step(self.accel, h_s).map_err(Error::model)?;
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
         // The sensed acceleration (from the output voltage, so saturation and the stops count).
@@ -200,5 +234,54 @@ impl Slave for Mems {
             self.close_window(f);
         }
         Ok(())
+    }
+
+    fn save(&self, out: &mut Vec<u8>) {
+        let mut w = Writer(out);
+        w.f64(self.params.supply_v)
+            .f64(self.accel)
+            .f64s(&self.out)
+            .bool(self.on_stop)
+            .f64(self.speed)
+            .f64(self.radius)
+            .bool(self.full_load)
+            .f64(self.limit_mm)
+            .f64s(&self.monitor.to_values())
+            .f64(self.held.peak_accel_g)
+            .f64(self.held.velocity_change_m_s)
+            .f64(self.estimate_mm)
+            .bool(self.alarm)
+            .bool(self.sensor.is_some());
+        if let Some(s) = &self.sensor {
+            let (x, v) = s.state();
+            w.f64(x).f64(v);
+        }
+    }
+
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = Reader(bytes);
+        self.params.supply_v = r.f64()?;
+        self.accel = r.f64()?;
+        self.out = r.f64_array()?;
+        self.on_stop = r.bool()?;
+        self.speed = r.f64()?;
+        self.radius = r.f64()?;
+        self.full_load = r.bool()?;
+        self.limit_mm = r.f64()?;
+        self.monitor = RevolutionMonitor::from_values(r.f64_array()?);
+        self.held = Features {
+            peak_accel_g: r.f64()?,
+            velocity_change_m_s: r.f64()?,
+        };
+        self.estimate_mm = r.f64()?;
+        self.alarm = r.bool()?;
+        if r.bool()? {
+            let (x, v) = (r.f64()?, r.f64()?);
+            self.build()?;
+            if let Some(s) = &mut self.sensor {
+                s.set_state(x, v);
+            }
+        }
+        r.finish()
     }
 }

@@ -45,10 +45,10 @@ mod tests {
                     name.as_ptr(),
                     tok.as_ptr(),
                     null(),
-                    false,
-                    false,
-                    false,
-                    false,
+                    0,
+                    0,
+                    0,
+                    0,
                     null(),
                     0,
                     null_mut(),
@@ -62,7 +62,7 @@ mod tests {
                 assert_eq!(set, fmi3Status_fmi3OK);
                 unsafe {
                     assert_eq!(
-                        fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                        fmi3EnterInitializationMode(i, 0, 0.0, 0.0, 0, 0.0),
                         fmi3Status_fmi3OK
                     );
                     assert_eq!(
