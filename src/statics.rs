@@ -12,6 +12,7 @@ use crate::model::Model;
 use crate::support::SupportLaw;
 use crate::vehicle::{self, dof, NDOF, NWHEELS};
 use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
 
 /// A static state: positions of every coordinate (`npos` long) and how well it balances.
 #[derive(Debug, Clone)]
@@ -34,7 +35,11 @@ struct Problem<'a> {
     model: &'a Model,
     n: usize,
     g: DMatrix<f64>,
+    /// `dg[(a, w)] = ∂G(a, w) / ∂x_w`: the flexibility's change as wheelset w moves (1/N).
+    dg: DMatrix<f64>,
     irr: [f64; NWHEELS],
+    /// Rate of each wheel's irregularity (m/s).
+    irr_rate: [f64; NWHEELS],
     wheel_x: [f64; 4],
     kh: f64,
     d0: f64,
@@ -63,14 +68,28 @@ impl<'a> Problem<'a> {
         for m in 0..k {
             weighted.row_mut(m).scale_mut(scale / a_eff[m]);
         }
-        let g = shapes.transpose() * weighted;
+        let g = shapes.transpose() * &weighted;
+        let mut slopes = DMatrix::zeros(k, 4);
+        for w in 0..4 {
+            let th = PI * pts[n + w] / tp.length_m;
+            for m in 0..k {
+                let a = (m + 1) as f64 * PI / tp.length_m;
+                slopes[(m, w)] = a * ((m + 1) as f64 * th).cos();
+            }
+        }
+        let dg = weighted.transpose() * slopes;
+        let h = 1e-6 / model.cfg.speed_m_s;
         let p0 = model.cfg.static_wheel_load_n;
         let c_h = model.cfg.hertz_n_m15;
         Self {
             model,
             n,
             g,
+            dg,
             irr: std::array::from_fn(|i| model.irregularity(i, t_s)),
+            irr_rate: std::array::from_fn(|i| {
+                (model.irregularity(i, t_s + h) - model.irregularity(i, t_s - h)) / (2.0 * h)
+            }),
             wheel_x: std::array::from_fn(|w| model.wheelset_x(w, t_s)),
             kh: linearised_stiffness(c_h, p0),
             d0: hertz_overlap(c_h, p0),
@@ -156,11 +175,115 @@ impl<'a> Problem<'a> {
         }
     }
 
+    /// Tangent of the out-of-balance forces at `u` (exact for the linear parts; each scalar law
+    /// differentiated by a central difference of its own).
+    fn jacobian(&self, u: &[f64], linear: bool) -> DMatrix<f64> {
+        let m = self.model;
+        let n = self.n;
+        let len = self.len();
+        let (pad, ballast) = m.supports();
+        let ls = m.cfg.track.half_pad_gauge_m;
+        let lp = m.cfg.vehicle.half_primary_gauge_m;
+        let c_h = m.cfg.hertz_n_m15;
+        let slope = |f: &dyn Fn(f64) -> f64, z: f64| {
+            let h = 1e-7 * z.abs().max(1e-5);
+            (f(z + h) - f(z - h)) / (2.0 * h)
+        };
+        let pad_k = |z: f64| {
+            if linear {
+                pad.stiffness(0.0)
+            } else {
+                slope(&|z| pad.elastic_force(z), z)
+            }
+        };
+        let bal_k = |z: f64| {
+            if linear {
+                ballast.stiffness(0.0)
+            } else {
+                slope(&|z| ballast.elastic_force(z), z)
+            }
+        };
+        let (zs, ph) = (&u[NDOF..NDOF + n], &u[NDOF + n..NDOF + 2 * n]);
+        let (izs, iph) = (|i: usize| NDOF + i, |i: usize| NDOF + n + i);
+        let ifp = |rail: usize, i: usize| NDOF + 2 * n + rail * n + i;
+        let ipc = |i: usize| NDOF + 4 * n + i;
+        let mut jac = DMatrix::zeros(len, len);
+        // Vehicle.
+        let kv = m.vehicle_stiffness();
+        for row in 0..NDOF {
+            for c in 0..NDOF {
+                jac[(row, c)] = -kv[row][c];
+            }
+        }
+        for i in 0..NWHEELS {
+            jac[(dof::zw(i / 2), ipc(i))] -= 1.0;
+            jac[(dof::phi_w(i / 2), ipc(i))] -= vehicle::side_sign(i) * lp;
+        }
+        let zrail = [
+            &self.g * DVector::from_vec(self.rail_forces(u, 0)),
+            &self.g * DVector::from_vec(self.rail_forces(u, 1)),
+        ];
+        for i in 0..n {
+            let seat = [zs[i] - ls * ph[i], zs[i] + ls * ph[i]];
+            let b = [bal_k(seat[0]), bal_k(seat[1])];
+            // Sleeper bounce and roll.
+            let (rb, rr) = (NDOF + i, NDOF + n + i);
+            jac[(rb, izs(i))] = -(b[0] + b[1]);
+            jac[(rb, iph(i))] = ls * (b[0] - b[1]);
+            jac[(rb, ifp(0, i))] = 1.0;
+            jac[(rb, ifp(1, i))] = 1.0;
+            jac[(rr, izs(i))] = b[0] - b[1];
+            jac[(rr, iph(i))] = -ls * (b[0] + b[1]);
+            jac[(rr, ifp(0, i))] = -1.0;
+            jac[(rr, ifp(1, i))] = 1.0;
+            // Pads: r = F − f(z_rail − seat), z_rail = G · (−F_pads, P_wheels).
+            for rail in 0..2 {
+                let row = ifp(rail, i);
+                let k = pad_k(zrail[rail][i] - seat[rail]);
+                for j in 0..n {
+                    jac[(row, ifp(rail, j))] = k * self.g[(i, j)];
+                }
+                jac[(row, row)] += 1.0;
+                for w in 0..4 {
+                    jac[(row, ipc(2 * w + rail))] = -k * self.g[(i, n + w)];
+                }
+                jac[(row, izs(i))] = k;
+                jac[(row, iph(i))] = if rail == 0 { -k } else { k } * ls;
+            }
+        }
+        // Contact: r = P − H(z_wheel − z_rail − irregularity).
+        for i in 0..NWHEELS {
+            let (w, rail) = (i / 2, i % 2);
+            let row = ipc(i);
+            let k = if linear {
+                self.kh
+            } else {
+                let xv = &u[..NDOF];
+                let zw = xv[dof::zw(w)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(w)];
+                let overlap = zw - zrail[rail][n + w] - self.irr[i];
+                if overlap > 0.0 {
+                    1.5 * c_h * overlap.sqrt()
+                } else {
+                    0.0
+                }
+            };
+            jac[(row, dof::zw(w))] = -k;
+            jac[(row, dof::phi_w(w))] = -k * vehicle::side_sign(i) * lp;
+            for j in 0..n {
+                jac[(row, ifp(rail, j))] = -k * self.g[(n + w, j)];
+            }
+            for w2 in 0..4 {
+                jac[(row, ipc(2 * w2 + rail))] = k * self.g[(n + w, n + w2)];
+            }
+            jac[(row, row)] += 1.0;
+        }
+        jac
+    }
+
     fn newton(&self, mut u: Vec<f64>, linear: bool) -> Result<(Vec<f64>, usize)> {
         let len = self.len();
         let mut r = vec![0.0; len];
         let mut rp = vec![0.0; len];
-        let mut rm = vec![0.0; len];
         let tol = 1e-9 * self.model.cfg.static_wheel_load_n;
         let norm = |v: &[f64]| v.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
         self.residual(&u, linear, &mut r);
@@ -169,20 +292,7 @@ impl<'a> Problem<'a> {
             if rn < tol {
                 return Ok((u, it));
             }
-            let mut jac = DMatrix::zeros(len, len);
-            for j in 0..len {
-                let h = if j < NDOF + 2 * self.n { 1e-9 } else { 1e-3 };
-                let keep = u[j];
-                u[j] = keep + h;
-                self.residual(&u, linear, &mut rp);
-                u[j] = keep - h;
-                self.residual(&u, linear, &mut rm);
-                u[j] = keep;
-                for i in 0..len {
-                    jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
-                }
-            }
-            let Some(du) = jac.lu().solve(&DVector::from_column_slice(&r)) else {
+            let Some(du) = Condensed::new(self.n, &self.jacobian(&u, linear)).solve(&r) else {
                 return Err(Error::StaticNotConverged {
                     iterations: it,
                     residual_n: rn,
@@ -210,28 +320,100 @@ impl<'a> Problem<'a> {
         })
     }
 
-    /// Positions of every model coordinate from the solved unknowns.
-    fn positions(&self, u: &[f64]) -> Vec<f64> {
+    /// Rate `du/dt` of the solution `u` as the vehicle moves (implicit function theorem,
+    /// J du/dt = −∂r/∂t), with ∂r/∂t exact: the wheel columns of G move with the wheels and the flats
+    /// roll under them. (A difference of residuals would not do: the free rail's flexibility is large
+    /// and cancels against the pads', so its O(h²) error swamps the rate.)
+    fn rate(&self, u: &[f64]) -> Result<Vec<f64>> {
+        let m = self.model;
+        let n = self.n;
+        let v = m.cfg.speed_m_s;
+        let (pad, _) = m.supports();
+        let ls = m.cfg.track.half_pad_gauge_m;
+        let lp = m.cfg.vehicle.half_primary_gauge_m;
+        let slope = |z: f64| {
+            let h = 1e-7 * z.abs().max(1e-5);
+            (pad.elastic_force(z + h) - pad.elastic_force(z - h)) / (2.0 * h)
+        };
+        let pc = &u[NDOF + 4 * n..];
+        let mut drdt = vec![0.0; self.len()];
+        for rail in 0..2 {
+            let f = self.rail_forces(u, rail);
+            let z = &self.g * DVector::from_column_slice(&f);
+            let load = |w: usize| pc[2 * w + rail];
+            for i in 0..n {
+                let zs = u[NDOF + i];
+                let ph = u[NDOF + n + i];
+                let seat = if rail == 0 {
+                    zs - ls * ph
+                } else {
+                    zs + ls * ph
+                };
+                let dz: f64 = (0..4).map(|w| self.dg[(i, w)] * load(w)).sum::<f64>() * v;
+                drdt[NDOF + 2 * n + rail * n + i] = -slope(z[i] - seat) * dz;
+            }
+            for w in 0..4 {
+                let i = 2 * w + rail;
+                let xv = &u[..NDOF];
+                let zw = xv[dof::zw(w)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(w)];
+                let overlap = zw - z[n + w] - self.irr[i];
+                let kh = if overlap > 0.0 {
+                    1.5 * m.cfg.hertz_n_m15 * overlap.sqrt()
+                } else {
+                    0.0
+                };
+                let pads: f64 = (0..n).map(|j| self.dg[(j, w)] * f[j]).sum();
+                let wheels: f64 = (0..4)
+                    .map(|w2| (self.dg[(n + w2, w)] + self.dg[(n + w, w2)]) * load(w2))
+                    .sum();
+                drdt[NDOF + 4 * n + i] = kh * (v * (pads + wheels) + self.irr_rate[i]);
+            }
+        }
+        let du = Condensed::new(n, &self.jacobian(u, false))
+            .solve(&drdt)
+            .ok_or(Error::StaticNotConverged {
+                iterations: 0,
+                residual_n: f64::NAN,
+            })?;
+        Ok(du.iter().map(|d| -d).collect())
+    }
+
+    /// Positions of every model coordinate from the solved unknowns `u`, and their rates from the
+    /// rates `du` of the unknowns (the modal amplitudes also change as the wheel loads move).
+    fn positions(&self, u: &[f64], du: Option<&[f64]>) -> Vec<f64> {
         let m = self.model;
         let l = m.layout;
         let n = self.n;
         let k = l.modes;
         let (a_eff, scale) = m.static_modal_stiffness();
+        let uu = du.unwrap_or(u);
         let mut x = vec![0.0; l.npos()];
-        x[..NDOF].copy_from_slice(&u[..NDOF]);
-        x[l.zs()..l.zs() + n].copy_from_slice(&u[NDOF..NDOF + n]);
-        x[l.phis()..l.phis() + n].copy_from_slice(&u[NDOF + n..NDOF + 2 * n]);
+        x[..NDOF].copy_from_slice(&uu[..NDOF]);
+        x[l.zs()..l.zs() + n].copy_from_slice(&uu[NDOF..NDOF + n]);
+        x[l.phis()..l.phis() + n].copy_from_slice(&uu[NDOF + n..NDOF + 2 * n]);
         let tp = &m.cfg.track;
         let pts: Vec<f64> = (0..n).map(|i| tp.sleeper_position_m(i)).collect();
         let mut col = vec![0.0; k];
         for rail in 0..2 {
-            let f = self.rail_forces(u, rail);
+            let f = self.rail_forces(uu, rail);
             let mut q = vec![0.0; k];
             for (a, fa) in f.iter().enumerate() {
                 let xa = if a < n { pts[a] } else { self.wheel_x[a - n] };
                 m.fill_shape(xa, &mut col);
                 for mm in 0..k {
                     q[mm] += col[mm] * fa;
+                }
+            }
+            if du.is_some() {
+                // The wheel loads ride along: ∂/∂t sin(α x_w) = v α cos(α x_w).
+                let pc = &u[NDOF + 4 * n..];
+                for w in 0..4 {
+                    let th = PI * self.wheel_x[w] / tp.length_m;
+                    let load = m.cfg.speed_m_s * pc[2 * w + rail];
+                    for (mm, qm) in q.iter_mut().enumerate() {
+                        let a = (mm + 1) as f64 * PI / tp.length_m;
+                        *qm += a * ((mm + 1) as f64 * th).cos() * load;
+                    }
                 }
             }
             for mm in 0..k {
@@ -244,6 +426,108 @@ impl<'a> Problem<'a> {
         }
         x
     }
+}
+
+/// The Newton matrix with the sleeper bounce/roll condensed out: they couple only to their own two
+/// pads, so a 2×2 elimination per sleeper leaves a dense system in the vehicle coordinates, the pad
+/// forces and the contact forces (225 unknowns at 100 sleepers instead of 425).
+struct Condensed {
+    n: usize,
+    /// Per sleeper: inverse of its 2×2 block, its coupling to its pad forces (sleeper rows) and the
+    /// pads' coupling to it (pad rows).
+    inv: Vec<[[f64; 2]; 2]>,
+    to_pads: Vec<[[f64; 2]; 2]>,
+    from_pads: Vec<[[f64; 2]; 2]>,
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+}
+
+impl Condensed {
+    fn new(n: usize, jac: &DMatrix<f64>) -> Self {
+        let len = jac.nrows();
+        let red = len - 2 * n;
+        // Reduced index: vehicle coordinates as they are, pad and contact forces shifted down by 2n.
+        let full = |j: usize| if j < NDOF { j } else { j + 2 * n };
+        let mut jr = DMatrix::from_fn(red, red, |i, j| jac[(full(i), full(j))]);
+        let (s, f) = (
+            |i: usize, c: usize| NDOF + c * n + i,
+            |i: usize, r: usize| NDOF + 2 * n + r * n + i,
+        );
+        let mut inv = Vec::with_capacity(n);
+        let mut to_pads = Vec::with_capacity(n);
+        let mut from_pads = Vec::with_capacity(n);
+        for i in 0..n {
+            let a: [[f64; 2]; 2] =
+                std::array::from_fn(|r| std::array::from_fn(|c| jac[(s(i, r), s(i, c))]));
+            let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+            let ai = [
+                [a[1][1] / det, -a[0][1] / det],
+                [-a[1][0] / det, a[0][0] / det],
+            ];
+            let c: [[f64; 2]; 2] =
+                std::array::from_fn(|r| std::array::from_fn(|k| jac[(s(i, r), f(i, k))]));
+            let b: [[f64; 2]; 2] =
+                std::array::from_fn(|r| std::array::from_fn(|k| jac[(f(i, r), s(i, k))]));
+            let aic = mat2(ai, c);
+            let corr = mat2(b, aic);
+            for r in 0..2 {
+                for k in 0..2 {
+                    jr[(f(i, r) - 2 * n, f(i, k) - 2 * n)] -= corr[r][k];
+                }
+            }
+            inv.push(ai);
+            to_pads.push(c);
+            from_pads.push(b);
+        }
+        Self {
+            n,
+            inv,
+            to_pads,
+            from_pads,
+            lu: jr.lu(),
+        }
+    }
+
+    /// `J⁻¹ r`, or `None` if the matrix is singular.
+    fn solve(&self, r: &[f64]) -> Option<Vec<f64>> {
+        let n = self.n;
+        let len = r.len();
+        let (s, f) = (
+            |i: usize, c: usize| NDOF + c * n + i,
+            |i: usize, k: usize| NDOF + 2 * n + k * n + i,
+        );
+        let mut rhs = DVector::from_fn(len - 2 * n, |i, _| r[if i < NDOF { i } else { i + 2 * n }]);
+        for i in 0..n {
+            let rs = [r[s(i, 0)], r[s(i, 1)]];
+            let t = [
+                self.inv[i][0][0] * rs[0] + self.inv[i][0][1] * rs[1],
+                self.inv[i][1][0] * rs[0] + self.inv[i][1][1] * rs[1],
+            ];
+            for k in 0..2 {
+                rhs[f(i, k) - 2 * n] -=
+                    self.from_pads[i][k][0] * t[0] + self.from_pads[i][k][1] * t[1];
+            }
+        }
+        let xr = self.lu.solve(&rhs)?;
+        let mut x = vec![0.0; len];
+        for (i, v) in xr.iter().enumerate() {
+            x[if i < NDOF { i } else { i + 2 * n }] = *v;
+        }
+        for i in 0..n {
+            let xf = [x[f(i, 0)], x[f(i, 1)]];
+            let c = &self.to_pads[i];
+            let rs = [
+                r[s(i, 0)] - c[0][0] * xf[0] - c[0][1] * xf[1],
+                r[s(i, 1)] - c[1][0] * xf[0] - c[1][1] * xf[1],
+            ];
+            x[s(i, 0)] = self.inv[i][0][0] * rs[0] + self.inv[i][0][1] * rs[1];
+            x[s(i, 1)] = self.inv[i][1][0] * rs[0] + self.inv[i][1][1] * rs[1];
+        }
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+}
+
+fn mat2(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    std::array::from_fn(|r| std::array::from_fn(|c| a[r][0] * b[0][c] + a[r][1] * b[1][c]))
 }
 
 /// Largest out-of-balance generalised force of the dynamic equations at rest in positions `x` (N).
@@ -279,12 +563,9 @@ pub fn dynamic_residual(model: &mut Model, t_s: f64, x: &[f64]) -> f64 {
 /// Static equilibrium at time `t_s` (wheel positions and flats at that instant). Newton starts from the
 /// solution with every law linearised (a linear solve), which keeps all wheels in contact on the way.
 pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
-    let (positions, iterations) = {
-        let prob = Problem::new(model, t_s);
-        let (u, it0) = prob.newton(vec![0.0; prob.len()], true)?;
-        let (u, it1) = prob.newton(u, false)?;
-        (prob.positions(&u), it0 + it1)
-    };
+    let prob = Problem::new(model, t_s);
+    let (u, iterations) = equilibrium(&prob)?;
+    let positions = prob.positions(&u, None);
     let residual_n = dynamic_residual(model, t_s, &positions);
     Ok(StaticState {
         positions,
@@ -293,23 +574,32 @@ pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
     })
 }
 
-/// The initial state at t = 0: static positions, and velocities `v · ∂x_static/∂s` of the quasi-static
-/// solution moving with the vehicle (central difference over ±1 mm of travel).
+fn equilibrium(prob: &Problem) -> Result<(Vec<f64>, usize)> {
+    let (u, it0) = prob.newton(vec![0.0; prob.len()], true)?;
+    let (u, it1) = prob.newton(u, false)?;
+    Ok((u, it0 + it1))
+}
+
+/// The initial state at t = 0: static positions, and velocities `∂x_static/∂t` of the quasi-static
+/// solution moving with the vehicle (the tangent of the static solution, so one extra linear solve).
 pub fn initial_state(model: &mut Model) -> Result<InitialState> {
-    let st = solve_static(model, 0.0)?;
-    let h = 1e-3 / model.cfg.speed_m_s;
-    let plus = solve_static(model, h)?;
-    let minus = solve_static(model, -h)?;
-    let np = st.positions.len();
-    let mut y = vec![0.0; 2 * np];
-    y[..np].copy_from_slice(&st.positions);
-    for i in 0..np {
-        y[np + i] = (plus.positions[i] - minus.positions[i]) / (2.0 * h);
-    }
+    let (positions, velocities, newton_iterations) = {
+        let prob = Problem::new(model, 0.0);
+        let (u, iterations) = equilibrium(&prob)?;
+        let du = prob.rate(&u)?;
+        (
+            prob.positions(&u, None),
+            prob.positions(&u, Some(&du)),
+            iterations,
+        )
+    };
+    let static_residual_n = dynamic_residual(model, 0.0, &positions);
+    let mut y = positions;
+    y.extend(velocities);
     Ok(InitialState {
         y,
-        static_residual_n: st.residual_n,
-        newton_iterations: st.iterations,
+        static_residual_n,
+        newton_iterations,
     })
 }
 
@@ -337,5 +627,89 @@ mod tests {
             "dynamic residual {} N",
             st.residual_n
         );
+    }
+}
+
+#[cfg(test)]
+mod rate_tests {
+    use super::*;
+    use crate::testing::small_model;
+
+    /// The tangent velocities equal the central difference of two full static solutions (±1 mm), to
+    /// the difference's own O(h²) error.
+    #[test]
+    fn tangent_velocities_match_the_difference_of_static_solutions() {
+        let mut m = small_model(60);
+        let init = initial_state(&mut m).unwrap();
+        let h = 1e-3 / m.cfg.speed_m_s;
+        let plus = solve_static(&mut m, h).unwrap();
+        let minus = solve_static(&mut m, -h).unwrap();
+        let np = plus.positions.len();
+        let scale = (0..np)
+            .map(|i| ((plus.positions[i] - minus.positions[i]) / (2.0 * h)).abs())
+            .fold(0.0, f64::max);
+        for i in 0..np {
+            let fd = (plus.positions[i] - minus.positions[i]) / (2.0 * h);
+            assert!(
+                (init.y[np + i] - fd).abs() < 1e-4 * scale,
+                "coordinate {i}: tangent {} vs difference {fd}",
+                init.y[np + i]
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod jacobian_tests {
+    use super::*;
+    use crate::testing::small_model;
+
+    /// The assembled tangent against central differences of the residual, and the condensed solve
+    /// against a dense LU of the full matrix, at a loaded state.
+    #[test]
+    fn tangent_and_condensed_solve_match_the_dense_forms() {
+        let m = small_model(60);
+        let prob = Problem::new(&m, 0.0);
+        let (u, _) = equilibrium(&prob).unwrap();
+        let len = prob.len();
+        for linear in [true, false] {
+            let jac = prob.jacobian(&u, linear);
+            let (mut rp, mut rm) = (vec![0.0; len], vec![0.0; len]);
+            let mut w = u.clone();
+            for j in 0..len {
+                let h = if j < NDOF + 2 * prob.n { 1e-9 } else { 1e-3 };
+                w[j] = u[j] + h;
+                prob.residual(&w, linear, &mut rp);
+                w[j] = u[j] - h;
+                prob.residual(&w, linear, &mut rm);
+                w[j] = u[j];
+                let col: Vec<f64> = (0..len).map(|i| (rp[i] - rm[i]) / (2.0 * h)).collect();
+                let scale = col.iter().fold(1e-3, |a: f64, b| a.max(b.abs()));
+                for i in 0..len {
+                    assert!(
+                        (jac[(i, j)] - col[i]).abs() < 1e-5 * scale,
+                        "linear {linear}, d r{i} / d u{j}: {} vs {}",
+                        jac[(i, j)],
+                        col[i]
+                    );
+                }
+            }
+            let r: Vec<f64> = (0..len).map(|i| ((i * 37) % 11) as f64 - 5.0).collect();
+            let x = Condensed::new(prob.n, &jac).solve(&r).unwrap();
+            let dense = jac
+                .clone()
+                .lu()
+                .solve(&DVector::from_vec(r.clone()))
+                .unwrap();
+            let scale = dense.iter().fold(0.0, |a: f64, b| a.max(b.abs()));
+            for i in 0..len {
+                assert!(
+                    (x[i] - dense[i]).abs() < 1e-9 * scale,
+                    "solve {i}: {} vs {}",
+                    x[i],
+                    dense[i]
+                );
+            }
+        }
     }
 }
