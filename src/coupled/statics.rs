@@ -633,7 +633,7 @@ mod tests {
 #[cfg(test)]
 mod rate_tests {
     use super::*;
-    use crate::testing::small_model;
+    use crate::input::reference::small_model;
 
     /// The tangent velocities equal the central difference of two full static solutions (±1 mm), to
     /// the difference's own O(h²) error.
@@ -662,7 +662,7 @@ mod rate_tests {
 #[cfg(test)]
 mod jacobian_tests {
     use super::*;
-    use crate::testing::small_model;
+    use crate::input::reference::small_model;
 
     /// The assembled tangent against central differences of the residual, and the condensed solve
     /// against a dense LU of the full matrix, at a loaded state.
