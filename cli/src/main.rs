@@ -1,25 +1,17 @@
 //! `railfmu`: simulate wheel-flat impacts, sweep parameters, and validate against the thesis.
-use clap::{Parser, Subcommand};
-use indicatif::{ProgressBar, ProgressStyle};
-use railfmu::coupled::model::Model;
-use railfmu::coupled::simulate::run;
-use railfmu::error::Result;
-use railfmu::input::scenario::Scenario;
-use railfmu::input::units::STANDARD_GRAVITY_M_S2;
-use rayon::prelude::*;
-use std::path::{Path, PathBuf};
-use sweep::Sweep;
-use validation::cases::{self, Row};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+use commands::{Done, Outcome};
+use std::path::PathBuf;
 
 mod commands;
 mod sweep;
-use commands::{io, write};
 
 #[derive(Parser)]
 #[command(
     name = "railfmu",
     version,
-    about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)"
+    about = "Railway wheel-flat impact dynamics (17-DOF car on a 3-D Timoshenko track)",
+    after_help = "Scenario files are TOML (README.md, \"Scenario file\"); `railfmu scenario CASE` prints a built-in case to start from, and examples/scenarios/ holds one per case and a sweep.\nExit status: 0 when everything ran, 1 on an error or when some runs of a sweep / study failed (their rows carry the error), 2 on a usage error."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -28,38 +20,36 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run one scenario: timeseries.csv, summary.json and SVG plots in DIR.
+    /// Run one scenario: timeseries.csv (streamed as it is computed), summary.json and SVG plots in DIR.
     Simulate {
+        /// Scenario file (TOML; see `railfmu scenario` and examples/scenarios/).
         scenario: PathBuf,
-        #[arg(long, default_value = "out")]
+        /// Output directory (created; checked writable before the run).
+        #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
     },
-    /// Run a grid of scenarios in parallel, one CSV row of peaks per run.
+    /// Run a grid of scenarios in parallel, one CSV row of peaks per run (an error column for failed runs).
     Sweep {
+        /// Sweep file: a scenario plus a [grid] table (speeds_kmh, flat_lengths_mm, flat_depths_mm,
+        /// loads_kn, laws), e.g. examples/scenarios/sweep.toml.
         sweep: PathBuf,
-        #[arg(long, default_value = "out")]
+        /// Output directory: sweep.csv, or sweep-I-of-N.csv with --shard.
+        #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
         /// Worker threads (default: all cores).
-        #[arg(long)]
+        #[arg(long, value_name = "N")]
         jobs: Option<usize>,
-        /// Run only the I-th (0-based) of N interleaved slices, e.g. 0/4.
-        #[arg(long)]
+        /// Run only the I-th (0-based) of N contiguous blocks of the grid and write DIR/sweep-I-of-N.csv
+        /// (shard 0 with the header): `cat sweep-0-of-N.csv … sweep-{N-1}-of-N.csv` is the full sweep.
+        #[arg(long, value_name = "I/N")]
         shard: Option<String>,
     },
-    /// Compare every built-in case with the thesis.
-    Validate {
-        /// Only this case (see the list printed without it).
-        #[arg(long)]
+    /// Compare every built-in case with the thesis (a 100-column table and a summary line).
+    Validate(commands::validate::Validate),
+    /// Print a built-in simulation case as a scenario file to start from (no CASE: list them).
+    Scenario {
+        /// A built-in simulation case, e.g. sun-dhanasekar/nonlinear.
         case: Option<String>,
-        /// JSON array instead of a table.
-        #[arg(long)]
-        json: bool,
-        /// Skip the converged-settings runs (faster).
-        #[arg(long)]
-        thesis_only: bool,
-        /// Write the full validation report (markdown + SVGs beside it) here instead of the table.
-        #[arg(long)]
-        report: Option<PathBuf>,
     },
     /// Beam on a Winkler / Pasternak foundation under a moving load or mass (thesis ch. 2).
     #[command(subcommand)]
@@ -76,278 +66,54 @@ enum Command {
     #[command(subcommand)]
     Modes(commands::modes::Modes),
     /// Convergence study of one built-in case: impact factor and peaks vs modes, dt and rail shear modulus.
-    Convergence {
-        #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
-        case: String,
-        /// Deflection modes per rail to try.
-        #[arg(long, value_delimiter = ',', default_value = "100,200,400,800,1600")]
-        modes: Vec<usize>,
-        /// Time steps to try (s).
-        #[arg(long, value_delimiter = ',', default_value = "2e-5")]
-        dt: Vec<f64>,
-        /// Rail shear moduli to try (Pa): printed 8.1e9 and steel's 8.1e10.
-        #[arg(long, value_delimiter = ',', default_value = "8.1e9,8.1e10")]
-        shear_modulus: Vec<f64>,
-        /// Rotation modes above this frequency are condensed (Hz); 0 keeps them all.
-        #[arg(long, default_value_t = 5000.0)]
-        rotary_cutoff_hz: f64,
-    },
+    Convergence(commands::convergence::Convergence),
 }
 
-fn simulate(path: &Path, out: &Path) -> Result<()> {
-    let (cfg, opts) = Scenario::load(path)?.build()?;
-    std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
-    let mut model = Model::new(cfg);
-    eprintln!(
-        "simulating {} ({} states, {} steps)…",
-        path.display(),
-        model.nstate(),
-        (opts.duration_s / opts.dt_s).round()
-    );
-    let r = run(&mut model, &opts)?;
-    write(&out.join("timeseries.csv"), &r.series.to_csv(1))?;
-    write(
-        &out.join("summary.json"),
-        &serde_json::to_string_pretty(&r.summary).expect("summary serialises"),
-    )?;
-    let t_ms: Vec<f64> = r.series.col("t_s").iter().map(|t| t * 1e3).collect();
-    let wheels = ["1L", "1R", "2L", "2R"];
-    let forces: Vec<(&str, Vec<f64>)> = wheels
-        .iter()
-        .map(|w| {
-            (
-                *w,
-                r.series
-                    .col(&format!("contact_force_{w}_n"))
-                    .iter()
-                    .map(|p| p * 1e-3)
-                    .collect(),
-            )
-        })
+/// Negative numbers are values, not flags (`--accel-g -5`), in every subcommand.
+fn negative_numbers(cmd: clap::Command) -> clap::Command {
+    let names: Vec<String> = cmd
+        .get_subcommands()
+        .map(|s| s.get_name().to_string())
         .collect();
-    validation::plot::lines(
-        &out.join("contact_force.svg"),
-        "Contact force",
-        "t (ms)",
-        "P (kN)",
-        &t_ms,
-        &forces,
-    )?;
-    let acc: Vec<(&str, Vec<f64>)> = wheels
-        .iter()
-        .map(|w| {
-            (
-                *w,
-                r.series
-                    .col(&format!("wheel_acc_{w}_m_s2"))
-                    .iter()
-                    .map(|a| a / STANDARD_GRAVITY_M_S2)
-                    .collect(),
-            )
-        })
-        .collect();
-    validation::plot::lines(
-        &out.join("wheel_acceleration.svg"),
-        "Wheel acceleration",
-        "t (ms)",
-        "a (g)",
-        &t_ms,
-        &acc,
-    )?;
-    println!(
-        "{}",
-        serde_json::to_string_pretty(&r.summary).expect("summary serialises")
-    );
-    Ok(())
+    names.iter().fold(cmd.allow_negative_numbers(true), |c, n| {
+        c.mut_subcommand(n, negative_numbers)
+    })
 }
 
-fn progress(n: usize) -> ProgressBar {
-    let pb = ProgressBar::new(n as u64);
-    pb.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
-            .expect("valid template"),
-    );
-    pb
-}
-
-pub(crate) fn run_sweep(
-    path: &Path,
-    out: &Path,
-    jobs: Option<usize>,
-    shard: Option<&str>,
-) -> Result<()> {
-    let text = std::fs::read_to_string(path).map_err(io(format!("reading {}", path.display())))?;
-    let sw = Sweep::from_toml(&text, &path.display().to_string())?;
-    let (i, n) = shard.map(sweep::parse_shard).transpose()?.unwrap_or((0, 1));
-    let points: Vec<_> = sw
-        .points()
-        .into_iter()
-        .filter(|p| p.index % n == i)
-        .collect();
-    std::fs::create_dir_all(out).map_err(io(format!("creating {}", out.display())))?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
-        .build()
-        .expect("thread pool");
-    let pb = progress(points.len());
-    let rows: Vec<String> = pool.install(|| {
-        points
-            .par_iter()
-            .map(|p| {
-                let row = sweep::run_point(p);
-                pb.inc(1);
-                row
-            })
-            .collect()
-    });
-    pb.finish();
-    let mut csv = if i == 0 {
-        format!("{}\n", sweep::HEADER)
-    } else {
-        String::new()
-    };
-    for r in &rows {
-        csv.push_str(r);
-        csv.push('\n');
-    }
-    let name = if n == 1 {
-        "sweep.csv".to_string()
-    } else {
-        format!("sweep-{i}-of-{n}.csv")
-    };
-    write(&out.join(&name), &csv)?;
-    let failed = rows.iter().filter(|r| !r.ends_with(',')).count();
-    eprintln!(
-        "{} runs written to {}{}",
-        rows.len(),
-        out.join(name).display(),
-        if failed > 0 {
-            format!(" ({failed} failed: see the error column)")
-        } else {
-            String::new()
-        }
-    );
-    Ok(())
-}
-
-fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
-    let all = cases::registry();
-    let selected: Vec<_> = all
-        .iter()
-        .filter(|c| case.is_none_or(|n| c.name == n))
-        .collect();
-    if selected.is_empty() {
-        let names: Vec<_> = all.iter().map(|c| c.name).collect();
-        return Err(railfmu::InputError::Invalid {
-            field: "--case".into(),
-            reason: format!("unknown case; known: {}", names.join(", ")),
-        }
-        .into());
-    }
-    let pb = progress(selected.len());
-    let results: Vec<Result<Vec<Row>>> = selected
-        .par_iter()
-        .map(|c| {
-            let r = cases::evaluate(c, !thesis_only).map(|e| e.rows);
-            pb.inc(1);
-            r
-        })
-        .collect();
-    pb.finish_and_clear();
-    let mut rows = Vec::new();
-    for r in results {
-        rows.extend(r?);
-    }
-    if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&rows).expect("rows serialise")
-        );
-        return Ok(());
-    }
-    println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |");
-    println!("|---|---|---|---|---|---|---|---|---|");
-    for r in rows {
-        println!("| {} {}", r.case, validation::report::row_line(&r));
-    }
-    Ok(())
-}
-
-fn convergence(case: &str, modes: &[usize], dts: &[f64], gs: &[f64], cutoff: f64) -> Result<()> {
-    let base = cases::simulation_scenario(case)?;
-    let mut grid = Vec::new();
-    for &g in gs {
-        for &dt in dts {
-            for &m in modes {
-                grid.push((g, dt, m));
-            }
-        }
-    }
-    let pb = progress(grid.len());
-    let rows: Vec<String> = grid.par_iter().map(|&(g, dt, m)| -> String {
-        let row = || -> Result<String> {
-        let mut sc = base.clone();
-        sc.modes = Some(m);
-        sc.dt_s = Some(dt);
-        sc.rotary_cutoff_hz = (cutoff > 0.0).then_some(cutoff);
-        let mut t = toml::Table::new();
-        t.insert("preset".into(), toml::Value::String(match &sc.track { railfmu::input::scenario::PresetOr::Name(n) => n.clone(), _ => "thesis-4.1".into() }));
-        t.insert("rail_shear_modulus_pa".into(), toml::Value::Float(g));
-        sc.track = railfmu::input::scenario::PresetOr::Table(t);
-        let (cfg, opts) = sc.build()?;
-        let mut model = Model::new(cfg);
-        let r = run(&mut model, &opts)?;
-        pb.inc(1);
-        let s = &r.summary;
-        let w = &s.defective_wheel;
-        Ok(format!("| {g:.2e} | {dt:.3e} | {m} | {} | {:.4} | {:.2} | {:.1} | {:.3} | {:.3} | {:.2} |", s.rotation_modes, s.impact_factor, s.peak_wheel_accel_g[w], s.peak_rail_accel_g["L"], s.static_wheel_deflection_mm, s.loss_of_contact_ms, s.wall_time_s))
-        };
-        row().unwrap_or_else(|e| format!("| {g:.2e} | {dt:.3e} | {m} | – | error: {e} | | | | | |"))
-    }).collect();
-    pb.finish_and_clear();
-    println!("case {case}, rotary cut-off {cutoff} Hz\n");
-    println!("| G (Pa) | dt (s) | modes | rotation modes | impact factor | peak wheel accel (g) | peak rail accel L (g) | static wheel defl. (mm) | loss of contact (ms) | wall (s) |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for r in rows {
-        println!("{r}");
-    }
-    Ok(())
-}
-
-fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
-    let result = match &cli.command {
-        Command::Simulate { scenario, out } => simulate(scenario, out),
+fn run(command: &Command) -> Outcome {
+    let all = |r: railfmu::error::Result<()>| r.map(|()| Done::All);
+    match command {
+        Command::Simulate { scenario, out } => all(commands::simulate::run(scenario, out)),
         Command::Sweep {
             sweep,
             out,
             jobs,
             shard,
-        } => run_sweep(sweep, out, *jobs, shard.as_deref()),
-        Command::Validate {
-            report: Some(path), ..
-        } => validation::report::write(path),
-        Command::Validate {
-            case,
-            json,
-            thesis_only,
-            report: None,
-        } => validate(case.as_deref(), *json, *thesis_only),
-        Command::Modes(m) => commands::modes::run(m),
-        Command::Beam(b) => commands::beam::run(b),
-        Command::Mems(m) => commands::mems::run(m),
+        } => sweep::run(sweep, out, *jobs, shard.as_deref()),
+        Command::Validate(v) => all(commands::validate::run(v)),
+        Command::Scenario { case } => all(commands::scenario::run(case.as_deref())),
+        Command::Modes(m) => all(commands::modes::run(m)),
+        Command::Beam(b) => all(commands::beam::run(b)),
+        Command::Mems(m) => all(commands::mems::run(m)),
         Command::Indicator(i) => commands::indicator::run(i),
         Command::Cosim(c) => commands::cosim::run(c),
-        Command::Convergence {
-            case,
-            modes,
-            dt,
-            shear_modulus,
-            rotary_cutoff_hz,
-        } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
-    };
-    match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
+        Command::Convergence(c) => commands::convergence::run_study(c),
+    }
+}
+
+fn main() -> std::process::ExitCode {
+    let matches = negative_numbers(Cli::command()).get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    match run(&cli.command) {
+        Ok(Done::All) => std::process::ExitCode::SUCCESS,
+        Ok(Done::Partly {
+            failed,
+            total,
+            what,
+        }) => {
+            eprintln!("error: {failed} of {total} {what} failed (their rows carry the error)");
+            std::process::ExitCode::FAILURE
+        }
         Err(e) => {
             eprintln!("error: {e}");
             std::process::ExitCode::FAILURE

@@ -36,12 +36,31 @@ pub struct Series {
     pub columns: Vec<Vec<f64>>,
 }
 
-impl Series {
-    fn with_names(names: Vec<String>, rows: usize) -> Self {
-        let columns = names.iter().map(|_| Vec::with_capacity(rows)).collect();
-        Self { names, columns }
+/// Receives the recorded rows of a run as they are produced, so a caller can stream them to disk
+/// instead of keeping the whole series ([`run_recording`]).
+pub trait Recorder {
+    /// Called once before the first row: the channel names and the number of rows to come.
+    fn start(&mut self, names: &[String], rows: usize) -> Result<()>;
+    /// One recorded row, in the order of the names (`t_s` first).
+    fn row(&mut self, row: &[f64]) -> Result<()>;
+}
+
+impl Recorder for Series {
+    fn start(&mut self, names: &[String], rows: usize) -> Result<()> {
+        self.names = names.to_vec();
+        self.columns = names.iter().map(|_| Vec::with_capacity(rows)).collect();
+        Ok(())
     }
 
+    fn row(&mut self, row: &[f64]) -> Result<()> {
+        for (c, v) in self.columns.iter_mut().zip(row) {
+            c.push(*v);
+        }
+        Ok(())
+    }
+}
+
+impl Series {
     /// Column by name.
     pub fn get(&self, name: &str) -> Option<&[f64]> {
         self.names
@@ -148,7 +167,8 @@ pub fn highest_omega(model: &mut Model, t_s: f64, y0: &[f64]) -> f64 {
     lambda.sqrt().max(model.rail_mode_omega_max())
 }
 
-fn channel_names(obs_sleepers: &[usize]) -> Vec<String> {
+/// Names of the recorded channels, in row order (`t_s` first).
+pub fn channel_names(obs_sleepers: &[usize]) -> Vec<String> {
     let mut n = vec!["t_s".to_string()];
     for (prefix, unit) in [
         ("contact_force", "n"),
@@ -180,8 +200,25 @@ fn channel_names(obs_sleepers: &[usize]) -> Vec<String> {
     n
 }
 
-/// Runs the model from its static equilibrium for `opts.duration_s`.
+/// Runs the model from its static equilibrium for `opts.duration_s`, keeping every recorded row.
 pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
+    let mut series = Series::default();
+    let summary = run_recording(model, opts, &mut series)?;
+    Ok(RunResult { summary, series })
+}
+
+/// Number of integration steps of a run.
+pub fn step_count(opts: &RunOptions) -> usize {
+    (opts.duration_s / opts.dt_s).round() as usize
+}
+
+/// [`run`] with each recorded row handed to `recorder` as it is produced; only the summary is kept,
+/// so memory does not grow with the run.
+pub fn run_recording(
+    model: &mut Model,
+    opts: &RunOptions,
+    recorder: &mut dyn Recorder,
+) -> Result<Summary> {
     let wall = Instant::now();
     let tp = model.cfg.track.clone();
     for &i in &opts.observe_sleepers {
@@ -210,20 +247,22 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
             dt_max_s: STABILITY_LIMIT / omega,
         });
     }
-    let steps = (opts.duration_s / opts.dt_s).round() as usize;
+    let steps = step_count(opts);
     let l = model.layout;
     let np = l.npos();
     let k = l.modes;
     let names = channel_names(&opts.observe_sleepers);
-    let mut series = Series::with_names(names, steps / opts.record_every.max(1) + 2);
+    recorder.start(&names, steps / opts.record_every.max(1) + 2)?;
+    let mut acc = SummaryAccumulator::new(model, &names, opts);
+    let mut row = vec![0.0; names.len()];
     let mut obs_shape = vec![0.0; k];
     model.fill_shape(opts.observe_x_m, &mut obs_shape);
     let lp = model.cfg.vehicle.half_primary_gauge_m;
     let mut y = init.y.clone();
     let mut rk = Rk4::new(y.len());
-    let record = |m: &Model, t: f64, y: &[f64], dy: &[f64], s: &mut Series| {
-        let mut c = s.columns.iter_mut();
-        let mut push = |v: f64| c.next().expect("channel count").push(v);
+    let record = |m: &Model, t: f64, y: &[f64], dy: &[f64], row: &mut [f64]| {
+        let mut c = row.iter_mut();
+        let mut push = |v: f64| *c.next().expect("channel count") = v;
         push(t);
         let (x, v) = y.split_at(np);
         let a = &dy[np..];
@@ -273,9 +312,13 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
         let rec = n % every == 0;
         rk.step(model, t, &mut y, opts.dt_s, |m, ys, dy| {
             if rec {
-                record(m, t, ys, dy, &mut series);
+                record(m, t, ys, dy, &mut row);
             }
         });
+        if rec {
+            acc.observe(&row);
+            recorder.row(&row)?;
+        }
         if !y[0].is_finite() || !y[l.q(0)].is_finite() {
             return Err(Error::NonFinite {
                 time_s: t + opts.dt_s,
@@ -285,18 +328,10 @@ pub fn run(model: &mut Model, opts: &RunOptions) -> Result<RunResult> {
     let t_end = steps as f64 * opts.dt_s;
     let mut dy = vec![0.0; y.len()];
     model.rhs(t_end, &y, &mut dy);
-    record(model, t_end, &y, &dy, &mut series);
-
-    let summary = summarise(
-        model,
-        &series,
-        &init,
-        omega,
-        opts,
-        steps,
-        wall.elapsed().as_secs_f64(),
-    );
-    Ok(RunResult { summary, series })
+    record(model, t_end, &y, &dy, &mut row);
+    acc.observe(&row);
+    recorder.row(&row)?;
+    Ok(acc.finish(model, &init, omega, steps, wall.elapsed().as_secs_f64()))
 }
 
 fn check_on_track(model: &Model, duration_s: f64) -> Result<()> {
@@ -316,10 +351,6 @@ fn check_on_track(model: &Model, duration_s: f64) -> Result<()> {
         }
     }
     Ok(())
-}
-
-fn peak_abs(v: &[f64]) -> f64 {
-    v.iter().fold(0.0_f64, |a, b| a.max(b.abs()))
 }
 
 /// Period (ms) of the strongest spectral line of `signal` between `f_lo` and `f_hi` Hz.
@@ -358,93 +389,165 @@ pub fn dominant_period_ms(
     1e3 / best_f
 }
 
-fn summarise(
-    model: &Model,
-    s: &Series,
-    init: &crate::coupled::statics::InitialState,
-    omega: f64,
-    opts: &RunOptions,
-    steps: usize,
-    wall: f64,
-) -> Summary {
-    let p0 = model.cfg.static_wheel_load_n;
-    let defective = model.cfg.reference_wheel;
-    let dname = WHEEL_NAMES[defective];
-    let t = s.col("t_s");
-    let force = s.col(&format!("contact_force_{dname}_n"));
-    let mut longest = 0usize;
-    let mut run = 0usize;
-    for &p in force {
-        run = if p <= 0.0 { run + 1 } else { 0 };
-        longest = longest.max(run);
-    }
-    let dt_rec = opts.dt_s * opts.record_every.max(1) as f64;
-    let peak_contact_force_n = WHEEL_NAMES
-        .iter()
-        .map(|w| {
-            (
-                w.to_string(),
-                peak_abs(s.col(&format!("contact_force_{w}_n"))),
-            )
-        })
-        .collect();
-    let static_acc = |w: &str| s.col(&format!("wheel_acc_{w}_m_s2"))[0];
-    let peak_wheel_accel_g = WHEEL_NAMES
-        .iter()
-        .map(|w| {
-            let a = s.col(&format!("wheel_acc_{w}_m_s2"));
-            let a0 = static_acc(w);
-            (
-                w.to_string(),
-                a.iter().fold(0.0_f64, |m, x| m.max((x - a0).abs())) / STANDARD_GRAVITY_M_S2,
-            )
-        })
-        .collect();
-    let wheel_velocity_change_m_s = WHEEL_NAMES
-        .iter()
-        .map(|w| {
-            let v = s.col(&format!("wheel_vel_{w}_m_s"));
-            let (lo, hi) = v
+/// Spectral window of the dominant period after the strike (s), and the closest spacing of the samples
+/// kept for it (s): every sample at dt >= 1 µs, so the window holds at most 30 001 of them.
+const PERIOD_WINDOW_S: f64 = 0.03;
+const PERIOD_SAMPLE_SPACING_S: f64 = 1e-6;
+
+/// The summary metrics, gathered row by row (running peaks, ranges and the loss-of-contact run), so a
+/// run needs none of its series to summarise it.
+struct SummaryAccumulator {
+    /// Column of each wheel's contact force, velocity and acceleration, and of the rail accelerations
+    /// at the observation point.
+    force: [usize; NWHEELS],
+    vel: [usize; NWHEELS],
+    acc: [usize; NWHEELS],
+    rail_acc: [usize; 2],
+    rail_under: usize,
+    defective: usize,
+    peak_force: [f64; NWHEELS],
+    static_acc: [f64; NWHEELS],
+    peak_acc_dev: [f64; NWHEELS],
+    vel_range: [(f64, f64); NWHEELS],
+    peak_rail_acc: [f64; 2],
+    static_rail_under_m: f64,
+    contact_run: usize,
+    longest_contact_loss: usize,
+    rows: usize,
+    strike_s: f64,
+    dt_s: f64,
+    dt_rec_s: f64,
+    /// Defective wheel's contact force in the spectral window: (t, P).
+    window: Vec<(f64, f64)>,
+}
+
+impl SummaryAccumulator {
+    fn new(model: &Model, names: &[String], opts: &RunOptions) -> Self {
+        let col = |n: String| {
+            names
                 .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x), hi.max(x))
-                });
-            (w.to_string(), hi - lo)
-        })
-        .collect();
-    let peak_rail_accel_g = ["L", "R"]
-        .iter()
-        .map(|r| {
-            (
-                r.to_string(),
-                peak_abs(s.col(&format!("rail_acc_obs_{r}_m_s2"))) / STANDARD_GRAVITY_M_S2,
-            )
-        })
-        .collect();
-    let strike = model.strike_time_s();
-    let w = defective / 2;
-    let lp = model.cfg.vehicle.half_primary_gauge_m;
-    let static_wheel =
-        init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
-    Summary {
-        impact_factor: peak_abs(force) / p0,
-        defective_wheel: dname.to_string(),
-        peak_contact_force_n,
-        peak_wheel_accel_g,
-        wheel_velocity_change_m_s,
-        peak_rail_accel_g,
-        loss_of_contact_ms: longest as f64 * dt_rec * 1e3,
-        dominant_period_ms: dominant_period_ms(t, force, strike, 0.03, 100.0, 3000.0),
-        static_wheel_deflection_mm: static_wheel * 1e3,
-        static_rail_deflection_mm: s.col(&format!("rail_disp_under_{dname}_m"))[0] * 1e3,
-        static_residual_n: init.static_residual_n,
-        highest_frequency_hz: omega / (2.0 * std::f64::consts::PI),
-        omega_dt: omega * opts.dt_s,
-        strike_time_s: strike,
-        dt_s: opts.dt_s,
-        modes: model.layout.modes,
-        rotation_modes: model.layout.rot,
-        steps,
-        wall_time_s: wall,
+                .position(|c| *c == n)
+                .unwrap_or_else(|| panic!("channel {n} is always recorded"))
+        };
+        let per_wheel = |prefix: &str, unit: &str| {
+            std::array::from_fn(|i| col(format!("{prefix}_{}_{unit}", WHEEL_NAMES[i])))
+        };
+        let defective = model.cfg.reference_wheel;
+        let dt_rec_s = opts.dt_s * opts.record_every.max(1) as f64;
+        let window_rows = (PERIOD_WINDOW_S / dt_rec_s.max(PERIOD_SAMPLE_SPACING_S)).ceil() as usize;
+        Self {
+            force: per_wheel("contact_force", "n"),
+            vel: per_wheel("wheel_vel", "m_s"),
+            acc: per_wheel("wheel_acc", "m_s2"),
+            rail_acc: [
+                col("rail_acc_obs_L_m_s2".into()),
+                col("rail_acc_obs_R_m_s2".into()),
+            ],
+            rail_under: col(format!("rail_disp_under_{}_m", WHEEL_NAMES[defective])),
+            defective,
+            peak_force: [0.0; NWHEELS],
+            static_acc: [0.0; NWHEELS],
+            peak_acc_dev: [0.0; NWHEELS],
+            vel_range: [(f64::INFINITY, f64::NEG_INFINITY); NWHEELS],
+            peak_rail_acc: [0.0; 2],
+            static_rail_under_m: 0.0,
+            contact_run: 0,
+            longest_contact_loss: 0,
+            rows: 0,
+            strike_s: model.strike_time_s(),
+            dt_s: opts.dt_s,
+            dt_rec_s,
+            window: Vec::with_capacity(window_rows + 2),
+        }
+    }
+
+    /// Takes one recorded row into the running metrics (no allocation: the window is preallocated).
+    fn observe(&mut self, row: &[f64]) {
+        if self.rows == 0 {
+            self.static_acc = self.acc.map(|c| row[c]);
+            self.static_rail_under_m = row[self.rail_under];
+        }
+        self.rows += 1;
+        for i in 0..NWHEELS {
+            self.peak_force[i] = self.peak_force[i].max(row[self.force[i]].abs());
+            let dev = (row[self.acc[i]] - self.static_acc[i]).abs();
+            self.peak_acc_dev[i] = self.peak_acc_dev[i].max(dev);
+            let (lo, hi) = self.vel_range[i];
+            let v = row[self.vel[i]];
+            self.vel_range[i] = (lo.min(v), hi.max(v));
+        }
+        for r in 0..2 {
+            self.peak_rail_acc[r] = self.peak_rail_acc[r].max(row[self.rail_acc[r]].abs());
+        }
+        let (t, p) = (row[0], row[self.force[self.defective]]);
+        self.contact_run = if p <= 0.0 { self.contact_run + 1 } else { 0 };
+        self.longest_contact_loss = self.longest_contact_loss.max(self.contact_run);
+        let spaced = self
+            .window
+            .last()
+            .is_none_or(|&(tl, _)| t - tl >= PERIOD_SAMPLE_SPACING_S * (1.0 - 1e-9));
+        if t >= self.strike_s
+            && t <= self.strike_s + PERIOD_WINDOW_S
+            && spaced
+            && self.window.len() < self.window.capacity()
+        {
+            self.window.push((t, p));
+        }
+    }
+
+    fn finish(
+        self,
+        model: &Model,
+        init: &crate::coupled::statics::InitialState,
+        omega: f64,
+        steps: usize,
+        wall: f64,
+    ) -> Summary {
+        let by_wheel = |v: [f64; NWHEELS]| -> BTreeMap<String, f64> {
+            WHEEL_NAMES
+                .iter()
+                .zip(v)
+                .map(|(w, x)| (w.to_string(), x))
+                .collect()
+        };
+        let defective = self.defective;
+        let dname = WHEEL_NAMES[defective];
+        let (t, force): (Vec<f64>, Vec<f64>) = self.window.iter().copied().unzip();
+        let w = defective / 2;
+        let lp = model.cfg.vehicle.half_primary_gauge_m;
+        let static_wheel =
+            init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
+        Summary {
+            impact_factor: self.peak_force[defective] / model.cfg.static_wheel_load_n,
+            defective_wheel: dname.to_string(),
+            peak_contact_force_n: by_wheel(self.peak_force),
+            peak_wheel_accel_g: by_wheel(self.peak_acc_dev.map(|a| a / STANDARD_GRAVITY_M_S2)),
+            wheel_velocity_change_m_s: by_wheel(self.vel_range.map(|(lo, hi)| hi - lo)),
+            peak_rail_accel_g: ["L", "R"]
+                .iter()
+                .zip(self.peak_rail_acc)
+                .map(|(r, a)| (r.to_string(), a / STANDARD_GRAVITY_M_S2))
+                .collect(),
+            loss_of_contact_ms: self.longest_contact_loss as f64 * self.dt_rec_s * 1e3,
+            dominant_period_ms: dominant_period_ms(
+                &t,
+                &force,
+                self.strike_s,
+                PERIOD_WINDOW_S,
+                100.0,
+                3000.0,
+            ),
+            static_wheel_deflection_mm: static_wheel * 1e3,
+            static_rail_deflection_mm: self.static_rail_under_m * 1e3,
+            static_residual_n: init.static_residual_n,
+            highest_frequency_hz: omega / (2.0 * std::f64::consts::PI),
+            omega_dt: omega * self.dt_s,
+            strike_time_s: self.strike_s,
+            dt_s: self.dt_s,
+            modes: model.layout.modes,
+            rotation_modes: model.layout.rot,
+            steps,
+            wall_time_s: wall,
+        }
     }
 }

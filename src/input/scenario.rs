@@ -139,6 +139,9 @@ fn one() -> usize {
     1
 }
 
+/// Most integration steps a run may take (about two days at 19 µs per step): a bound on every loop.
+pub const MAX_STEPS: f64 = 1e10;
+
 fn with_overrides<T: Serialize + for<'de> Deserialize<'de>>(
     spec: &PresetOr,
     field: &str,
@@ -298,6 +301,25 @@ impl Scenario {
             Some(d) => positive("duration_s", d)?,
             None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
         };
+        let strike_s = lead_in_m / speed_m_s;
+        if !flats.is_empty() && duration_s <= strike_s {
+            return Err(InputError::Invalid {
+                field: "duration_s".into(),
+                reason: format!(
+                    "{duration_s} s ends before the first strike at {strike_s:.4} s (lead_in_m = {lead_in_m} m at speed_kmh = {}): give a longer duration_s or a shorter lead_in_m",
+                    self.speed_kmh
+                ),
+            });
+        }
+        let steps = duration_s / dt_s;
+        if steps > MAX_STEPS {
+            return Err(InputError::Invalid {
+                field: "duration_s".into(),
+                reason: format!(
+                    "{duration_s} s at dt_s = {dt_s:e} s is {steps:.3e} steps, more than the {MAX_STEPS:e} a run may take"
+                ),
+            });
+        }
         for &s in &self.observe_sleepers {
             if s == 0 || s > track.sleepers {
                 return Err(InputError::Invalid {

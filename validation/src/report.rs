@@ -73,11 +73,31 @@ fn indicator_section() -> Result<String> {
     Ok(md)
 }
 
+/// Progress callback of the report: called once per finished unit of work (a case, a figure's run).
+pub type Tick<'a> = &'a (dyn Fn() + Sync);
+
+/// Fig 4.2's speeds (km/h) and the convergence figure's modes per rail.
+const FIG42_SPEEDS_KMH: [f64; 7] = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0];
+const CONVERGENCE_MODES: [usize; 5] = [100, 200, 400, 800, 1600];
+
+/// Number of [`Tick`]s of [`write`]: one per case and one per run of the two figures.
+pub fn progress_steps() -> usize {
+    cases::registry().len() + 2 * FIG42_SPEEDS_KMH.len() + CONVERGENCE_MODES.len()
+}
+
 /// Evaluates every case (thesis and converged settings), in parallel.
 pub fn evaluate_all() -> Result<Vec<(&'static str, Evaluation)>> {
+    evaluate_all_ticking(&|| {})
+}
+
+fn evaluate_all_ticking(tick: Tick) -> Result<Vec<(&'static str, Evaluation)>> {
     let all = cases::registry();
     all.par_iter()
-        .map(|c| Ok((c.name, cases::evaluate(c, true)?)))
+        .map(|c| {
+            let e = cases::evaluate(c, true)?;
+            tick();
+            Ok((c.name, e))
+        })
         .collect()
 }
 
@@ -189,8 +209,8 @@ pub fn history_csv(r: &RunResult, step_ms: f64) -> String {
 
 /// Fig 4.2 style: peak impact factor vs speed, linear and nonlinear supports (Sun–Dhanasekar case,
 /// thesis settings). Returns the markdown paragraph.
-fn fig42(dir: &Path) -> Result<String> {
-    let speeds: Vec<f64> = (1..=7).map(|i| 20.0 * i as f64).collect();
+fn fig42(dir: &Path, tick: Tick) -> Result<String> {
+    let speeds = FIG42_SPEEDS_KMH.to_vec();
     let mut jobs = Vec::new();
     for law in [Law::Linear, Law::Nonlinear] {
         for &v in &speeds {
@@ -204,7 +224,9 @@ fn fig42(dir: &Path) -> Result<String> {
             sc.speed_kmh = v;
             sc.duration_s = None;
             let (cfg, opts) = sc.build()?;
-            Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
+            let impact_factor = run(&mut Model::new(cfg), &opts)?.summary.impact_factor;
+            tick();
+            Ok(impact_factor)
         })
         .collect::<Result<_>>()?;
     let (lin, non) = ifs.split_at(speeds.len());
@@ -233,8 +255,8 @@ fn fig42(dir: &Path) -> Result<String> {
 }
 
 /// Impact factor vs deflection modes per rail (Sun–Dhanasekar nonlinear, G as printed).
-fn convergence_plot(dir: &Path) -> Result<String> {
-    let modes = [100usize, 200, 400, 800, 1600];
+fn convergence_plot(dir: &Path, tick: Tick) -> Result<String> {
+    let modes = CONVERGENCE_MODES;
     let base = cases::simulation_scenario("sun-dhanasekar/nonlinear")?;
     let ifs: Vec<f64> = modes
         .par_iter()
@@ -243,7 +265,9 @@ fn convergence_plot(dir: &Path) -> Result<String> {
             sc.settings = Settings::Converged;
             sc.modes = Some(m);
             let (cfg, opts) = sc.build()?;
-            Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
+            let impact_factor = run(&mut Model::new(cfg), &opts)?.summary.impact_factor;
+            tick();
+            Ok(impact_factor)
         })
         .collect::<Result<_>>()?;
     let x: Vec<f64> = modes.iter().map(|&m| m as f64).collect();
@@ -266,12 +290,20 @@ fn convergence_plot(dir: &Path) -> Result<String> {
 }
 
 /// Builds the report from fresh evaluations; SVGs go to `dir/report/` when `dir` is given.
-pub fn build(svg_dir: Option<&Path>) -> Result<String> {
-    build_from(&evaluate_all()?, svg_dir)
+pub fn build(svg_dir: Option<&Path>, tick: Tick) -> Result<String> {
+    build_ticking(&evaluate_all_ticking(tick)?, svg_dir, tick)
 }
 
 /// Builds the report from `evals` (every registered case, in registry order).
 pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) -> Result<String> {
+    build_ticking(evals, svg_dir, &|| {})
+}
+
+fn build_ticking(
+    evals: &[(&'static str, Evaluation)],
+    svg_dir: Option<&Path>,
+    tick: Tick,
+) -> Result<String> {
     let tmp = std::env::temp_dir().join(format!("railfmu-report-{}", std::process::id()));
     let dir = svg_dir.map(|d| d.join("report")).unwrap_or(tmp);
     std::fs::create_dir_all(&dir).map_err(|source| railfmu::Error::Io {
@@ -317,9 +349,9 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
     let _ = writeln!(
         md,
         "## Fig 4.2: speed sweep\n\n![speed sweep](report/fig4_2_speed_sweep.svg)\n\n{}",
-        fig42(&dir)?
+        fig42(&dir, tick)?
     );
-    let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir)?);
+    let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir, tick)?);
     md.push_str(&indicator_section()?);
     let _ = writeln!(md, "## Newton–Clark and Sun–Dhanasekar\n");
     let _ = writeln!(
@@ -338,10 +370,10 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
     Ok(md)
 }
 
-/// Writes the report to `path` with its SVGs beside it.
-pub fn write(path: &Path) -> Result<()> {
+/// Writes the report to `path` with its SVGs beside it, calling `tick` [`progress_steps`] times.
+pub fn write(path: &Path, tick: Tick) -> Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
-    let md = build(Some(dir))?;
+    let md = build(Some(dir), tick)?;
     std::fs::write(path, md).map_err(|source| railfmu::Error::Io {
         context: format!("writing {}", path.display()),
         source,

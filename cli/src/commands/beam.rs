@@ -3,38 +3,36 @@ use super::{create_dir, write};
 use clap::{Args, Subcommand};
 use railfmu::beam::modal::{Mover, Traverse};
 use railfmu::beam::{dmf, static_maxima, BeamParams, SteadyState};
-use railfmu::error::Result;
+use railfmu::error::{non_negative, positive, Result};
 use railfmu::input::units::{kmh_to_m_s, m_s_to_kmh};
 use serde_json::json;
 use std::path::PathBuf;
-use validation::plot::lines;
+use validation::plot::{lines, plot, Curve, Style};
 
 #[derive(Args)]
 pub struct Foundation {
     /// One-parameter Winkler foundation (k₁ = 0) instead of Table 2.1's Pasternak.
     #[arg(long)]
     winkler: bool,
-    /// Scale the foundation modulus k_f.
+    /// Scale the foundation modulus k_f of Table 2.1 (> 0).
     #[arg(long, default_value_t = 1.0)]
     kf_scale: f64,
-    /// Scale the shear parameter k₁.
+    /// Scale the shear parameter k₁ of Table 2.1 (>= 0).
     #[arg(long, default_value_t = 1.0)]
     k1_scale: f64,
 }
 
 impl Foundation {
-    fn beam(&self) -> BeamParams {
+    fn beam(&self) -> Result<BeamParams> {
+        positive("--kf-scale", self.kf_scale)?;
+        non_negative("--k1-scale", self.k1_scale)?;
         let b = BeamParams::table_2_1();
         let b = BeamParams {
             foundation_n_m2: self.kf_scale * b.foundation_n_m2,
             shear_n: self.k1_scale * b.shear_n,
             ..b
         };
-        if self.winkler {
-            b.winkler()
-        } else {
-            b
-        }
+        Ok(if self.winkler { b.winkler() } else { b })
     }
 }
 
@@ -42,14 +40,15 @@ impl Foundation {
 pub enum Beam {
     /// Infinite beam, steady state under a moving load (exact, eq. 2.40): DMFs, and curves with --out.
     Load {
-        /// v / v_cr.
+        /// Load speed over the critical speed, v / v_cr (>= 0).
         #[arg(long)]
         speed_ratio: f64,
-        /// c / c_cr with c_cr = 2√(ρ k_f).
+        /// Damping c / c_cr with c_cr = 2√(ρ k_f) (>= 0).
         #[arg(long, default_value_t = 0.0)]
         damping_ratio: f64,
         #[command(flatten)]
         foundation: Foundation,
+        /// JSON instead of one line per number.
         #[arg(long)]
         json: bool,
         /// Write curves.csv and SVG plots of w/w_st, M/M_st, T/T_st vs ξλ here.
@@ -58,16 +57,21 @@ pub enum Beam {
     },
     /// Finite simply supported beam (modal, eq. 2.66–2.72): moving mass vs moving load.
     Mass {
+        /// Speed of the load or mass (km/h, > 0).
         #[arg(long)]
         speed_kmh: f64,
+        /// Span of the simply supported beam (m, > 0).
         #[arg(long, default_value_t = 60.0)]
         length_m: f64,
+        /// Modes of the modal expansion (>= 1).
         #[arg(long, default_value_t = 60)]
         modes: usize,
+        /// Damping c / c_cr (>= 0).
         #[arg(long, default_value_t = 0.0005)]
         damping_ratio: f64,
         #[command(flatten)]
         foundation: Foundation,
+        /// JSON instead of one line per number.
         #[arg(long)]
         json: bool,
         /// Write history.csv and SVG plots here.
@@ -76,7 +80,8 @@ pub enum Beam {
     },
     /// DMF curves vs v/v_cr for several damping ratios (Figs 2.16–2.19): dmf.csv and SVGs in DIR.
     Dmf {
-        #[arg(long, default_value = "out")]
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
         #[command(flatten)]
         foundation: Foundation,
@@ -92,9 +97,9 @@ pub fn run(cmd: &Beam) -> Result<()> {
             json,
             out,
         } => load(
-            foundation.beam(),
-            *speed_ratio,
-            *damping_ratio,
+            foundation.beam()?,
+            non_negative("--speed-ratio", *speed_ratio)?,
+            non_negative("--damping-ratio", *damping_ratio)?,
             *json,
             out.as_ref(),
         ),
@@ -107,15 +112,15 @@ pub fn run(cmd: &Beam) -> Result<()> {
             json,
             out,
         } => mass(
-            foundation.beam(),
-            *speed_kmh,
-            *length_m,
-            *modes,
-            *damping_ratio,
+            foundation.beam()?,
+            positive("--speed-kmh", *speed_kmh)?,
+            positive("--length-m", *length_m)?,
+            super::at_least_one("--modes", *modes)?,
+            non_negative("--damping-ratio", *damping_ratio)?,
             *json,
             out.as_ref(),
         ),
-        Beam::Dmf { out, foundation } => dmf_curves(foundation.beam(), out),
+        Beam::Dmf { out, foundation } => dmf_curves(foundation.beam()?, out),
     }
 }
 
@@ -198,11 +203,22 @@ fn mass(
         ..base
     }
     .run(2000)?;
+    let x: Vec<f64> = load.history.iter().map(|h| h[1]).collect();
+    let steady = |r: &railfmu::beam::modal::TraverseResult, i: usize, st: f64| {
+        steady_level(
+            &x,
+            &r.history.iter().map(|h| h[i] / st).collect::<Vec<_>>(),
+            l,
+        )
+    };
     let summary = json!({
         "speed_kmh": v_kmh, "speed_ratio": kmh_to_m_s(v_kmh) / b.critical_speed_m_s(), "v_cr_kmh": m_s_to_kmh(b.critical_speed_m_s()),
         "length_m": l, "modes": modes,
-        "load": {"max_deflection_normalised": load.max_deflection_under_m / w_st, "max_moment_normalised": load.max_moment_under_n_m / m_st},
-        "mass": {"max_deflection_normalised": mass.max_deflection_under_m / w_st, "max_moment_normalised": mass.max_moment_under_n_m / m_st},
+        "load": {"max_deflection_normalised": load.max_deflection_under_m / w_st, "max_moment_normalised": load.max_moment_under_n_m / m_st,
+                 "steady_deflection_normalised": steady(&load, 2, w_st), "steady_moment_normalised": steady(&load, 3, m_st)},
+        "mass": {"max_deflection_normalised": mass.max_deflection_under_m / w_st, "max_moment_normalised": mass.max_moment_under_n_m / m_st,
+                 "steady_deflection_normalised": steady(&mass, 2, w_st), "steady_moment_normalised": steady(&mass, 3, m_st)},
+        "note": "max_* include the start-up transient: the mass enters the span at rest, so it oscillates about its steady level (steady_*: mean over the middle half of the span)",
     });
     if let Some(dir) = out {
         create_dir(dir)?;
@@ -222,23 +238,26 @@ fn mass(
         let x: Vec<f64> = load.history.iter().map(|h| h[1]).collect();
         for (i, name) in [(2, "deflection"), (3, "moment")] {
             let st = if i == 2 { w_st } else { m_st };
-            let ys = vec![
-                (
-                    "moving load",
-                    load.history.iter().map(|h| h[i] / st).collect(),
-                ),
-                (
-                    "moving mass",
-                    mass.history.iter().map(|h| h[i] / st).collect(),
-                ),
+            let load_y: Vec<f64> = load.history.iter().map(|h| h[i] / st).collect();
+            let mass_y: Vec<f64> = mass.history.iter().map(|h| h[i] / st).collect();
+            let steady = steady_level(&x, &mass_y, l);
+            let curves = [
+                Curve::line("moving load", &x, load_y, 0),
+                Curve::line("moving mass", &x, mass_y, 1),
+                Curve {
+                    label: Some(format!("moving mass, steady level {steady:.3}")),
+                    x: vec![x[0], x[x.len() - 1]],
+                    y: vec![steady; 2],
+                    style: Style::Dashed,
+                    colour: 6,
+                },
             ];
-            lines(
+            plot(
                 &dir.join(format!("{name}.svg")),
-                &format!("{v_kmh} km/h, l = {l} m, {modes} modes"),
+                &format!("{v_kmh} km/h, l = {l} m, {modes} modes, ζ = {z}: the mass enters at rest and oscillates about its steady level"),
                 "load position (m)",
                 &format!("{name} under the load / static"),
-                &x,
-                &ys,
+                &curves,
             )?;
         }
     }
@@ -303,6 +322,18 @@ fn dmf_curves(b: BeamParams, dir: &PathBuf) -> Result<()> {
     }
     eprintln!("DMF curves written to {}", dir.display());
     Ok(())
+}
+
+/// Mean of `y` over the middle half of the span (the load between l/4 and 3l/4): the level the
+/// response oscillates about once the entry at x = 0 is far behind.
+fn steady_level(x: &[f64], y: &[f64], l: f64) -> f64 {
+    let mid: Vec<f64> = x
+        .iter()
+        .zip(y)
+        .filter(|(x, _)| (0.25 * l..=0.75 * l).contains(*x))
+        .map(|(_, y)| *y)
+        .collect();
+    mid.iter().sum::<f64>() / mid.len().max(1) as f64
 }
 
 fn print_summary(v: &serde_json::Value, as_json: bool) {

@@ -1,37 +1,59 @@
 //! `railfmu cosim`: coupling error of the partitioned vehicle/track run against the monolithic one.
+use super::{Done, Outcome};
 use clap::Args;
 use railfmu::coupled::cosim::{run_partitioned, Scheme};
 use railfmu::coupled::model::{Model, ModelConfig};
 use railfmu::coupled::simulate::{self, RunOptions};
-use railfmu::error::Result;
+use railfmu::error::{positive, Result};
 use rayon::prelude::*;
 use validation::cases;
 
 #[derive(Args)]
 pub struct Cosim {
-    /// A built-in simulation case.
+    /// A built-in simulation case (`railfmu validate` lists them; `railfmu scenario CASE` prints one).
     #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
     case: String,
-    /// Communication steps (s).
-    #[arg(long, value_delimiter = ',', default_value = "1e-5,2e-5,4.615e-5,1e-4")]
+    /// Communication steps (s), comma-separated, each > 0 and at most the run's duration.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "1e-5,2e-5,4.615e-5,1e-4",
+        allow_hyphen_values = true
+    )]
     steps: Vec<f64>,
 }
 
-pub fn run(c: &Cosim) -> Result<()> {
+pub fn run(c: &Cosim) -> Outcome {
     let (cfg, opts) = cases::simulation_scenario(&c.case)?.build()?;
+    for &h in &c.steps {
+        positive("--steps", h)?;
+        if h > opts.duration_s {
+            return Err(railfmu::InputError::Invalid {
+                field: "--steps".into(),
+                reason: format!("{h} s is longer than the run ({} s)", opts.duration_s),
+            }
+            .into());
+        }
+    }
     println!(
         "case {} (thesis settings; errors against the monolithic run at the same internal step)\n",
         c.case
     );
-    print!("{}", error_table(&cfg, &opts, &c.steps)?);
-    Ok(())
+    let (table, failed) = error_table(&cfg, &opts, &c.steps)?;
+    print!("{table}");
+    Ok(Done::failures(
+        failed,
+        2 * c.steps.len(),
+        "partitioned runs",
+    ))
 }
 
 /// Coupling error table: impact factor and peak wheel acceleration of the defective wheel, partitioned
-/// against monolithic at the same internal step, for each communication step and scheme (markdown).
-pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Result<String> {
+/// against monolithic at the same internal step, for each communication step and scheme (markdown),
+/// and the number of partitioned runs that failed (their cells carry the error).
+pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Result<(String, usize)> {
     let wheel = railfmu::vehicle::WHEEL_NAMES[cfg.reference_wheel];
-    let rows: Vec<String> = steps
+    let rows: Vec<(String, usize)> = steps
         .par_iter()
         .map(|&h| {
             let sub = (h / opts.dt_s - 1e-9).ceil().max(1.0);
@@ -43,6 +65,7 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
             let mono = simulate::run(&mut Model::new(cfg.clone()), &o)?.summary;
             let (mi, ma) = (mono.impact_factor, mono.peak_wheel_accel_g[wheel]);
             let mut line = format!("| {h:.3e} | {:.3e} | {mi:.4} | {ma:.2} |", h / sub);
+            let mut failed = 0;
             for scheme in [Scheme::ZeroOrderHold, Scheme::ExtrapolatedAverage] {
                 match run_partitioned(cfg.clone(), opts, h, scheme) {
                     Ok(r) => {
@@ -53,16 +76,21 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
                             100.0 * (r.peak_wheel_accel_g[i] / ma - 1.0)
                         );
                     }
-                    Err(e) => line += &format!(" {e} | |"),
+                    Err(e) => {
+                        failed += 1;
+                        line += &format!(" {e} | |");
+                    }
                 }
             }
-            Ok(line)
+            Ok((line, failed))
         })
         .collect::<Result<_>>()?;
     let mut out = String::from("| h (s) | internal dt (s) | monolithic IF | monolithic peak wheel accel (g) | hold: IF error % | hold: accel error % | extrapolated-average: IF error % | extrapolated-average: accel error % |\n|---|---|---|---|---|---|---|---|\n");
-    for r in rows {
+    let mut failed = 0;
+    for (r, f) in rows {
         out += &r;
         out.push('\n');
+        failed += f;
     }
-    Ok(out)
+    Ok((out, failed))
 }

@@ -1,55 +1,64 @@
 //! `railfmu indicator calibrate|fit|estimate`: the smart-wheelset flat-size indicator (thesis ch. 6).
-use super::{io, write};
+use super::{io, write, Done, Outcome};
 use clap::Subcommand;
-use railfmu::error::Result;
+use railfmu::error::{positive, Result};
 use railfmu::indicator::{
     read_sweep, removal_limit, Basis, Bound, ByLoad, Feature, Fit, Fits, LoadCase, FLAT_RANGE_MM,
     ROUND_TRIP_MIN_SPEED_KMH,
 };
 use serde_json::json;
 use std::path::{Path, PathBuf};
-use validation::plot::lines;
+use validation::plot::{plot, Curve, Style};
 
 #[derive(Subcommand)]
 pub enum Indicator {
     /// Run the calibration sweep (speed × flat length × load) in parallel: DIR/sweep.csv.
     Calibrate {
+        /// Sweep file (a scenario with a [grid]), e.g. validation/indicator/calibration.toml.
         sweep: PathBuf,
-        #[arg(long, default_value = "out")]
+        /// Output directory for sweep.csv.
+        #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
-        #[arg(long)]
+        /// Worker threads (default: all cores).
+        #[arg(long, value_name = "N")]
         jobs: Option<usize>,
     },
     /// Fit the compound polynomials to DIR/sweep.csv: DIR/fit.json and plots.
-    Fit { dir: PathBuf },
-    /// Flat length from a measured axle-box velocity change (default indicator) or peak acceleration.
+    Fit {
+        /// Directory holding sweep.csv from `indicator calibrate`; fit.json and the plots go there too.
+        dir: PathBuf,
+    },
+    /// Flat length from a measured axle-box velocity change or peak acceleration, with the alarm.
     Estimate {
-        /// Peak-to-peak axle-box vertical velocity across the strike (m/s): the accurate indicator.
+        /// Peak-to-peak axle-box vertical velocity across the strike (m/s, > 0): the recommended
+        /// indicator at full load.
         #[arg(long, required_unless_present = "accel_g", conflicts_with = "accel_g")]
         velocity_change_m_s: Option<f64>,
-        /// Peak axle-box acceleration (g): the thesis' indicator (ambiguous at full load, see README).
+        /// Peak axle-box acceleration (g, > 0): the thesis' indicator, recommended for the empty car.
         #[arg(long)]
         accel_g: Option<f64>,
+        /// Train speed (km/h, > 0).
         #[arg(long)]
         speed_kmh: f64,
-        /// `full` (103 kN) or `empty` (5 kN).
-        #[arg(long)]
+        /// Wheel load of the calibration: full (103 kN) or empty (5 kN).
+        #[arg(long, value_parser = ["full", "empty"])]
         load: String,
         /// A fit.json from `indicator fit` (default: the committed calibration).
-        #[arg(long)]
+        #[arg(long, value_name = "FILE")]
         fit: Option<PathBuf>,
-        /// Removal limit for the alarm: aar (50.8 mm), transport-canada (63.5 mm), swedish (40 mm).
-        #[arg(long, default_value = "aar")]
+        /// Removal limit for the alarm: AAR 50.8 mm, Transport Canada 63.5 mm, Swedish 40 mm.
+        #[arg(long, default_value = "aar", value_parser = ["aar", "transport-canada", "swedish"])]
         limit: String,
+        /// JSON instead of one line.
         #[arg(long)]
         json: bool,
     },
 }
 
-pub fn run(cmd: &Indicator) -> Result<()> {
+pub fn run(cmd: &Indicator) -> Outcome {
     match cmd {
-        Indicator::Calibrate { sweep, out, jobs } => crate::run_sweep(sweep, out, *jobs, None),
-        Indicator::Fit { dir } => fit(dir),
+        Indicator::Calibrate { sweep, out, jobs } => crate::sweep::run(sweep, out, *jobs, None),
+        Indicator::Fit { dir } => fit(dir).map(|()| Done::All),
         Indicator::Estimate {
             velocity_change_m_s,
             accel_g,
@@ -59,19 +68,25 @@ pub fn run(cmd: &Indicator) -> Result<()> {
             limit,
             json,
         } => {
+            // A sign error of a sensor must not read as a small flat: only positive magnitudes.
             let (feature, measured) = match (velocity_change_m_s, accel_g) {
-                (Some(d), _) => (Feature::VelocityChange, *d),
-                (None, a) => (Feature::PeakAccel, a.unwrap_or(f64::NAN)), // clap requires one of them
+                (Some(d), _) => (
+                    Feature::VelocityChange,
+                    positive("--velocity-change-m-s", *d)?,
+                ),
+                (None, Some(a)) => (Feature::PeakAccel, positive("--accel-g", *a)?),
+                (None, None) => unreachable!("clap requires one of them"),
             };
             estimate(
                 feature,
                 measured,
-                *speed_kmh,
+                positive("--speed-kmh", *speed_kmh)?,
                 load,
                 fit.as_deref(),
                 limit,
                 *json,
             )
+            .map(|()| Done::All)
         }
     }
 }
@@ -111,19 +126,26 @@ fn fit_feature(dir: &Path, feature: Feature) -> Result<ByLoad<Fit>> {
         lengths.sort_by(f64::total_cmp);
         lengths.dedup();
         let v: Vec<f64> = (0..=140).map(f64::from).collect();
-        let names: Vec<String> = lengths.iter().map(|l| format!("fit {l} mm")).collect();
-        let ys: Vec<(&str, Vec<f64>)> = names
-            .iter()
-            .zip(&lengths)
-            .map(|(n, &l)| {
-                (
-                    n.as_str(),
-                    v.iter()
-                        .map(|&v| f.value_in(Basis::ThesisMonomials, v, l))
-                        .collect(),
-                )
-            })
-            .collect();
+        let mut curves = Vec::new();
+        for (i, &l) in lengths.iter().enumerate() {
+            let fitted = v
+                .iter()
+                .map(|&v| f.value_in(Basis::ThesisMonomials, v, l))
+                .collect();
+            curves.push(Curve::line(&format!("{l} mm"), &v, fitted, i));
+            let (xs, ys): (Vec<f64>, Vec<f64>) = data
+                .iter()
+                .filter(|s| s.flat_length_mm == l)
+                .map(|s| (s.speed_kmh, s.value))
+                .unzip();
+            curves.push(Curve {
+                label: None,
+                x: xs,
+                y: ys,
+                style: Style::Points,
+                colour: i,
+            });
+        }
         let (file, label) = match feature {
             Feature::PeakAccel => (format!("fit_{name}.svg"), "peak axle-box acceleration (g)"),
             Feature::VelocityChange => (
@@ -131,13 +153,15 @@ fn fit_feature(dir: &Path, feature: Feature) -> Result<ByLoad<Fit>> {
                 "axle-box velocity change (m/s)",
             ),
         };
-        lines(
+        plot(
             &dir.join(file),
-            &format!("Indicator fit ({}), {name} load", feature.name()),
+            &format!(
+                "Indicator fit ({}), {name} load: lines fitted, dots simulated",
+                feature.name()
+            ),
             "v (km/h)",
             label,
-            &v,
-            &ys,
+            &curves,
         )?;
     }
     Ok(fits)

@@ -2,6 +2,7 @@
 use super::{io, write};
 use clap::Subcommand;
 use railfmu::error::{InputError, Result};
+use railfmu::input::units::STANDARD_GRAVITY_M_S2;
 use railfmu::mems::{MemsParams, MemsSensor};
 use std::path::PathBuf;
 
@@ -9,19 +10,29 @@ use std::path::PathBuf;
 pub enum Mems {
     /// The design calculation of sec. 7.4–7.6 (Table 7.3 inputs).
     Design {
+        /// JSON instead of one line per number.
         #[arg(long)]
         json: bool,
     },
-    /// Run the dynamic sensor on a CSV of `t_s,accel_m_s2` (header required); writes displacement,
-    /// capacitances and output voltage.
+    /// Run the dynamic sensor on a measured or simulated acceleration record; writes displacement,
+    /// capacitances and output voltage per sample.
     Respond {
-        #[arg(long)]
+        /// CSV with a header naming its units: `t_s,accel_m_s2` (SI), or `t_ms,accel_g` (converted);
+        /// one sample per line, times increasing. A file without a header is refused.
+        #[arg(long, value_name = "CSV")]
         input: PathBuf,
         /// Output CSV (default: stdout).
-        #[arg(long)]
+        #[arg(long, value_name = "CSV")]
         out: Option<PathBuf>,
     },
 }
+
+/// The accepted input headers and their factors to SI: (time column, s per unit; acceleration
+/// column, m/s² per unit).
+const HEADERS: [(&str, f64, &str, f64); 2] = [
+    ("t_s", 1.0, "accel_m_s2", 1.0),
+    ("t_ms", 1e-3, "accel_g", STANDARD_GRAVITY_M_S2),
+];
 
 pub fn run(cmd: &Mems) -> Result<()> {
     match cmd {
@@ -48,21 +59,57 @@ fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
         field: format!("{}:{line}", input.display()),
         reason,
     };
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines
+        .next()
+        .ok_or_else(|| bad(1, "the file is empty".into()))?;
+    let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+    let known = || {
+        HEADERS
+            .iter()
+            .map(|(t, _, a, _)| format!("`{t},{a}`"))
+            .collect::<Vec<_>>()
+            .join(" or ")
+    };
+    let &(_, t_scale, _, a_scale) = HEADERS
+        .iter()
+        .find(|(t, _, a, _)| cols.len() == 2 && cols[0] == *t && cols[1] == *a)
+        .ok_or_else(|| {
+            let reason = if cols.iter().all(|c| c.parse::<f64>().is_ok()) {
+                format!(
+                    "no header: the first line must name the columns and their units, {}",
+                    known()
+                )
+            } else {
+                format!("unknown header `{header}`: expected {}", known())
+            };
+            bad(1, reason)
+        })?;
     let mut samples = Vec::new();
-    for (n, line) in text.lines().enumerate().skip(1) {
-        if line.trim().is_empty() {
-            continue;
-        }
+    for (n, line) in lines {
         let f: Vec<&str> = line.split(',').collect();
-        if f.len() < 2 {
-            return Err(bad(n + 1, "expected `t_s,accel_m_s2`".into()).into());
+        if f.len() != 2 {
+            return Err(bad(
+                n + 1,
+                format!("expected two columns like the header `{header}`"),
+            )
+            .into());
         }
         let num = |s: &str| {
-            s.trim()
+            let v = s
+                .trim()
                 .parse::<f64>()
-                .map_err(|e| bad(n + 1, format!("`{s}`: {e}")))
+                .map_err(|e| bad(n + 1, format!("`{s}`: {e}")))?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(bad(n + 1, format!("`{s}` is not a finite number")))
+            }
         };
-        samples.push((num(f[0])?, num(f[1])?));
+        samples.push((t_scale * num(f[0])?, a_scale * num(f[1])?));
     }
     if samples.len() < 2 {
         return Err(bad(1, "need at least two samples".into()).into());
@@ -75,7 +122,7 @@ fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
             sensor.step(a, 1e-9)?
         } else {
             if t <= prev {
-                return Err(bad(i + 2, format!("time {t} does not increase")).into());
+                return Err(bad(i + 2, "time does not increase".into()).into());
             }
             let r = sensor.step(a, t - prev)?;
             prev = t;
