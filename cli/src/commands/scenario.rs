@@ -30,7 +30,7 @@ pub fn run(case: Option<&str>) -> Result<()> {
     println!(
         "# Built-in case `{name}` ({}), written out by `railfmu scenario {name}`.\n# Run it with `railfmu simulate FILE --out DIR`; the keys are described in README.md, \"Scenario file\".\n{}",
         c.source,
-        to_toml(&s)
+        to_toml(&s).trim_end()
     );
     Ok(())
 }

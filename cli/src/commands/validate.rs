@@ -112,7 +112,9 @@ fn status(s: Status) -> &'static str {
 }
 
 fn delta(r: &Row) -> String {
-    if r.delta_pct.is_finite() {
+    if r.delta_pct.abs() >= 1000.0 {
+        format!("{:+.0}", r.delta_pct)
+    } else if r.delta_pct.is_finite() {
         format!("{:+.1}", r.delta_pct)
     } else {
         "–".into()
@@ -122,6 +124,7 @@ fn delta(r: &Row) -> String {
 /// Table width: fits a 100-column terminal.
 const WIDTH: usize = 99;
 const QUANTITY: usize = 31;
+const NOTE_LINES: usize = 2;
 
 /// Words of `text` in lines of at most `width` characters (a longer word is cut).
 fn wrap(text: &str, width: usize) -> Vec<String> {
@@ -152,18 +155,30 @@ fn abbreviate(text: &str, width: usize) -> String {
     }
 }
 
+/// A note above the rows it applies to: at most [`NOTE_LINES`] wrapped lines, the last abbreviated.
+fn note_lines(note: &str) -> String {
+    let mut lines = wrap(note, WIDTH - 4);
+    if lines.len() > NOTE_LINES {
+        let rest = lines[NOTE_LINES - 1..].join(" ");
+        lines.truncate(NOTE_LINES - 1);
+        lines.push(abbreviate(&rest, WIDTH - 4));
+    }
+    lines.iter().map(|l| format!("  » {l}\n")).collect()
+}
+
 /// The 100-column table: rows grouped by case under a header naming the source; the quantity wraps
-/// in its column; a note shared by all of a case's rows is printed once under the header, other
-/// notes one line under their row, abbreviated (`--wide` prints them in full).
+/// in its column; each note is printed once above the consecutive rows it applies to, wrapped to
+/// [`NOTE_LINES`] lines (`--wide` prints everything in full).
 fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
     let mut out = format!(
-        "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
-        "quantity", "unit", "thesis", "ours", "converged", "Δ%", "±%", "status"
+        "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4}\n",
+        "", "", "thesis", "ours at", "ours at", "", "tol."
     );
     out += &format!(
-        "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4}\n",
-        "", "", "", "(thesis", "settings)", "", "tol."
+        "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
+        "quantity", "unit", "value", "thesis", "converged", "Δ%", "±%", "status"
     );
+    out += "  (ours at thesis / converged settings; Δ% of ours at thesis settings; » the rows' notes)\n";
     let mut i = 0;
     while i < rows.len() {
         let case = &rows[i].case;
@@ -175,15 +190,14 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
             .find(|(c, _)| c == case)
             .map_or("", |(_, s)| s);
         out += &format!("\n{}\n", abbreviate(&format!("{case} · {source}"), WIDTH));
-        let shared = group.iter().all(|r| r.note == group[0].note);
-        if shared && !group[0].note.is_empty() {
-            for l in wrap(&group[0].note, WIDTH - 4) {
-                out += &format!("    {l}\n");
-            }
-        }
+        let mut note = "";
         for r in group {
+            if r.note != note && !r.note.is_empty() {
+                out += &note_lines(&r.note);
+            }
+            note = &r.note;
             let conv = r.ours_converged.map_or("–".into(), sig4);
-            let q = wrap(&r.quantity, QUANTITY);
+            let q = wrap(&r.quantity, QUANTITY - 1);
             out += &format!(
                 "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
                 q[0],
@@ -196,10 +210,7 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
                 status(r.status)
             );
             for l in &q[1..] {
-                out += &format!("  {l}\n");
-            }
-            if !shared && !r.note.is_empty() {
-                out += &format!("      {}\n", abbreviate(&r.note, WIDTH - 6));
+                out += &format!("    {l}\n");
             }
         }
     }
@@ -234,7 +245,7 @@ fn wide_table(rows: &[Row]) -> String {
 fn summary_line(rows: &[Row]) -> String {
     let n = |s: Status| rows.iter().filter(|r| r.status == s).count();
     format!(
-        "{} rows: {} reproduced, {} reproduced only at converged settings, {} not reproduced, {} without a thesis value",
+        "{} rows: {} reproduced, {} only at converged settings, {} not reproduced, {} no thesis value",
         rows.len(),
         n(Status::Reproduced),
         n(Status::ReproducedConverged),
