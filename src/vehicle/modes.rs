@@ -173,7 +173,49 @@ pub fn solve(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> Vec<Vehicl
         })
         .collect();
     modes.sort_by(|p, q| p.hz.total_cmp(&q.hz));
+    name_degenerate_pairs(&mut modes);
     modes
+}
+
+/// Relative frequency difference below which two modes are one degenerate pair.
+const DEGENERATE: f64 = 1e-6;
+
+/// The eigenvectors of a degenerate pair are any basis of its plane, so each alone can be dominated
+/// by either bogie: both modes are named from the pair's summed energy, e.g. "front and rear bogie
+/// pitch (degenerate pair)".
+fn name_degenerate_pairs(modes: &mut [VehicleMode]) {
+    for i in 1..modes.len() {
+        let (a, b) = (&modes[i - 1], &modes[i]);
+        if (b.hz - a.hz).abs() <= DEGENERATE * b.hz {
+            let mut sum = [0.0; NDOF];
+            for (d, s) in sum.iter_mut().enumerate() {
+                *s = 0.5 * (a.energy_share[d] + b.energy_share[d]);
+            }
+            let n = format!("{} (degenerate pair)", pair_name(&sum));
+            modes[i - 1].mode = n.clone();
+            modes[i].mode = n;
+        }
+    }
+}
+
+/// [`name`] of a degenerate pair's summed share: a bogie motion shared by both bogies (each at
+/// least a quarter of the largest share) names them both.
+fn pair_name(share: &[f64; NDOF]) -> String {
+    let d = (0..NDOF)
+        .max_by(|&a, &b| share[a].total_cmp(&share[b]))
+        .unwrap_or(0);
+    let motion = match d {
+        3 | 4 => Some(("bounce", 3)),
+        5 | 6 => Some(("pitch", 5)),
+        7 | 8 => Some(("roll", 7)),
+        _ => None,
+    };
+    match motion {
+        Some((m, first)) if share[first].min(share[first + 1]) >= 0.25 * share[d] => {
+            format!("front and rear bogie {m}")
+        }
+        _ => name(share),
+    }
 }
 
 /// Right eigenvector of `a` for eigenvalue `l` by two steps of shifted inverse iteration.

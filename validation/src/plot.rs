@@ -2,6 +2,7 @@
 //! the canvas, the Okabe–Ito colour-blind-safe palette, sample points and dashed reference lines.
 use plotters::prelude::*;
 use railfmu::error::{Error, Result};
+use railfmu::input::scenario::Scenario;
 use std::path::Path;
 
 /// Okabe & Ito (2008) colours, without their yellow (too faint on white): blue, vermillion, bluish
@@ -28,6 +29,8 @@ pub enum Style {
     Dashed,
     /// Markers only (measured or sampled points).
     Points,
+    /// A line through markers at the computed points.
+    LinePoints,
 }
 
 /// One curve of a plot; `label: None` leaves it out of the legend.
@@ -51,6 +54,27 @@ impl Curve {
             colour,
         }
     }
+}
+
+/// A scenario as a figure title names it: speed, load and flats.
+pub fn scenario_title(s: &Scenario) -> String {
+    let flat = |f: &railfmu::input::scenario::FlatSpec| {
+        let depth = f.depth_mm.map_or(String::new(), |d| format!(" × {d} mm"));
+        let phase = if f.phase_deg != 0.0 {
+            format!(" at {}°", f.phase_deg)
+        } else {
+            String::new()
+        };
+        format!("{} mm{depth} flat on {}{phase}", f.length_mm, f.wheel)
+    };
+    let flats = match s.flats.as_slice() {
+        [] => "no flat".to_string(),
+        fs => fs.iter().map(flat).collect::<Vec<_>>().join(", "),
+    };
+    format!(
+        "{} km/h, {} kN, {flats}",
+        s.speed_kmh, s.static_wheel_load_kn
+    )
 }
 
 /// Plots `ys` (label, values) against `x` into an SVG file.
@@ -168,6 +192,16 @@ pub fn plot(
             Style::Points => chart
                 .draw_series(pts.map(|p| Circle::new(p, 3, col.filled())))
                 .map(|_| ()),
+            Style::LinePoints => {
+                let line = chart
+                    .draw_series(LineSeries::new(pts.clone(), col.stroke_width(2)))
+                    .map(|_| ());
+                line.and_then(|()| {
+                    chart
+                        .draw_series(pts.map(|p| Circle::new(p, 4, col.filled())))
+                        .map(|_| ())
+                })
+            }
         }
         .map_err(|e| err(&e))?;
     }
@@ -192,6 +226,9 @@ pub fn plot(
             Style::Line => {
                 legend.draw(&PathElement::new(vec![(a, y), (b, y)], col.stroke_width(2)))
             }
+            Style::LinePoints => legend
+                .draw(&PathElement::new(vec![(a, y), (b, y)], col.stroke_width(2)))
+                .and_then(|_| legend.draw(&Circle::new(((a + b) / 2, y), 4, col.filled()))),
         }
         .map_err(|e| err(&e))?;
         for line in wrap(c.label.as_deref().unwrap_or(""), LEGEND_CHARS) {

@@ -3,7 +3,7 @@
 //! to 4 significant digits and no wall time appears, so a test can regenerate it and compare.
 use crate::cases::{self, Evaluation, Row, Status};
 use crate::evidence::COMMITTED_SWEEPS;
-use crate::plot::lines;
+use crate::plot::{lines, plot, Curve, Style};
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunResult};
 use railfmu::error::Result;
@@ -152,13 +152,24 @@ fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
         .collect();
     lines(
         &dir.join(&file),
-        &format!("{name}: contact force / static load"),
+        &format!(
+            "{name}: contact force / static load ({})",
+            crate::plot::scenario_title(&cases::simulation_scenario(name)?)
+        ),
         "t − t_strike (ms)",
         "P / P₀",
         &t,
         &ys,
     )?;
     Ok(file)
+}
+
+/// Computed points joined by a line, each marked.
+fn points(label: &str, x: &[f64], y: Vec<f64>, colour: usize) -> Curve {
+    Curve {
+        style: Style::LinePoints,
+        ..Curve::line(label, x, y, colour)
+    }
 }
 
 fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
@@ -230,15 +241,20 @@ fn fig42(dir: &Path, tick: Tick) -> Result<String> {
         })
         .collect::<Result<_>>()?;
     let (lin, non) = ifs.split_at(speeds.len());
-    lines(
+    let sd = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+    plot(
         &dir.join("fig4_2_speed_sweep.svg"),
-        "Impact factor vs speed (150 mm flat, thesis settings)",
+        &format!(
+            "Impact factor vs speed (Sun–Dhanasekar, {} kN, {} mm × {} mm flat on 1L, thesis settings)",
+            sd.static_wheel_load_kn,
+            sd.flats[0].length_mm,
+            sd.flats[0].depth_mm.unwrap_or(f64::NAN)
+        ),
         "v (km/h)",
         "P_max / P₀",
-        &speeds,
         &[
-            ("linear pad and ballast", lin.to_vec()),
-            ("nonlinear", non.to_vec()),
+            points("linear pad and ballast", &speeds, lin.to_vec(), 0),
+            points("nonlinear", &speeds, non.to_vec(), 1),
         ],
     )?;
     let higher = lin.iter().zip(non).filter(|(l, n)| l > n).count();
@@ -271,15 +287,25 @@ fn convergence_plot(dir: &Path, tick: Tick) -> Result<String> {
         })
         .collect::<Result<_>>()?;
     let x: Vec<f64> = modes.iter().map(|&m| m as f64).collect();
-    lines(
+    plot(
         &dir.join("convergence_modes.svg"),
-        "Sun–Dhanasekar nonlinear: impact factor vs modes per rail",
+        &format!(
+            "Sun–Dhanasekar nonlinear ({}): impact factor vs modes per rail",
+            crate::plot::scenario_title(&base)
+        ),
         "modes",
         "P_max / P₀",
-        &x,
         &[
-            ("dt 2e-5 s, rotation condensed above 5 kHz", ifs.clone()),
-            ("thesis 3.9", vec![3.9; x.len()]),
+            points(
+                "dt 2e-5 s, rotation condensed above 5 kHz",
+                &x,
+                ifs.clone(),
+                0,
+            ),
+            Curve {
+                style: Style::Dashed,
+                ..Curve::line("thesis 3.9", &x, vec![3.9; x.len()], 1)
+            },
         ],
     )?;
     let mut s = String::from("| modes per rail | impact factor |\n|---|---|\n");

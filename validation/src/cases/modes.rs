@@ -28,27 +28,77 @@ pub fn track() -> Case {
     }
 }
 
-/// Table 3.2: (natural Hz, damped Hz, dominant mode as printed).
-const TABLE_3_2: [(f64, f64, &str); 13] = [
-    (2.0308, 2.0301, "car body roll"),
-    (2.7544, 2.7528, "car body bounce"),
-    (4.7818, 4.7818, "car body pitch"),
-    (137.4785, 137.3983, "front bogie roll"),
-    (137.5231, 137.3984, "rear bogie roll"),
-    (156.1791, 155.7443, "front bogie bounce"),
-    (156.0906, 155.7442, "rear bogie bounce"),
-    (312.0656, 312.0656, "axle bounce (j = 1, 2)"),
-    (346.8085, 345.8302, "axle bounce (j = 3, 4)"),
-    (405.1506, 405.1506, "front bogie pitch"),
-    (405.1506, 405.1506, "rear bogie pitch"),
-    (407.6833, 407.6833, "axle roll (j = 1, 2)"),
-    (423.5512, 423.1655, "axle roll (j = 3, 4)"),
+/// Table 3.2: (natural Hz, damped Hz, dominant mode as printed, its damped-frequency row).
+const TABLE_3_2: [(f64, f64, &str, &str); 13] = [
+    (2.0308, 2.0301, "car body roll", "car body roll, damped"),
+    (2.7544, 2.7528, "car body bounce", "car body bounce, damped"),
+    (4.7818, 4.7818, "car body pitch", "car body pitch, damped"),
+    (
+        137.4785,
+        137.3983,
+        "front bogie roll",
+        "front bogie roll, damped",
+    ),
+    (
+        137.5231,
+        137.3984,
+        "rear bogie roll",
+        "rear bogie roll, damped",
+    ),
+    (
+        156.1791,
+        155.7443,
+        "front bogie bounce",
+        "front bogie bounce, damped",
+    ),
+    (
+        156.0906,
+        155.7442,
+        "rear bogie bounce",
+        "rear bogie bounce, damped",
+    ),
+    (
+        312.0656,
+        312.0656,
+        "axle bounce (j = 1, 2)",
+        "axle bounce (j = 1, 2), damped",
+    ),
+    (
+        346.8085,
+        345.8302,
+        "axle bounce (j = 3, 4)",
+        "axle bounce (j = 3, 4), damped",
+    ),
+    (
+        405.1506,
+        405.1506,
+        "front bogie pitch",
+        "front bogie pitch, damped",
+    ),
+    (
+        405.1506,
+        405.1506,
+        "rear bogie pitch",
+        "rear bogie pitch, damped",
+    ),
+    (
+        407.6833,
+        407.6833,
+        "axle roll (j = 1, 2)",
+        "axle roll (j = 1, 2), damped",
+    ),
+    (
+        423.5512,
+        423.1655,
+        "axle roll (j = 3, 4)",
+        "axle roll (j = 3, 4), damped",
+    ),
 ];
 
 fn table_3_2() -> Vec<Quantity> {
     const NOTE: &str = "Table 3.2; our mode nearest in natural frequency. Thesis settings = K_v, C_v as printed (sign-flipped); converged = consistent matrices (V9)";
     let mut q: Vec<Quantity> = Vec::new();
-    for (i, (hz, damped, name)) in TABLE_3_2.iter().enumerate() {
+    for (i, (hz, damped, name, damped_name)) in TABLE_3_2.iter().enumerate() {
         q.push(Quantity {
             name,
             unit: "Hz",
@@ -57,7 +107,7 @@ fn table_3_2() -> Vec<Quantity> {
             note: NOTE,
         });
         q.push(Quantity {
-            name: "  damped",
+            name: damped_name,
             unit: "Hz",
             thesis: *damped,
             read: Read::Value(2 * i + 1),
@@ -81,7 +131,7 @@ fn vehicle_table_3_2(settings: Settings) -> Result<Vec<f64>> {
     )?;
     Ok(TABLE_3_2
         .iter()
-        .flat_map(|(hz, _, _)| {
+        .flat_map(|(hz, _, _, _)| {
             let m = modes
                 .iter()
                 .min_by(|a, b| (a.hz - hz).abs().total_cmp(&(b.hz - hz).abs()))
