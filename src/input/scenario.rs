@@ -294,6 +294,16 @@ impl Scenario {
             Some(d) => positive("duration_s", d)?,
             None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
         };
+        let strike_s = lead_in_m / speed_m_s;
+        if !flats.is_empty() && duration_s <= strike_s {
+            return Err(InputError::Invalid {
+                field: "duration_s".into(),
+                reason: format!(
+                    "{duration_s} s ends before the first strike at {strike_s:.4} s (lead_in_m = {lead_in_m} m at speed_kmh = {}): give a longer duration_s or a shorter lead_in_m",
+                    self.speed_kmh
+                ),
+            });
+        }
         if let Some(&s) = self.observe_sleepers.iter().find(|&&s| s == 0) {
             return Err(InputError::Invalid {
                 field: "observe_sleepers".into(),
