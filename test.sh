@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
 # bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
-# workspace (release-mode test profile) and checks the FMUs with fmpy.
+# workspace (release-mode test profile), checks the FMUs with fmpy and fuzzes them (random FMI call sequences).
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
@@ -14,3 +14,4 @@ if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rus
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
 python3 fmu/tests/fmpy_check.py
+python3 fmu/tests/fuzz_fmi3.py 200       # >= 200 trials per FMU, each in its own process

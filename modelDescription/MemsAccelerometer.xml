@@ -45,7 +45,7 @@
     <Float64 name="output_v" valueReference="6" causality="output" variability="continuous" description="bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply" declaredType="Voltage"/>
     <Boolean name="on_stop" valueReference="7" causality="output" variability="discrete" description="proof mass on a mechanical stop"/>
     <Float64 name="speed_m_s" valueReference="8" causality="input" variability="continuous" description="vehicle speed, for the revolution window and the indicator" declaredType="Velocity" min="0.0" start="0.0"/>
-    <Float64 name="wheel_radius_m" valueReference="9" causality="parameter" variability="fixed" description="wheel radius: one revolution is 2 pi R / v" declaredType="Length" min="0.0" start="0.475"/>
+    <Float64 name="wheel_radius_m" valueReference="9" causality="parameter" variability="fixed" description="wheel radius: one revolution is 2 pi R / v" declaredType="Length" min="0.1" max="1.0" start="0.475"/>
     <Boolean name="full_load" valueReference="10" causality="parameter" variability="fixed" description="indicator calibration: full (103 kN) or empty (5 kN) car" start="true"/>
     <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)" min="0.0" start="50.8"/>
     <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"/>

@@ -53,10 +53,10 @@
   <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="2e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
-    <Float64 name="speed_m_s" valueReference="1" causality="parameter" variability="fixed" description="constant forward speed" declaredType="Velocity" min="0.0" start="27.77777777777778"/>
-    <Float64 name="static_wheel_load_n" valueReference="2" causality="parameter" variability="fixed" description="static wheel load; gravity on the vehicle masses is scaled to it" declaredType="Force" min="0.0" start="103000.0"/>
-    <Float64 name="modes" valueReference="3" causality="parameter" variability="fixed" description="deflection modes per rail (rounded)" min="1.0" start="100.0"/>
-    <Float64 name="internal_step_s" valueReference="4" causality="parameter" variability="fixed" description="internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps" declaredType="Time" min="0.0" start="4.615e-5"/>
+    <Float64 name="speed_m_s" valueReference="1" causality="parameter" variability="fixed" description="constant forward speed" declaredType="Velocity" min="0.0" max="100.0" start="27.77777777777778"/>
+    <Float64 name="static_wheel_load_n" valueReference="2" causality="parameter" variability="fixed" description="static wheel load; gravity on the vehicle masses is scaled to it" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="modes" valueReference="3" causality="parameter" variability="fixed" description="deflection modes per rail (rounded)" min="1.0" max="4000.0" start="100.0"/>
+    <Float64 name="internal_step_s" valueReference="4" causality="parameter" variability="fixed" description="internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps (at most 1e6); an unstable step is refused at initialization" declaredType="Time" min="1e-7" max="0.001" start="4.615e-5"/>
     <Boolean name="sun_dhanasekar_vehicle" valueReference="5" causality="parameter" variability="fixed" description="Table 4.1 vehicle instead of the freight car" start="false"/>
     <Boolean name="track_4_1" valueReference="6" causality="parameter" variability="fixed" description="Table 4.1 track instead of Table 4.3" start="false"/>
     <Boolean name="nonlinear_pad" valueReference="7" causality="parameter" variability="fixed" description="nonlinear railpad law (eq. 3.40-3.41)" start="true"/>

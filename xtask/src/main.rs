@@ -1,8 +1,11 @@
 //! `cargo xtask fmu [--update-xml]`: builds the FMU libraries in release mode and packages
-//! `target/fmu/<id>.fmu` (modelDescription.xml generated from the variable table,
-//! binaries/x86_64-linux/<id>.so, documentation/index.html; stored without compression). The committed
-//! `modelDescription/<id>.xml` must equal the generated one; `--update-xml` rewrites it after a change
-//! of the variable table (so CI, which never passes it, cannot silently refresh a stale file).
+//! `target/fmu/<id>.fmu`: modelDescription.xml generated from the variable table, a stripped copy
+//! of the library as binaries/x86_64-linux/<id>.so (the release build itself keeps its debug info),
+//! and `fmu/docs/<id>/` as documentation/ (entry point index.html; every link in its HTML must
+//! resolve to a file inside the archive). Stored without compression. The committed
+//! `modelDescription/<id>.xml` must equal the generated one; `--update-xml` rewrites it after a
+//! change of the variable table (so CI, which never passes it, cannot silently refresh a stale file).
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -11,7 +14,6 @@ struct Fmu {
     id: &'static str,
     package: &'static str,
     xml: fn() -> String,
-    doc: &'static str,
 }
 
 const FMUS: [Fmu; 3] = [
@@ -19,19 +21,16 @@ const FMUS: [Fmu; 3] = [
         id: "RailVehicle",
         package: "rail-vehicle-fmu",
         xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::Vehicle>,
-        doc: "The 17-DOF freight car (thesis 3.2) with its wheel flats. Inputs: contact force per wheel 1L..4R (N), held over each step (RailTrack's step-averaged force). Outputs: wheel position, contact-point displacement (wheel minus flat profile) and its rate, axle-box accelerations, body motions. Couple with RailTrack: z/zdot/x to RailTrack, contact_force back.",
     },
     Fmu {
         id: "RailTrack",
         package: "rail-track-fmu",
         xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::Track>,
-        doc: "Two Timoshenko rails on discrete pads, sleepers and ballast, with the nonlinear Hertz contact inside (thesis 3.3-3.5). Inputs per wheel: position, contact-point displacement and velocity; the FMU extrapolates the displacement with the velocity across each step and outputs the step-averaged contact force (second order; see validation/cosim.md). Unused wheels: wheel_active_* = false.",
     },
     Fmu {
-    id: "MemsAccelerometer",
-    package: "mems-accelerometer-fmu",
-    xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::mems::Mems>,
-    doc: "The capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7): a second-order proof mass with squeeze-film damping, discretised exactly for an input held over each communication step, with mechanical stops and output saturation. Input accel_m_s2; outputs displacement_m, c1_f, c2_f, output_v, on_stop.",
+        id: "MemsAccelerometer",
+        package: "mems-accelerometer-fmu",
+        xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::mems::Mems>,
     },
 ];
 
@@ -40,6 +39,95 @@ fn root() -> PathBuf {
         .parent()
         .expect("workspace root")
         .to_path_buf()
+}
+
+/// Every file under `dir`, keyed by its path relative to `dir` ('/'-separated).
+fn files_under(dir: &Path) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).map_err(|e| format!("{}: {e}", d.display()))? {
+            let p = e.map_err(|e| e.to_string())?.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).expect("under dir");
+                let key = rel
+                    .components()
+                    .map(|c| c.as_os_str().to_string_lossy())
+                    .collect::<Vec<_>>()
+                    .join("/");
+                out.insert(key, std::fs::read(&p).map_err(|e| e.to_string())?);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `href`/`src` targets in an HTML text.
+fn links(html: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for attr in ["href=", "src="] {
+        let mut rest = html;
+        while let Some(k) = rest.find(attr) {
+            rest = &rest[k + attr.len()..];
+            let Some(q) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') else {
+                continue;
+            };
+            if let Some(end) = rest[1..].find(q) {
+                out.push(rest[1..1 + end].to_string());
+            }
+        }
+    }
+    out
+}
+
+/// Links of the archive's HTML files that do not resolve to an archive entry: every link must be
+/// relative (no scheme, no leading '/') and, without its `#fragment`/`?query`, name an entry.
+fn broken_links(entries: &BTreeMap<String, Vec<u8>>) -> Vec<String> {
+    let mut broken = Vec::new();
+    for (name, data) in entries {
+        if !(name.ends_with(".html") || name.ends_with(".htm")) {
+            continue;
+        }
+        let dir: Vec<&str> = name.split('/').collect();
+        let dir = &dir[..dir.len() - 1];
+        for link in links(&String::from_utf8_lossy(data)) {
+            let target = link.split(['#', '?']).next().unwrap_or("");
+            if target.is_empty() && link.starts_with('#') {
+                continue;
+            }
+            let external = target.contains(':') || target.starts_with('/');
+            let mut path: Vec<&str> = dir.to_vec();
+            let mut escapes = false;
+            for part in target.split('/') {
+                match part {
+                    "" | "." => {}
+                    ".." => escapes |= path.pop().is_none(),
+                    p => path.push(p),
+                }
+            }
+            if external || escapes || !entries.contains_key(&path.join("/")) {
+                broken.push(format!("{name}: {link}"));
+            }
+        }
+    }
+    broken
+}
+
+/// A stripped copy of the release library (symbols and debug info removed; the exports stay).
+fn stripped(so: &Path, out: &Path) -> Result<Vec<u8>, String> {
+    let status = Command::new("strip")
+        .arg("--strip-all")
+        .arg("-o")
+        .arg(out)
+        .arg(so)
+        .status()
+        .map_err(|e| format!("strip (binutils) not runnable: {e}"))?;
+    if !status.success() {
+        return Err(format!("strip {} failed", so.display()));
+    }
+    std::fs::read(out).map_err(|e| format!("{}: {e}", out.display()))
 }
 
 fn package(f: &Fmu, target: &Path, update_xml: bool) -> Result<PathBuf, String> {
@@ -52,20 +140,36 @@ fn package(f: &Fmu, target: &Path, update_xml: bool) -> Result<PathBuf, String> 
     } else {
         railfmu_fmi3::xml::check_committed(&committed, &xml)?;
     }
+    let dir = target.join("fmu");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let so = target.join("release").join(format!("lib{}.so", f.id));
-    let bin = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let out = target.join("fmu").join(format!("{}.fmu", f.id));
-    std::fs::create_dir_all(out.parent().expect("dir")).map_err(|e| e.to_string())?;
+    let scratch = dir.join("stripped");
+    std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
+    let bin = stripped(&so, &scratch.join(format!("{}.so", f.id)))?;
+    let docs = root().join("fmu").join("docs").join(f.id);
+    let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)?
+        .into_iter()
+        .map(|(k, v)| (format!("documentation/{k}"), v))
+        .collect();
+    if !entries.contains_key("documentation/index.html") {
+        return Err(format!("{} has no index.html", docs.display()));
+    }
+    entries.insert("modelDescription.xml".into(), xml.into_bytes());
+    entries.insert(format!("binaries/x86_64-linux/{}.so", f.id), bin);
+    let broken = broken_links(&entries);
+    if !broken.is_empty() {
+        return Err(format!(
+            "documentation links that do not resolve inside the FMU: {}",
+            broken.join(", ")
+        ));
+    }
+    let out = dir.join(format!("{}.fmu", f.id));
     let mut z = zip::ZipWriter::new(std::fs::File::create(&out).map_err(|e| e.to_string())?);
     let opts =
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
-    let doc = format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{id}</title></head><body><h1>{id}</h1><p>{}</p><p>Generated by railfmu. See the project README and validation/REPORT.md.</p></body></html>\n", f.doc, id = f.id);
-    for (name, data) in [
-        ("modelDescription.xml", xml.as_bytes()),
-        (&*format!("binaries/x86_64-linux/{}.so", f.id), &bin),
-        ("documentation/index.html", doc.as_bytes()),
-    ] {
-        z.start_file(name, opts).map_err(|e| e.to_string())?;
+    for (name, data) in &entries {
+        z.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
         z.write_all(data).map_err(|e| e.to_string())?;
     }
     z.finish().map_err(|e| e.to_string())?;
@@ -106,4 +210,62 @@ fn main() -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn archive(files: &[(&str, &str)]) -> BTreeMap<String, Vec<u8>> {
+        files
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.as_bytes().to_vec()))
+            .collect()
+    }
+
+    #[test]
+    fn link_check_finds_what_is_not_in_the_archive() {
+        let a = archive(&[
+            ("modelDescription.xml", ""),
+            (
+                "documentation/index.html",
+                "<a href=\"contract.html#z\">z</a> <a href='../modelDescription.xml'>md</a> <a href=\"#top\">top</a> <img src=\"img/f.svg\">",
+            ),
+            ("documentation/contract.html", "<a href=\"index.html\">back</a>"),
+            ("documentation/img/f.svg", ""),
+        ]);
+        assert!(broken_links(&a).is_empty(), "{:?}", broken_links(&a));
+        let b = archive(&[(
+            "documentation/index.html",
+            "<a href=\"missing.html\">x</a><a href=\"https://fmi-standard.org\">y</a><a href=\"../../etc\">z</a><a href=\"/abs\">w</a>",
+        )]);
+        assert_eq!(broken_links(&b).len(), 4, "{:?}", broken_links(&b));
+    }
+
+    /// The committed documentation folders package with every link resolving (the archive also holds
+    /// modelDescription.xml and the binary, which the docs may link).
+    #[test]
+    fn every_fmu_documentation_folder_links_only_inside_the_fmu() {
+        for f in &FMUS {
+            let docs = root().join("fmu").join("docs").join(f.id);
+            let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)
+                .unwrap()
+                .into_iter()
+                .map(|(k, v)| (format!("documentation/{k}"), v))
+                .collect();
+            assert!(
+                entries.contains_key("documentation/index.html"),
+                "{}: index.html",
+                f.id
+            );
+            entries.insert("modelDescription.xml".into(), Vec::new());
+            entries.insert(format!("binaries/x86_64-linux/{}.so", f.id), Vec::new());
+            assert!(
+                broken_links(&entries).is_empty(),
+                "{}: {:?}",
+                f.id,
+                broken_links(&entries)
+            );
+        }
+    }
 }

@@ -749,14 +749,16 @@ pub unsafe fn set_boolean<M: Slave>(
     })
 }
 
+/// FNV-1a 64 of `bytes`.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ *b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
 /// Identifies an [`Saved`] of this model type (a pointer from another FMU is refused).
 fn tag<M: Slave>() -> u64 {
-    M::INFO
-        .instantiation_token
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
-            (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
-        })
+    fnv1a(M::INFO.instantiation_token.as_bytes())
 }
 
 /// A saved instance: the model, the time and the state-machine state.
@@ -785,11 +787,23 @@ impl<M: Slave> Saved<M> {
         self.model.save(&mut model);
         Writer(&mut out).u64(model.len() as u64);
         out.extend_from_slice(&model);
+        let sum = fnv1a(&out);
+        Writer(&mut out).u64(sum);
         out
     }
 
+    /// Reads a state from [`Saved::serialize`]: magic, token, checksum (FNV-1a 64 of all before it)
+    /// and lengths are checked before the model sees its bytes.
     fn deserialize(b: &[u8]) -> Result<Self, Error> {
-        let body = b
+        let (content, sum) = b
+            .split_last_chunk::<8>()
+            .ok_or_else(|| Error::State("too short".into()))?;
+        if fnv1a(content) != u64::from_le_bytes(*sum) {
+            return Err(Error::State(
+                "checksum mismatch (corrupted or truncated)".into(),
+            ));
+        }
+        let body = content
             .strip_prefix(MAGIC)
             .ok_or_else(|| Error::State("not a railfmu FMU state".into()))?;
         let mut r = Reader(body);

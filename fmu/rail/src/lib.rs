@@ -5,6 +5,7 @@
 use railfmu::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
 use railfmu::integrate::Rk4;
 use railfmu::model::{Drive, Model};
+use railfmu::simulate::{highest_omega, STABILITY_LIMIT};
 use railfmu::statics::initial_state;
 use railfmu::vehicle::{dof, side_sign, VehicleParams, NWHEELS, WHEEL_NAMES};
 use railfmu_fmi3::bytes::{Reader, Writer};
@@ -32,6 +33,16 @@ fn check_len(y: &[f64], m: &Model) -> Result<()> {
             y.len()
         )))
     }
+}
+
+/// The parameters a model is built from, as bytes: a model built in Initialization Mode (outputs read
+/// by the master) is kept by `fmi3ExitInitializationMode` while they are unchanged.
+fn init_key(p: &UnitParams, more: impl FnOnce(&mut Writer)) -> Vec<u8> {
+    let mut key = Vec::new();
+    let mut w = Writer(&mut key);
+    save_params(&mut w, p);
+    more(&mut w);
+    key
 }
 
 /// The shared parameters into an FMU state.
@@ -143,45 +154,57 @@ fn common_vars() -> Vec<Var> {
             None,
             "simulation time",
         ),
-        f64var(
-            "speed_m_s",
-            1,
-            Parameter,
-            Fixed,
-            "Velocity",
-            Some(d.speed_m_s),
-            Some(0.0),
-            "constant forward speed",
+        at_most(
+            f64var(
+                "speed_m_s",
+                1,
+                Parameter,
+                Fixed,
+                "Velocity",
+                Some(d.speed_m_s),
+                Some(0.0),
+                "constant forward speed",
+            ),
+            100.0,
         ),
-        f64var(
-            "static_wheel_load_n",
-            2,
-            Parameter,
-            Fixed,
-            "Force",
-            Some(d.static_wheel_load_n),
-            Some(0.0),
-            "static wheel load; gravity on the vehicle masses is scaled to it",
+        at_most(
+            f64var(
+                "static_wheel_load_n",
+                2,
+                Parameter,
+                Fixed,
+                "Force",
+                Some(d.static_wheel_load_n),
+                Some(0.0),
+                "static wheel load; gravity on the vehicle masses is scaled to it",
+            ),
+            1e6,
         ),
-        f64var(
-            "modes",
-            3,
-            Parameter,
-            Fixed,
-            "",
-            Some(d.modes),
-            Some(1.0),
-            "deflection modes per rail (rounded)",
+        at_most(
+            f64var(
+                "modes",
+                3,
+                Parameter,
+                Fixed,
+                "",
+                Some(d.modes),
+                Some(1.0),
+                "deflection modes per rail (rounded)",
+            ),
+            4000.0,
         ),
-        f64var(
-            "internal_step_s",
-            4,
-            Parameter,
-            Fixed,
-            "Time",
-            Some(d.internal_step_s),
-            Some(0.0),
-            "internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps",
+        at_most(
+            f64var(
+                "internal_step_s",
+                4,
+                Parameter,
+                Fixed,
+                "Time",
+                Some(d.internal_step_s),
+                Some(1e-7),
+                "internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps (at most 1e6); an unstable step is refused at initialization",
+            ),
+            1e-3,
         ),
         boolvar(
             "sun_dhanasekar_vehicle",
@@ -297,8 +320,45 @@ fn field_type(name: &str) -> &'static str {
 
 const VEHICLE_VR: u32 = 60;
 
-fn substeps(h: f64, dt: f64) -> usize {
-    (h / dt - 1e-9).ceil().max(1.0) as usize
+/// Most internal steps one `doStep` may take (bounds its work: about 46 s of simulated time at the
+/// default internal step); a longer communication step is refused.
+const MAX_SUBSTEPS: f64 = 1e6;
+
+/// Internal steps for a communication step `h` at internal step `dt`: ⌈h/dt⌉, at most
+/// [`MAX_SUBSTEPS`].
+fn substeps(h: f64, dt: f64) -> Result<usize> {
+    let n = (h / dt - 1e-9).ceil().max(1.0);
+    if n > MAX_SUBSTEPS {
+        return Err(Error::StepRefused(format!(
+            "a communication step of {h} s takes {n:.3e} internal steps of {dt} s (at most {MAX_SUBSTEPS:e}): use shorter steps"
+        )));
+    }
+    Ok(n as usize)
+}
+
+/// Refuses an internal step the model is unstable for (the CLI's check: RK4 at ω_max·dt below
+/// [`STABILITY_LIMIT`]), naming the largest stable step.
+fn check_stable(m: &mut Model, y: &[f64], dt: f64) -> Result<()> {
+    let omega = highest_omega(m, 0.0, y);
+    if omega * dt > STABILITY_LIMIT || !omega.is_finite() {
+        return Err(Error::invalid(
+            "internal_step_s",
+            format!(
+                "{dt:e} s is unstable for this configuration (highest frequency {:.0} Hz): use at most {:.3e} s or fewer modes",
+                omega / (2.0 * std::f64::consts::PI),
+                STABILITY_LIMIT / omega
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// `v` with an upper bound.
+fn at_most(mut v: Var, bound: f64) -> Var {
+    if let Kind::Float64 { max, .. } = &mut v.kind {
+        *max = Some(bound);
+    }
+    v
 }
 
 /// Body outputs of the vehicle, value references 240–248.
@@ -318,6 +378,8 @@ const BODY: [(&str, usize, &str); 9] = [
 #[derive(Clone)]
 pub struct Vehicle {
     p: UnitParams,
+    /// What the built model was built from (see [`init_key`]).
+    init_key: Vec<u8>,
     model: Option<Model>,
     y: Vec<f64>,
     rk: Option<Rk4>,
@@ -391,6 +453,7 @@ impl Slave for Vehicle {
         Self {
             force: [p.static_wheel_load_n; NWHEELS],
             p,
+            init_key: Vec::new(),
             model: None,
             y: Vec::new(),
             rk: None,
@@ -477,10 +540,15 @@ impl Slave for Vehicle {
                 "the start time must be 0 (the flat timeline starts at t = 0)",
             ));
         }
-        let mut m = Model::new(self.p.build().map_err(Error::model)?.0);
-        self.y = initial_state(&mut m).map_err(Error::model)?.y;
-        self.rk = Some(Rk4::new(self.y.len()));
-        self.model = Some(m);
+        let key = init_key(&self.p, |_| {});
+        if self.model.is_none() || key != self.init_key {
+            let mut m = Model::new(self.p.build().map_err(Error::model)?.0);
+            self.y = initial_state(&mut m).map_err(Error::model)?.y;
+            check_stable(&mut m, &self.y, self.p.internal_step_s)?;
+            self.rk = Some(Rk4::new(self.y.len()));
+            self.model = Some(m);
+            self.init_key = key;
+        }
         self.outputs(0.0);
         Ok(())
     }
@@ -496,7 +564,7 @@ impl Slave for Vehicle {
             &mut self.y,
             t,
             h,
-            substeps(h, self.p.internal_step_s),
+            substeps(h, self.p.internal_step_s)?,
             self.force,
             |_, _| {},
         );
@@ -561,6 +629,8 @@ pub struct Track {
     observe_sleeper: usize,
     /// Wheelset positions at initialization (m).
     x0: [f64; 4],
+    /// What the built model was built from (see [`init_key`]).
+    init_key: Vec<u8>,
     model: Option<Model>,
     y: Vec<f64>,
     rk: Option<Rk4>,
@@ -774,6 +844,7 @@ impl Slave for Track {
             observe_x_m: 30.0,
             observe_sleeper: 49,
             x0: [0.0; 4],
+            init_key: Vec::new(),
             model: None,
             y: Vec::new(),
             rk: None,
@@ -851,9 +922,20 @@ impl Slave for Track {
                 self.x[2 * w + 1]
             }
         });
+        let key = init_key(&self.p, |w| {
+            w.bools(&self.active)
+                .f64(self.observe_x_m)
+                .u64(self.observe_sleeper as u64)
+                .f64s(&x0);
+        });
+        if self.model.is_some() && key == self.init_key {
+            return Ok(());
+        }
         let mut m = self.build(x0)?;
         self.x0 = x0;
         self.y = initial_state(&mut m).map_err(Error::model)?.y;
+        check_stable(&mut m, &self.y, self.p.internal_step_s)?;
+        self.init_key = key;
         self.rk = Some(Rk4::new(self.y.len()));
         let mut dy = vec![0.0; self.y.len()];
         m.rhs(0.0, &self.y, &mut dy);
@@ -864,12 +946,23 @@ impl Slave for Track {
         Ok(())
     }
 
+    /// Refuses a step that starts or ends with an active wheel off the rail.
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
         let drive = self.drive(t);
         let (m, rk) = (
             self.model.as_mut().ok_or_else(not_initialised)?,
             self.rk.as_mut().ok_or_else(not_initialised)?,
         );
+        let len = m.cfg.track.length_m;
+        for (i, w) in WHEEL_NAMES.iter().enumerate() {
+            let end = self.x[i] + self.p.speed_m_s * h;
+            if self.active[i] && !((0.0..=len).contains(&self.x[i]) && (0.0..=len).contains(&end)) {
+                return Err(Error::StepRefused(format!(
+                    "wheel {w} would run from x = {} m to {end} m, off the {len} m rail",
+                    self.x[i]
+                )));
+            }
+        }
         m.drive = drive;
         let mut peak = [0.0_f64; NWHEELS];
         self.avg = advance_track(
@@ -878,7 +971,7 @@ impl Slave for Track {
             &mut self.y,
             t,
             h,
-            substeps(h, self.p.internal_step_s),
+            substeps(h, self.p.internal_step_s)?,
             |_, p| {
                 for (a, b) in peak.iter_mut().zip(p) {
                     *a = a.max(*b);

@@ -43,7 +43,7 @@ pub static VARIABLES: [Var; 16] = [
     f64v("output_v", 6, Output, Continuous, "Voltage", None, None, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply"),
     Var { name: "on_stop", vr: 7, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "proof mass on a mechanical stop" },
     f64v("speed_m_s", 8, Input, Continuous, "Velocity", Some(0.0), Some(0.0), "vehicle speed, for the revolution window and the indicator"),
-    f64v("wheel_radius_m", 9, Parameter, Fixed, "Length", Some(0.475), Some(0.0), "wheel radius: one revolution is 2 pi R / v"),
+    Var { name: "wheel_radius_m", vr: 9, causality: Parameter, variability: Fixed, kind: Kind::Float64 { declared_type: "Length", start: Some(0.475), min: Some(0.1), max: Some(1.0) }, description: "wheel radius: one revolution is 2 pi R / v" },
     Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
     f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
     f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
