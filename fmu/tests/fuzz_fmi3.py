@@ -209,14 +209,19 @@ def trial(fmu, seed, verbose=False):
             elif ty != "Boolean" and not v.valid(x):
                 bad = True
         arr = (CTYPE[ty] * len(vals))(*vals)
-        nv = len(vals) if rnd.random() > 0.03 else len(vals) + 1
-        s = call(f"fmi3Set{CALL[ty]}", inst["ptr"], (C.c_uint32 * len(vrs))(*vrs), len(vrs), arr, nv, bad=bad or nv != len(vrs))
-        return s
+        vr_arr = (C.c_uint32 * len(vrs))(*vrs)
+        r = rnd.random()
+        nv = len(vals) + 1 if r < 0.03 else len(vals)
+        if r > 0.98:
+            vr_arr, arr, bad = (None, arr, True) if r > 0.99 else (vr_arr, None, True)  # NULL array
+        return call(f"fmi3Set{CALL[ty]}", inst["ptr"], vr_arr, len(vrs), arr, nv, bad=bad or nv != len(vrs))
 
     def do_get(inst):
         ty = rnd.choice(settable_types)
         vrs = pick_vrs(ty)
         arr = (CTYPE[ty] * len(vrs))()
+        if rnd.random() < 0.02:
+            return call(f"fmi3Get{CALL[ty]}", inst["ptr"], None, len(vrs), arr, len(vrs), bad=True)
         s = call(f"fmi3Get{CALL[ty]}", inst["ptr"], (C.c_uint32 * len(vrs))(*vrs), len(vrs), arr, len(vrs))
         if s == OK and ty == "Float64" and not all(math.isfinite(x) for x in arr):
             n.add("nonfinite_ok")
@@ -348,9 +353,21 @@ def trial(fmu, seed, verbose=False):
 
 def child(fmu, seed, conn):
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT_B, MEMORY_LIMIT_B))
-    conn.send(dict(trial(fmu, seed)))
+    try:
+        conn.send(dict(trial(fmu, seed)))
+    except Exception:  # a bug of this script, not of the FMU: reported, and the test fails
+        import traceback
+
+        conn.send({"harness_error": traceback.format_exc()})
     conn.close()
     os._exit(0)
+
+
+def receive(conn):
+    try:
+        return conn.recv() if conn.poll() else None
+    except EOFError:
+        return None
 
 
 def run(fmu, trials):
@@ -370,7 +387,7 @@ def run(fmu, trials):
             running.append((proc, a, seed, time.monotonic()))
         for item in list(running):
             proc, conn, seed, t0 = item
-            result = conn.recv() if conn.poll() else None
+            result = receive(conn)
             if result is None and proc.is_alive() and time.monotonic() - t0 < TIMEOUT_S:
                 continue
             if result is None and proc.is_alive():
@@ -378,12 +395,15 @@ def run(fmu, trials):
                 total.add("hangs")
                 failed.append((seed, "hang"))
             proc.join()
-            if result is None and conn.poll():
-                result = conn.recv()  # finished between the two looks
+            if result is None:
+                result = receive(conn)  # finished between the two looks
             if result is None and not any(s == seed for s, _ in failed):
                 total.add("crashes")
                 failed.append((seed, f"crash (exit code {proc.exitcode})"))
-            if result is not None:
+            if result is not None and "harness_error" in result:
+                total.add("harness_errors")
+                failed.append((seed, result["harness_error"]))
+            elif result is not None:
                 for k, v in result.items():
                     total.add(k, v)
                 if result["fatal"] or result["nonfinite_ok"] or result["invalid_ok"]:
@@ -411,7 +431,7 @@ def main():
         total, failed = run(fmu, TRIALS)
         cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         cpu_s = cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime
-        keys = ("crashes", "hangs", "fatal", "nonfinite_ok", "invalid_ok")
+        keys = ("crashes", "hangs", "fatal", "nonfinite_ok", "invalid_ok", "harness_errors")
         print(f"fuzz {fmu.id}: {total['trials']} trials, " + ", ".join(f"{k} {total.get(k, 0)}" for k in keys)
               + f" ({total.get('calls', 0)} calls, {total.get('inits_ok', 0)} initializations, {total.get('steps_ok', 0)} steps OK, "
               f"{total.get('states_serialized', 0)} states serialized; {time.monotonic() - t0:.1f} s, {cpu_s:.1f} s CPU)")
