@@ -285,7 +285,7 @@ def trial(fmu, seed, verbose=False):
             if s == OK:
                 states.append([back, dict(rec)])
 
-    for _ in range(rnd.randint(20, 60)):
+    for _ in range(rnd.randint(30, 100)):
         if not insts:
             break
         inst = rnd.choice(insts)

@@ -97,6 +97,7 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
+#[allow(clippy::too_many_arguments)] // one argument per column of the variable table
 fn f64var(
     name: &'static str,
     vr: u32,

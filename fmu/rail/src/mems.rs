@@ -7,6 +7,7 @@ use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::bytes::{Reader, Writer};
 use railfmu_fmi3::{Causality::*, Error, Info, Kind, Result, Slave, Var, Variability::*};
 
+#[allow(clippy::too_many_arguments)] // one argument per column of the variable table
 const fn f64v(
     name: &'static str,
     vr: u32,
