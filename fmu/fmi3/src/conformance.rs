@@ -1,8 +1,8 @@
 //! A conformance check every FMU runs in its tests, through the same functions its C exports call:
 //! wrong call order, non-finite and out-of-range values, a multi-value set refused whole, Boolean
-//! bytes, unknown log categories, outputs in Initialization Mode, bad steps (NaN/time
-//! discontinuity), wrong token, NULL logger, unsupported functions, two instances bit-identical,
-//! rollback by FMU state and by a serialized FMU state.
+//! bytes, every parameter and input just outside its bounds, unknown log categories, outputs in
+//! Initialization Mode, bad steps (NaN/time discontinuity), wrong token, NULL logger, unsupported
+//! functions, two instances bit-identical, rollback by FMU state and by a serialized FMU state.
 use crate::api::*;
 use crate::sys::*;
 use crate::{Causality, Kind, Slave};
@@ -76,6 +76,49 @@ fn outputs<M: Slave>(i: fmi3Instance) -> Vec<u64> {
         .collect()
 }
 
+/// Every parameter and input is refused just outside its `min`/`max` (and an Enumeration off its
+/// items), before initialization, leaving the start value in place.
+fn outside_bounds_refused<M: Slave>(i: fmi3Instance) {
+    let settable = |v: &&crate::Var| matches!(v.causality, Causality::Parameter | Causality::Input);
+    for v in M::variables().iter().filter(settable) {
+        let refused = |status: fmi3Status, what: &str| {
+            assert_eq!(status, ERROR, "`{}`: {what} accepted", v.name);
+        };
+        match v.kind {
+            Kind::Float64 { min, max, .. } => {
+                for (bound, dir) in [(min, -1.0), (max, 1.0)] {
+                    if let Some(b) = bound {
+                        let x = b + dir * (b.abs() * 1e-6).max(f64::MIN_POSITIVE);
+                        refused(set::<M>(i, v.vr, x), "a value outside [min, max]");
+                    }
+                }
+            }
+            Kind::Int32 { min, max, .. } => {
+                for x in [
+                    min.and_then(|m| m.checked_sub(1)),
+                    max.and_then(|m| m.checked_add(1)),
+                ]
+                .into_iter()
+                .flatten()
+                {
+                    refused(
+                        unsafe { set_int32::<M>(i, &v.vr, 1, &x, 1) },
+                        "an Int32 outside [min, max]",
+                    );
+                }
+            }
+            Kind::Enumeration { ty, .. } => {
+                let off = ty.items.iter().map(|(_, k, _)| *k).max().unwrap_or(0) + 1;
+                refused(
+                    unsafe { set_int64::<M>(i, &v.vr, 1, &off, 1) },
+                    "a value that is not an item",
+                );
+            }
+            Kind::Boolean { .. } => {}
+        }
+    }
+}
+
 /// Runs every check; `h` is a communication step the model accepts.
 pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
     assert!(new::<M>("{wrong token}").is_null(), "wrong token refused");
@@ -129,6 +172,7 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
             assert_eq!(set_boolean::<M>(i, &b.vr, 1, &start, 1), OK);
         }
     }
+    outside_bounds_refused::<M>(i);
     unsafe { free_instance::<M>(i) };
 
     let i = ready::<M>(prepare);
