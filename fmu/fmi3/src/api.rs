@@ -164,9 +164,11 @@ fn log_without_instance(env: fmi3InstanceEnvironment, log: fmi3LogMessageCallbac
 }
 
 /// `fmi3InstantiateCoSimulation`; Booleans by value arrive as bytes (any non-zero is true).
+/// `logging_on` enables the debug messages of every category.
 pub unsafe fn instantiate<M: Slave>(
     name: fmi3String,
     token: fmi3String,
+    logging_on: u8,
     event_mode_used: u8,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
@@ -202,7 +204,7 @@ pub unsafe fn instantiate<M: Slave>(
             name: CString::new(c_str(name)).unwrap_or_default(),
             env,
             log,
-            logging_on: false,
+            logging_on: logging_on != 0,
             categories: [true; LOG_CATEGORIES.len()],
         };
         Box::into_raw(Box::new(inst)) as fmi3Instance
@@ -1177,6 +1179,7 @@ mod tests {
             let i = instantiate::<Boom>(
                 name.as_ptr(),
                 tok.as_ptr(),
+                0,
                 0,
                 std::ptr::null_mut(),
                 Some(record),

@@ -25,7 +25,7 @@ fn new<M: Slave>(token: &str) -> fmi3Instance {
         CString::new("conformance").unwrap(),
         CString::new(token).unwrap(),
     );
-    unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, null_mut(), Some(quiet)) }
+    unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, 0, null_mut(), Some(quiet)) }
 }
 
 /// An initialised instance; `prepare` sets what initialisation needs (e.g. wheel positions).
@@ -126,7 +126,7 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         CString::new("n").unwrap(),
         CString::new(M::INFO.instantiation_token).unwrap(),
     );
-    let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, null_mut(), None) };
+    let i = unsafe { instantiate::<M>(name.as_ptr(), tok.as_ptr(), 0, 0, null_mut(), None) };
     assert!(!i.is_null(), "NULL logger tolerated");
     assert_eq!(step::<M>(i, 0.0, h), ERROR, "doStep before initialisation");
     assert_eq!(

@@ -97,6 +97,7 @@ macro_rules! export_fmi3 {
                 $crate::api::instantiate::<$m>(
                     instanceName,
                     instantiationToken,
+                    loggingOn,
                     eventModeUsed,
                     instanceEnvironment,
                     logMessage,

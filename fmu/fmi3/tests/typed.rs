@@ -247,7 +247,7 @@ unsafe extern "C" fn quiet(
 
 fn instance() -> fmi3Instance {
     let (n, t) = (CString::new("toy").unwrap(), CString::new("{toy}").unwrap());
-    let i = unsafe { instantiate::<Toy>(n.as_ptr(), t.as_ptr(), 0, null_mut(), Some(quiet)) };
+    let i = unsafe { instantiate::<Toy>(n.as_ptr(), t.as_ptr(), 0, 0, null_mut(), Some(quiet)) };
     assert!(!i.is_null());
     i
 }
