@@ -26,6 +26,7 @@ import multiprocessing as mp
 import os
 import random
 import resource
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -438,6 +439,8 @@ def main():
         for seed, what in failed[:10]:
             print(f"  seed {seed}: {what}   (replay: FUZZ_VERBOSE={fmu.id}:{seed} python3 {Path(__file__).relative_to(ROOT)})")
         bad |= any(total.get(k, 0) for k in keys) or total["trials"] < TRIALS
+    for fmu in fmus:
+        shutil.rmtree(fmu.dir, ignore_errors=True)
     cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
     print(f"fuzz: {time.monotonic() - t_all:.1f} s in all ({cpu.ru_utime + cpu.ru_stime:.1f} s CPU in the trials, {os.cpu_count()} cores)")
     sys.exit(1 if bad else 0)

@@ -763,7 +763,9 @@ fn tag<M: Slave>() -> u64 {
     fnv1a(M::INFO.instantiation_token.as_bytes())
 }
 
-/// A saved instance: the model, the time and the state-machine state.
+/// A saved instance: the model, the time and the state-machine state. `repr(C)` with the tag
+/// first, so that a state of another model type is recognised by its first 8 bytes.
+#[repr(C)]
 struct Saved<M> {
     tag: u64,
     model: M,
