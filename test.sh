@@ -11,6 +11,7 @@ fi
 python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip install -q --break-system-packages -r requirements.txt
 export INSTA_UPDATE=no
 if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rustfmt defaults
+if cargo clippy --version >/dev/null 2>&1; then cargo clippy --release --workspace --all-targets -q -- -D warnings; fi
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
 python3 fmu/tests/fmpy_check.py

@@ -115,8 +115,6 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    #[error("plot: {0}")]
-    Plot(String),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

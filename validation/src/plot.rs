@@ -133,7 +133,11 @@ pub fn plot(
     y_label: &str,
     curves: &[Curve],
 ) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| Error::Plot(format!("{}: {e}", path.display()));
+    // The SVG backend's errors are failures to write the file.
+    let err = |e: &dyn std::fmt::Display| Error::Io {
+        context: format!("plotting {}", path.display()),
+        source: std::io::Error::other(e.to_string()),
+    };
     let finite = |v: &f64| v.is_finite();
     let range = |vals: &mut dyn Iterator<Item = f64>| {
         vals.filter(finite)

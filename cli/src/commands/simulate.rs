@@ -58,13 +58,13 @@ impl Recorder for CsvRecorder {
             }
         }
         writeln!(self.out).map_err(|e| self.err(e))?;
-        if self.rows % self.every == 0 {
+        if self.rows.is_multiple_of(self.every) {
             for (k, &c) in self.kept.iter_mut().zip(&self.cols) {
                 k.push(row[c]);
             }
         }
         self.rows += 1;
-        if self.rows % 256 == 0 {
+        if self.rows.is_multiple_of(256) {
             self.bar.set_position(self.rows as u64);
         }
         Ok(())
