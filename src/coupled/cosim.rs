@@ -366,7 +366,8 @@ mod tests {
 
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
-        s.duration_s = Some(0.03);
+        s.settings = crate::input::scenario::Settings::Thesis;
+        s.duration_s = Some(0.045); // the strike is at 0.031 s
         s.build().unwrap()
     }
 
