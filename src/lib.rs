@@ -26,6 +26,7 @@ pub mod mems;
 pub mod model;
 pub mod plot;
 pub mod report;
+pub mod residual;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;

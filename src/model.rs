@@ -13,9 +13,9 @@
 //! rotational inertia of eq. 3.36, and cos instead of sin for the rotation shape so the projection
 //! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
-use crate::contact::hertz_force;
 use crate::flat::{ContactInput, Flat, WheelProfile};
 use crate::kernels::{dots, PadBasis};
+use crate::residual::{hertz_force_in_series, pad_in_series};
 use crate::support::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
@@ -33,6 +33,9 @@ pub struct ModelConfig {
     pub modes: usize,
     /// Rotation modes whose uncoupled frequency exceeds this (Hz) are condensed statically.
     pub rotary_cutoff_hz: Option<f64>,
+    /// Static correction for the modes above K: their residual compliance under each wheel, in series
+    /// with the Hertz spring ([`crate::residual`]).
+    pub residual_flexibility: bool,
     /// Hertz constant C_H (N/m^1.5).
     pub hertz_n_m15: f64,
     /// Constant forward speed v (m/s).
@@ -91,14 +94,34 @@ struct RailModes {
     a_eff: Vec<f64>,
     /// 2 / (ρ A L).
     load_scale: f64,
+    /// Residual compliance of the modes above K under a wheel (m/N); 0 without the static correction.
+    residual_m_n: f64,
 }
 
 impl RailModes {
-    fn new(t: &TrackParams, modes: usize) -> Self {
+    fn new(t: &TrackParams, modes: usize, residual: bool) -> Self {
         let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
         let ei = t.rail_youngs_modulus_pa * t.rail_second_moment_m4;
         let rho_i = t.rail_density_kg_m3() * t.rail_second_moment_m4;
         let m = t.rail_mass_kg_m;
+        let load_scale = 2.0 / (m * t.length_m);
+        // Deflection stiffness with the rotation condensed, per unit modal mass.
+        let a_eff_of = |a: f64| {
+            (ka + t.foundation_shear_n) * a * a / m
+                - (ka * a / m) * (ka * a / rho_i) / ((ka + ei * a * a) / rho_i)
+        };
+        let residual_m_n = if residual {
+            crate::residual::residual_compliance_m_n(
+                modes,
+                t.length_m,
+                load_scale,
+                a_eff_of,
+                ka + t.foundation_shear_n,
+                m,
+            )
+        } else {
+            0.0
+        };
         let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
         let a_qq: Vec<f64> = alpha
             .iter()
@@ -117,7 +140,8 @@ impl RailModes {
             b_pp,
             b_pq,
             a_eff,
-            load_scale: 2.0 / (m * t.length_m),
+            load_scale,
+            residual_m_n,
         }
     }
 }
@@ -182,6 +206,8 @@ struct Sleepers {
     inv_mass: f64,
     /// L_s / J_s.
     half_gauge_over_inertia: f64,
+    /// Residual compliance of the truncated rail modes under a pad (m/N), in series with the pad.
+    residual_m_n: f64,
 }
 
 /// What the pad/ballast loop reads: rail deflection and rate at the pads, sleeper bounce and roll.
@@ -199,6 +225,23 @@ impl Sleepers {
     /// monomorphised, branch-free, so it runs on SIMD lanes.
     #[inline(always)]
     fn forces<P: SupportLaw, B: SupportLaw>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        out: (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        if self.residual_m_n > 0.0 {
+            self.forces_with::<P, B, true>(pad, ballast, s, out)
+        } else {
+            self.forces_with::<P, B, false>(pad, ballast, s, out)
+        }
+    }
+
+    /// SERIES: each pad in series with the residual compliance of the truncated modes
+    /// ([`crate::residual::pad_in_series`]).
+    #[inline(always)]
+    fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
         &self,
         pad: P,
         ballast: B,
@@ -228,8 +271,17 @@ impl Sleepers {
         for i in 0..n {
             let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
             let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
-            let fl = pad.force(zl[i] - seat_l, zld[i] - seat_ld);
-            let fr = pad.force(zr[i] - seat_r, zrd[i] - seat_rd);
+            let (dl, dr) = (zl[i] - seat_l, zr[i] - seat_r);
+            let (rl, rr) = (zld[i] - seat_ld, zrd[i] - seat_rd);
+            let (fl, fr) = if SERIES {
+                let c = self.residual_m_n;
+                (
+                    pad_in_series(&pad, dl, rl, c),
+                    pad_in_series(&pad, dr, rr, c),
+                )
+            } else {
+                (pad.force(dl, rl), pad.force(dr, rr))
+            };
             let bl = ballast.force(seat_l, seat_ld);
             let br = ballast.force(seat_r, seat_rd);
             f_l[i] = fl;
@@ -309,7 +361,7 @@ impl Model {
     pub fn new(cfg: ModelConfig) -> Self {
         let t = &cfg.track;
         let v = &cfg.vehicle;
-        let modes_c = RailModes::new(t, cfg.modes);
+        let modes_c = RailModes::new(t, cfg.modes, cfg.residual_flexibility);
         let rot = match cfg.rotary_cutoff_hz {
             None => cfg.modes,
             Some(fc) => modes_c
@@ -440,6 +492,12 @@ impl Model {
         (&self.modes_c.a_eff, self.modes_c.load_scale)
     }
 
+    /// Residual compliance of the modes above K under a wheel or a pad (m/N), 0 without the static
+    /// correction.
+    pub fn residual_compliance_m_n(&self) -> f64 {
+        self.modes_c.residual_m_n
+    }
+
     /// Static rotation amplitude per unit deflection amplitude of mode k.
     pub fn static_rotation_ratio(&self, k: usize) -> f64 {
         self.modes_c.b_pq[k] / self.modes_c.b_pp[k]
@@ -522,6 +580,7 @@ impl Model {
             half_gauge_m: tp.half_pad_gauge_m,
             inv_mass: 1.0 / tp.sleeper_mass_kg,
             half_gauge_over_inertia: tp.half_pad_gauge_m / tp.sleeper_roll_inertia_kg_m2,
+            residual_m_n: self.modes_c.residual_m_n,
         };
         {
             let (zs0, ph0) = (l.zs(), l.phis());
@@ -588,9 +647,10 @@ impl Model {
                     self.irregularity(i, t_s),
                 ),
             };
-            let p = hertz_force(self.cfg.hertz_n_m15, zw - zr - irr);
+            let c = self.modes_c.residual_m_n;
+            let p = hertz_force_in_series(self.cfg.hertz_n_m15, c, zw - zr - irr);
             self.iface.contact_force_n[i] = p;
-            self.iface.rail_under_wheel_m[i] = zr;
+            self.iface.rail_under_wheel_m[i] = zr + c * p;
             self.iface.wheel_m[i] = zw;
             self.iface.irregularity_m[i] = irr;
         }
@@ -685,7 +745,7 @@ mod tests {
         let ka = t.rail_shear_coefficient * t.rail_shear_modulus_pa * t.rail_area_m2;
         let exact = t.length_m.powi(3) / (48.0 * ei) + t.length_m / (4.0 * ka);
         let k = 40_000;
-        let rm = RailModes::new(&t, k);
+        let rm = RailModes::new(&t, k, false);
         let w: f64 = (0..k)
             .map(|m| (rm.alpha[m] * 0.5 * t.length_m).sin().powi(2) * rm.load_scale / rm.a_eff[m])
             .sum();

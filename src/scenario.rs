@@ -25,24 +25,52 @@ use crate::units::{deg_to_rad, kmh_to_m_s, kn_to_n, mm_to_m};
 use crate::vehicle::{wheel_index, VehicleParams};
 use serde::{Deserialize, Serialize};
 
-/// Numerical settings: reproduce the thesis, or the finest configuration we recommend.
+/// Numerical settings: reproduce the thesis, or the configuration we recommend.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Settings {
-    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2).
+    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2), the printed
+    /// rail shear modulus.
     #[default]
     Thesis,
-    /// 1600 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s: doubling the modes
-    /// again changes the impact factor by < 1 % (validation/convergence-*.md).
+    /// Steel's rail shear modulus (erratum T11), 400 deflection modes per rail with the static
+    /// correction of the rest ([`crate::residual`]), rotation condensed above 12 kHz, dt = 2.5e-5 s:
+    /// within 1 % of the K → ∞, dt → 0 values (`crate::cases::reference`, README "Performance").
     Converged,
 }
 
+/// What a [`Settings`] face fixes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Numerics {
+    pub modes: usize,
+    pub dt_s: f64,
+    pub rotary_cutoff_hz: Option<f64>,
+    /// Static correction of the truncated modes ([`crate::residual`]).
+    pub residual_flexibility: bool,
+    /// Rail shear modulus replacing the preset's, unless the scenario sets one (Pa).
+    pub rail_shear_modulus_pa: Option<f64>,
+}
+
+/// Shear modulus of rail steel (Pa): the value the thesis' 8.1e9 was meant to be (erratum T11).
+pub const STEEL_SHEAR_MODULUS_PA: f64 = 8.1e10;
+
 impl Settings {
-    /// (modes, dt_s, rotary cut-off Hz).
-    pub fn numerics(self) -> (usize, f64, Option<f64>) {
+    pub fn numerics(self) -> Numerics {
         match self {
-            Settings::Thesis => (100, 4.615e-5, None),
-            Settings::Converged => (1600, 2e-5, Some(5_000.0)),
+            Settings::Thesis => Numerics {
+                modes: 100,
+                dt_s: 4.615e-5,
+                rotary_cutoff_hz: None,
+                residual_flexibility: false,
+                rail_shear_modulus_pa: None,
+            },
+            Settings::Converged => Numerics {
+                modes: 400,
+                dt_s: 2.5e-5,
+                rotary_cutoff_hz: Some(12_000.0),
+                residual_flexibility: true,
+                rail_shear_modulus_pa: Some(STEEL_SHEAR_MODULUS_PA),
+            },
         }
     }
 }
@@ -93,6 +121,8 @@ pub struct Scenario {
     pub dt_s: Option<f64>,
     pub modes: Option<usize>,
     pub rotary_cutoff_hz: Option<f64>,
+    /// Static correction of the truncated rail modes; default: the settings'.
+    pub residual_flexibility: Option<bool>,
     #[serde(default)]
     pub contact_input: ContactInput,
     /// Distance the reference wheel runs before the phase-0 strike (m).
@@ -203,23 +233,28 @@ impl Scenario {
     pub fn build(&self) -> Result<(ModelConfig, RunOptions), InputError> {
         let vehicle = with_overrides(&self.vehicle, "vehicle", VehicleParams::preset, "freight")?;
         vehicle.validate()?;
-        let track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
+        let numerics = self.settings.numerics();
+        let mut track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
+        let explicit_g =
+            matches!(&self.track, PresetOr::Table(t) if t.contains_key("rail_shear_modulus_pa"));
+        if let (Some(g), false) = (numerics.rail_shear_modulus_pa, explicit_g) {
+            track.rail_shear_modulus_pa = g;
+        }
         track.validate()?;
         let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
         let static_wheel_load_n =
             kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
-        let (modes0, dt0, cut0) = self.settings.numerics();
-        let modes = self.modes.unwrap_or(modes0);
+        let modes = self.modes.unwrap_or(numerics.modes);
         if modes == 0 {
             return Err(InputError::NotPositive {
                 field: "modes".into(),
                 value: 0.0,
             });
         }
-        let dt_s = positive("dt_s", self.dt_s.unwrap_or(dt0))?;
+        let dt_s = positive("dt_s", self.dt_s.unwrap_or(numerics.dt_s))?;
         let rotary_cutoff_hz = match self.rotary_cutoff_hz {
             Some(c) => Some(positive("rotary_cutoff_hz", c)?),
-            None => cut0,
+            None => numerics.rotary_cutoff_hz,
         };
         let r = vehicle.wheel_radius_m;
         let mut flats = Vec::with_capacity(self.flats.len());
@@ -271,6 +306,9 @@ impl Scenario {
             force_law: self.force_law,
             modes,
             rotary_cutoff_hz,
+            residual_flexibility: self
+                .residual_flexibility
+                .unwrap_or(numerics.residual_flexibility),
             hertz_n_m15: crate::contact::HERTZ_CONSTANT_N_M15,
             speed_m_s,
             static_wheel_load_n,

@@ -68,7 +68,11 @@ impl<'a> Problem<'a> {
         for m in 0..k {
             weighted.row_mut(m).scale_mut(scale / a_eff[m]);
         }
-        let g = shapes.transpose() * &weighted;
+        let mut g = shapes.transpose() * &weighted;
+        // The static correction of the truncated modes: a compliance under every wheel and pad.
+        for a in 0..np {
+            g[(a, a)] += model.residual_compliance_m_n();
+        }
         let mut slopes = DMatrix::zeros(k, 4);
         for w in 0..4 {
             let th = PI * pts[n + w] / tp.length_m;
@@ -100,6 +104,16 @@ impl<'a> Problem<'a> {
         NDOF + 4 * self.n + NWHEELS
     }
 
+    /// Static pad force at compression `z_m` (N), or its tangent at rest (`linear`).
+    fn pad_law(&self, z_m: f64, linear: bool) -> f64 {
+        let (pad, _) = self.model.supports();
+        if linear {
+            pad.stiffness(0.0) * z_m
+        } else {
+            pad.elastic_force(z_m)
+        }
+    }
+
     /// Rail point forces of `rail` (pads then wheelsets, downwards positive) from the unknowns.
     fn rail_forces(&self, u: &[f64], rail: usize) -> Vec<f64> {
         let n = self.n;
@@ -115,18 +129,12 @@ impl<'a> Problem<'a> {
     fn residual(&self, u: &[f64], linear: bool, r: &mut [f64]) {
         let m = self.model;
         let n = self.n;
-        let (pad, ballast) = m.supports();
+        let (_, ballast) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let c_h = m.cfg.hertz_n_m15;
         let p0 = m.cfg.static_wheel_load_n;
-        let pad_f = |z: f64| {
-            if linear {
-                pad.stiffness(0.0) * z
-            } else {
-                pad.elastic_force(z)
-            }
-        };
+        let pad_f = |z: f64| self.pad_law(z, linear);
         let bal_f = |z: f64| {
             if linear {
                 ballast.stiffness(0.0) * z
@@ -181,7 +189,7 @@ impl<'a> Problem<'a> {
         let m = self.model;
         let n = self.n;
         let len = self.len();
-        let (pad, ballast) = m.supports();
+        let (_, ballast) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let c_h = m.cfg.hertz_n_m15;
@@ -191,9 +199,9 @@ impl<'a> Problem<'a> {
         };
         let pad_k = |z: f64| {
             if linear {
-                pad.stiffness(0.0)
+                self.pad_law(1.0, true)
             } else {
-                slope(&|z| pad.elastic_force(z), z)
+                slope(&|z| self.pad_law(z, false), z)
             }
         };
         let bal_k = |z: f64| {
@@ -328,12 +336,11 @@ impl<'a> Problem<'a> {
         let m = self.model;
         let n = self.n;
         let v = m.cfg.speed_m_s;
-        let (pad, _) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let slope = |z: f64| {
             let h = 1e-7 * z.abs().max(1e-5);
-            (pad.elastic_force(z + h) - pad.elastic_force(z - h)) / (2.0 * h)
+            (self.pad_law(z + h, false) - self.pad_law(z - h, false)) / (2.0 * h)
         };
         let pc = &u[NDOF + 4 * n..];
         let mut drdt = vec![0.0; self.len()];

@@ -16,6 +16,11 @@ pub trait SupportLaw: Copy {
     fn damping(&self, z_m: f64) -> f64;
     /// Elastic plus viscous force (N), evaluating the stiffness once.
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64;
+    /// [`SupportLaw::force`] and [`SupportLaw::stiffness`] together (N, N/m).
+    #[inline(always)]
+    fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
+        (self.force(z_m, zdot_m_s), self.stiffness(z_m))
+    }
 }
 
 /// Constant stiffness and damping (Table 4.1 values).
@@ -141,9 +146,13 @@ impl SupportLaw for PadLaw {
     fn damping(&self, z_m: f64) -> f64 {
         self.eta * (self.mass_kg * self.stiffness(z_m)).sqrt()
     }
-    /// One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
     #[inline(always)]
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
+        self.force_and_stiffness(z_m, zdot_m_s).0
+    }
+    /// One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
+    #[inline(always)]
+    fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         let bz = self.b_1_m * z_m;
         let e = exp(0.5 * bz);
         let e2 = e * e;
@@ -162,7 +171,7 @@ impl SupportLaw for PadLaw {
         } else {
             self.k0_n_m * e2 * z_m
         };
-        elastic + self.c0_n_s_m * e * zdot_m_s
+        (elastic + self.c0_n_s_m * e * zdot_m_s, self.k0_n_m * e2)
     }
 }
 
@@ -214,6 +223,9 @@ impl SupportLaw for Support {
     }
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         delegate!(self, s => s.force(z_m, zdot_m_s))
+    }
+    fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
+        delegate!(self, s => s.force_and_stiffness(z_m, zdot_m_s))
     }
 }
 

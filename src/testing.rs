@@ -24,6 +24,7 @@ pub fn sun_dhanasekar_config(modes: usize) -> ModelConfig {
         force_law: ForceLaw::Tangent,
         modes,
         rotary_cutoff_hz: None,
+        residual_flexibility: false,
         hertz_n_m15: crate::contact::HERTZ_CONSTANT_N_M15,
         speed_m_s: 117.0 / 3.6,
         static_wheel_load_n: 82e3,
