@@ -34,7 +34,7 @@ pub enum Settings {
     #[default]
     Thesis,
     /// Steel's rail shear modulus (erratum T11), 400 deflection modes per rail with the static
-    /// correction of the rest ([`crate::residual`]), rotation condensed above 12 kHz, dt = 2.5e-5 s:
+    /// correction of the rest ([`crate::residual`]), rotation condensed above 10 kHz, dt = 3e-5 s:
     /// within 1 % of the K → ∞, dt → 0 values (`crate::cases::reference`, README "Performance").
     Converged,
 }
@@ -66,8 +66,8 @@ impl Settings {
             },
             Settings::Converged => Numerics {
                 modes: 400,
-                dt_s: 2.5e-5,
-                rotary_cutoff_hz: Some(12_000.0),
+                dt_s: 3e-5,
+                rotary_cutoff_hz: Some(10_000.0),
                 residual_flexibility: true,
                 rail_shear_modulus_pa: Some(STEEL_SHEAR_MODULUS_PA),
             },
