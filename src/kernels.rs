@@ -18,12 +18,12 @@
 pub struct PadBasis {
     pads: usize,
     mirrored: bool,
-    /// Per mode: basis row and sign (0 for a mode that vanishes at every pad).
-    row_of: Vec<(usize, f64)>,
+    /// Runs of modes on consecutive basis rows (the fold and unfold run over them).
+    runs: Vec<Run>,
     /// Whether `row_of` is the identity (no more modes than rows): gather reads the modes directly.
     identity: bool,
-    /// Per mode: slot of its row in the block-major load space, and sign.
-    slot_of: Vec<(usize, f64)>,
+    /// Per basis row: its slot in the block-major load space.
+    slot_of_row: Vec<usize>,
     /// One block (all rows) or two (odd modes, even modes) when mirrored.
     blocks: Vec<Block>,
     fma: bool,
@@ -33,6 +33,8 @@ pub struct PadBasis {
     field: [[Vec<f64>; 2]; 4],
     sums: [[Vec<f64>; 2]; 2],
     block_load: [Vec<f64>; 2],
+    /// Row-ordered loads (2 × rows).
+    row_load: [Vec<f64>; 2],
 }
 
 /// The basis rows of one mode class, stored both ways so both products run as row-axpys.
@@ -117,11 +119,10 @@ impl PadBasis {
             });
             offset += rows_pad;
         }
-        let slot_of = row_of
-            .iter()
-            .map(|&(r, sgn)| {
+        let slot_of_row = (0..nrows)
+            .map(|r| {
                 let (b, j) = place(r);
-                (blocks[b].offset + j, sgn)
+                blocks[b].offset + j
             })
             .collect();
         let identity = row_of
@@ -132,15 +133,16 @@ impl PadBasis {
         Self {
             pads: n,
             mirrored,
-            row_of,
+            runs: runs(&row_of),
             identity,
-            slot_of,
+            slot_of_row,
             blocks,
             fma,
             folded: std::array::from_fn(|_| v(nrows)),
             field: std::array::from_fn(|_| [v(cols_pad), v(cols_pad)]),
             sums: std::array::from_fn(|_| [v(cols), v(cols)]),
             block_load: [v(offset), v(offset)],
+            row_load: [v(nrows), v(nrows)],
         }
     }
 
@@ -159,8 +161,20 @@ impl PadBasis {
         if !self.identity {
             for (f, xc) in self.folded.iter_mut().zip(x) {
                 f.fill(0.0);
-                for (&(r, sgn), &xk) in self.row_of.iter().zip(xc) {
-                    f[r] += sgn * xk;
+                for run in &self.runs {
+                    let src = &xc[run.first_mode..run.first_mode + run.len];
+                    let sgn = run.sign;
+                    if run.descending {
+                        let rows = &mut f[run.first_row + 1 - run.len..=run.first_row];
+                        for (fr, &xk) in rows.iter_mut().rev().zip(src) {
+                            *fr += sgn * xk;
+                        }
+                    } else {
+                        let rows = &mut f[run.first_row..run.first_row + run.len];
+                        for (fr, &xk) in rows.iter_mut().zip(src) {
+                            *fr += sgn * xk;
+                        }
+                    }
                 }
             }
         }
@@ -231,16 +245,38 @@ impl PadBasis {
                 [&mut l0[range.clone()], &mut l1[range]],
             );
         }
-        for (o, load) in out.into_iter().zip(&self.block_load) {
-            for (ok, &(slot, sgn)) in o.iter_mut().zip(&self.slot_of) {
-                *ok = sgn * load[slot];
+        for ((o, load), rows) in out
+            .into_iter()
+            .zip(&self.block_load)
+            .zip(&mut self.row_load)
+        {
+            for (rl, &slot) in rows.iter_mut().zip(&self.slot_of_row) {
+                *rl = load[slot];
+            }
+            o.fill(0.0); // modes that vanish at every pad
+            for run in &self.runs {
+                let dst = &mut o[run.first_mode..run.first_mode + run.len];
+                let sgn = run.sign;
+                if run.descending {
+                    let src = &rows[run.first_row + 1 - run.len..=run.first_row];
+                    for (ok, &l) in dst.iter_mut().zip(src.iter().rev()) {
+                        *ok = sgn * l;
+                    }
+                } else {
+                    let src = &rows[run.first_row..run.first_row + run.len];
+                    for (ok, &l) in dst.iter_mut().zip(src) {
+                        *ok = sgn * l;
+                    }
+                }
             }
         }
     }
 }
 
 /// `out[a][b] = Σ_k x_a[k] y_b[k]` for every pair (rail deflection under each wheelset): four lanes
-/// of partial sums per pair, so the sums vectorise instead of waiting on one another.
+/// of partial sums per pair, so the sums vectorise instead of waiting on one another. Each block of
+/// four is copied into fixed-size arrays first, which lets the compiler keep the A × B accumulators
+/// in SIMD registers.
 #[inline(always)]
 pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [[f64; B]; A] {
     let n = x.iter().chain(&y).map(|s| s.len()).min().unwrap_or(0);
@@ -248,10 +284,12 @@ pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [
     let main = n - n % LANES;
     let mut acc = [[[0.0; LANES]; B]; A];
     for k0 in (0..main).step_by(LANES) {
+        let xv: [[f64; LANES]; A] = std::array::from_fn(|a| lanes(x[a], k0));
+        let yv: [[f64; LANES]; B] = std::array::from_fn(|b| lanes(y[b], k0));
         for a in 0..A {
             for b in 0..B {
                 for l in 0..LANES {
-                    acc[a][b][l] += x[a][k0 + l] * y[b][k0 + l];
+                    acc[a][b][l] += xv[a][l] * yv[b][l];
                 }
             }
         }
@@ -262,6 +300,62 @@ pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [
             (main..n).fold((s[0] + s[1]) + (s[2] + s[3]), |t, k| t + x[a][k] * y[b][k])
         })
     })
+}
+
+#[inline(always)]
+fn lanes(v: &[f64], k0: usize) -> [f64; LANES] {
+    let mut out = [0.0; LANES];
+    out.copy_from_slice(&v[k0..k0 + LANES]);
+    out
+}
+
+/// A run of consecutive modes whose basis rows are consecutive too (ascending or descending), with
+/// one sign: the aliasing pattern is a few such runs, so folding and unfolding are contiguous copies.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    first_mode: usize,
+    first_row: usize,
+    len: usize,
+    descending: bool,
+    sign: f64,
+}
+
+/// The runs of `row_of` (modes of sign 0, which vanish at every pad, are left out).
+fn runs(row_of: &[(usize, f64)]) -> Vec<Run> {
+    let mut out: Vec<Run> = Vec::new();
+    for (m, &(r, sgn)) in row_of.iter().enumerate() {
+        if sgn == 0.0 {
+            continue;
+        }
+        if let Some(run) = out.last_mut() {
+            let next = run.first_mode + run.len == m && run.sign == sgn;
+            let last = if run.descending {
+                run.first_row - (run.len - 1)
+            } else {
+                run.first_row + run.len - 1
+            };
+            if next && run.len == 1 && (r + 1 == last || r == last + 1) {
+                run.descending = r + 1 == last;
+                run.len = 2;
+                continue;
+            }
+            if next
+                && run.len > 1
+                && ((run.descending && r + 1 == last) || (!run.descending && r == last + 1))
+            {
+                run.len += 1;
+                continue;
+            }
+        }
+        out.push(Run {
+            first_mode: m,
+            first_row: r,
+            len: 1,
+            descending: false,
+            sign: sgn,
+        });
+    }
+    out
 }
 
 /// Basis row and sign of 1-based mode k sampled at x_i = (i + ½) L/N.
