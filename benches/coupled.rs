@@ -1,18 +1,37 @@
-//! Cost of one RK4 step of the Sun–Dhanasekar nonlinear case (617 DOF at thesis settings) and of the
-//! converged configuration. Per simulated second: multiply by the steps per second (1/dt).
+//! Cost of both settings faces on the Sun–Dhanasekar nonlinear case (Fig 4.1 d): one RK4 step (per
+//! simulated second: multiply by 1/dt, printed with each step bench) and the fixed cost of a run before
+//! its first step (model set-up, static equilibrium with the initial velocities, stability estimate).
 use criterion::{criterion_group, criterion_main, Criterion};
+use railfmu::cases::registry;
 use railfmu::integrate::Rk4;
-use railfmu::model::Model;
+use railfmu::model::{Model, ModelConfig};
+use railfmu::scenario::{Scenario, Settings};
+use railfmu::simulate::highest_omega;
 use railfmu::statics::initial_state;
-use railfmu::testing::sun_dhanasekar_config;
 
-fn step_bench(c: &mut Criterion, name: &str, modes: usize, cutoff: Option<f64>, dt: f64) {
-    let mut cfg = sun_dhanasekar_config(modes);
-    cfg.rotary_cutoff_hz = cutoff;
+fn config(settings: Settings) -> (ModelConfig, f64) {
+    let cases = registry();
+    let case = cases
+        .iter()
+        .find(|c| c.name == "sun-dhanasekar/nonlinear")
+        .expect("built-in case");
+    let mut sc = Scenario::from_toml(case.scenario().expect("simulation case"), case.name)
+        .expect("valid scenario");
+    sc.settings = settings;
+    let (cfg, opts) = sc.build().expect("valid settings");
+    (cfg, opts.dt_s)
+}
+
+fn step_bench(c: &mut Criterion, name: &str, settings: Settings) {
+    let (cfg, dt) = config(settings);
     let mut model = Model::new(cfg);
     let mut y = initial_state(&mut model).expect("static equilibrium").y;
     let mut rk = Rk4::new(y.len());
     let mut t = 0.0;
+    println!(
+        "{name}: dt = {dt:e} s, {:.0} steps per simulated second",
+        1.0 / dt
+    );
     c.bench_function(name, |b| {
         b.iter(|| {
             rk.step(&mut model, t, &mut y, dt, |_, _, _| {});
@@ -21,9 +40,22 @@ fn step_bench(c: &mut Criterion, name: &str, modes: usize, cutoff: Option<f64>, 
     });
 }
 
+fn fixed_bench(c: &mut Criterion, name: &str, settings: Settings) {
+    let (cfg, _) = config(settings);
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            let mut model = Model::new(cfg.clone());
+            let init = initial_state(&mut model).expect("static equilibrium");
+            highest_omega(&mut model, 0.0, &init.y)
+        })
+    });
+}
+
 fn benches(c: &mut Criterion) {
-    step_bench(c, "rk4_step_thesis_617dof", 100, None, 4.615e-5);
-    step_bench(c, "rk4_step_converged_1600modes", 1600, Some(5_000.0), 2e-5);
+    step_bench(c, "rk4_step_thesis", Settings::Thesis);
+    step_bench(c, "rk4_step_converged", Settings::Converged);
+    fixed_bench(c, "fixed_cost_thesis", Settings::Thesis);
+    fixed_bench(c, "fixed_cost_converged", Settings::Converged);
 }
 
 criterion_group!(name = coupled; config = Criterion::default().sample_size(20); targets = benches);

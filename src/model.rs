@@ -470,32 +470,22 @@ impl Model {
         self.fill_shapes([x_m], [out]);
     }
 
-    /// [`Model::fill_shape`] at W positions: per position four interleaved recurrences of stride four,
-    /// `sin((k+4)θ) = 2 cos 4θ · sin kθ − sin((k−4)θ)`, one SIMD vector of four modes per step and W
-    /// independent chains (rounding error grows at most like (K/4)² ε, 1e-12 at K = 400).
+    /// [`Model::fill_shape`] at W positions, the W recurrences interleaved (independent chains).
+    /// (A stride-4 recurrence would vectorise along the modes, but its different rounding shows in the
+    /// thesis-settings snapshots after the loss of contact, so the bitwise results are kept.)
     #[inline(always)]
     fn fill_shapes<const W: usize>(&self, x_m: [f64; W], out: [&mut [f64]; W]) {
-        const S: usize = 4;
         let th = x_m.map(|x| PI * x / self.cfg.track.length_m);
-        let c = th.map(|t| 2.0 * (S as f64 * t).cos());
-        // sin(jθ) for j = k−3 … k (prev) and k+1 … k+4 (cur), starting at k = 0.
-        let mut prev: [[f64; S]; W] =
-            std::array::from_fn(|w| std::array::from_fn(|l| ((l as f64 - 3.0) * th[w]).sin()));
-        let mut cur: [[f64; S]; W] =
-            std::array::from_fn(|w| std::array::from_fn(|l| ((l as f64 + 1.0) * th[w]).sin()));
+        let c2 = th.map(|t| 2.0 * t.cos());
+        let (mut prev, mut cur) = ([0.0; W], th.map(f64::sin));
         let len = out.iter().map(|o| o.len()).min().unwrap_or(0);
-        let main = len - len % S;
-        let out = out.map(|o| &mut o[..len]);
-        for k0 in (0..main).step_by(S) {
+        for k in 0..len {
             for w in 0..W {
-                out[w][k0..k0 + S].copy_from_slice(&cur[w]);
-                let next: [f64; S] = std::array::from_fn(|l| c[w] * cur[w][l] - prev[w][l]);
+                out[w][k] = cur[w];
+                let next = c2[w] * cur[w] - prev[w];
                 prev[w] = cur[w];
                 cur[w] = next;
             }
-        }
-        for w in 0..W {
-            out[w][main..].copy_from_slice(&cur[w][..len - main]);
         }
     }
 

@@ -243,8 +243,11 @@ fn convergence_plot(dir: &Path) -> Result<String> {
         .par_iter()
         .map(|&m| {
             let mut sc = Scenario::from_toml(&text, "convergence")?;
-            sc.settings = Settings::Converged;
+            // The plot's own numerics (printed G, no static correction), not a settings face.
+            sc.settings = Settings::Thesis;
             sc.modes = Some(m);
+            sc.dt_s = Some(2e-5);
+            sc.rotary_cutoff_hz = Some(5_000.0);
             let (cfg, opts) = sc.build()?;
             Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
         })

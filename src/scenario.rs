@@ -35,7 +35,7 @@ pub enum Settings {
     Thesis,
     /// Steel's rail shear modulus (erratum T11), 400 deflection modes per rail with the static
     /// correction of the rest ([`crate::residual`]), rotation condensed above 10 kHz, dt = 3e-5 s:
-    /// within 1 % of the K → ∞, dt → 0 values (`crate::cases::reference`, README "Performance").
+    /// within 1 % of the K → ∞, dt → 0 values (`tests/converged_reference.rs`, README "Performance").
     Converged,
 }
 
