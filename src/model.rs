@@ -350,6 +350,8 @@ pub struct Model {
     f: [Vec<f64>; 2],
     g: [Vec<f64>; 2],
     shape: [Vec<f64>; 4],
+    /// Wheelset positions `shape` was filled at.
+    shape_x: Option<[f64; 4]>,
     /// Interface values of the last right-hand-side evaluation.
     pub iface: Interface,
     /// Contact drive (default: coupled).
@@ -413,6 +415,7 @@ impl Model {
             f: [vec![0.0; n], vec![0.0; n]],
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
+            shape_x: None,
             iface: Interface::default(),
             drive: Drive::Coupled,
             modes_c,
@@ -624,12 +627,16 @@ impl Model {
             };
         }
         self.iface.wheelset_x_m = xw;
-        let mut shape = std::mem::take(&mut self.shape);
-        {
-            let [s0, s1, s2, s3] = &mut shape;
-            self.fill_shapes(xw, [s0, s1, s2, s3]);
+        // RK4's middle stages share their time: the wheels stand where they stood.
+        if self.shape_x != Some(xw) {
+            let mut shape = std::mem::take(&mut self.shape);
+            {
+                let [s0, s1, s2, s3] = &mut shape;
+                self.fill_shapes(xw, [s0, s1, s2, s3]);
+            }
+            self.shape = shape;
+            self.shape_x = Some(xw);
         }
-        self.shape = shape;
         let (q_l, q_r) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
         let [s0, s1, s2, s3] = &self.shape;
         let rail_under = dots([s0, s1, s2, s3], [q_l, q_r]);
