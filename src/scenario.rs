@@ -372,6 +372,26 @@ mod tests {
         assert!(neg.contains("speed_kmh"), "{neg}");
     }
 
+    /// The converged face uses steel's G unless the scenario sets one; the thesis face keeps the print.
+    #[test]
+    fn converged_settings_use_steel_shear_modulus_unless_set() {
+        let g = |extra: &str| {
+            Scenario::from_toml(&format!("{BASE}{extra}"), "t")
+                .unwrap()
+                .build()
+                .unwrap()
+                .0
+                .track
+                .rail_shear_modulus_pa
+        };
+        assert_eq!(g(""), 8.1e9);
+        assert_eq!(g("settings = \"converged\"\n"), STEEL_SHEAR_MODULUS_PA);
+        let table = "speed_kmh = 117\nstatic_wheel_load_kn = 82\nsettings = \"converged\"\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e9\n";
+        let (cfg, _) = Scenario::from_toml(table, "t").unwrap().build().unwrap();
+        assert_eq!(cfg.track.rail_shear_modulus_pa, 8.1e9);
+        assert!(cfg.residual_flexibility);
+    }
+
     #[test]
     fn overrides_apply_and_unknown_overrides_fail() {
         let s = Scenario::from_toml("speed_kmh = 100\nstatic_wheel_load_kn = 103\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e10\n", "t").unwrap();
