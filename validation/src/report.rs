@@ -278,8 +278,11 @@ fn convergence_plot(dir: &Path, tick: Tick) -> Result<String> {
         .par_iter()
         .map(|&m| {
             let mut sc = base.clone();
-            sc.settings = Settings::Converged;
+            // The plot's own numerics (printed G, no static correction), not a settings face.
+            sc.settings = Settings::Thesis;
             sc.modes = Some(m);
+            sc.dt_s = Some(2e-5);
+            sc.rotary_cutoff_hz = Some(5_000.0);
             let (cfg, opts) = sc.build()?;
             let impact_factor = run(&mut Model::new(cfg), &opts)?.summary.impact_factor;
             tick();
