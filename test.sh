@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
 # bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
-# workspace (release-mode test profile) and checks the FMUs with fmpy.
+# workspace (release profile; the CLI's in the build `cargo run --release` then reuses) and checks the FMUs with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
@@ -12,5 +12,11 @@ python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip inst
 export INSTA_UPDATE=no
 if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rustfmt defaults
 cargo xtask fmu                      # the .fmu archives the master tests load
-cargo test --release --workspace --all-targets
+# The CLI's tests first and alone: they build exactly the artifacts `cargo run --release` builds, so the
+# main command (README) reuses them. In a --workspace build the other members enable more features on
+# shared dependencies (criterion: serde/alloc; fmi: libc/align, memchr; zip: typenum; bindgen: syn's
+# fold/visit), which gives railfmu, validation and the CLI other artifacts, and `cargo run` would
+# recompile them (stable Cargo has no workspace-wide feature unification for a single package).
+cargo test --release -p railfmu-cli --all-targets
+cargo test --release --workspace --exclude railfmu-cli --all-targets
 python3 fmu/tests/fmpy_check.py
