@@ -6,7 +6,7 @@ use railfmu::beam::{dmf, static_maxima, BeamParams, SteadyState};
 use railfmu::error::{non_negative, positive, Result};
 use railfmu::input::units::{kmh_to_m_s, m_s_to_kmh};
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use validation::plot::{lines, plot, Curve, Style};
 
 #[derive(Args)]
@@ -267,7 +267,7 @@ fn mass(
 
 const DMF_DAMPING: [f64; 6] = [0.0005, 0.05, 0.1, 0.3, 1.0, 1.5];
 
-fn dmf_curves(b: BeamParams, dir: &PathBuf) -> Result<()> {
+fn dmf_curves(b: BeamParams, dir: &Path) -> Result<()> {
     create_dir(dir)?;
     let ratios: Vec<f64> = (0..=120).map(|i| 0.025 * i as f64).collect();
     let mut csv = String::from("speed_ratio,damping_ratio,deflection,deflection_under,settlement_behind,uplift_ahead,moment,moment_under\n");

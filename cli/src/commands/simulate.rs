@@ -22,6 +22,8 @@ struct CsvRecorder {
     path: String,
     every: usize,
     rows: usize,
+    /// Row index of the next row kept for the plots.
+    next_kept: usize,
     /// Columns of the plotted channels: t, then force and acceleration per plotted wheel.
     cols: Vec<usize>,
     kept: Vec<Vec<f64>>,
@@ -58,15 +60,14 @@ impl Recorder for CsvRecorder {
             }
         }
         writeln!(self.out).map_err(|e| self.err(e))?;
-        if self.rows % self.every == 0 {
+        if self.rows == self.next_kept {
+            self.next_kept += self.every;
             for (k, &c) in self.kept.iter_mut().zip(&self.cols) {
                 k.push(row[c]);
             }
-        }
-        self.rows += 1;
-        if self.rows % 256 == 0 {
             self.bar.set_position(self.rows as u64);
         }
+        self.rows += 1;
         Ok(())
     }
 }
@@ -100,6 +101,7 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
         path: csv_path.display().to_string(),
         every: 1,
         rows: 0,
+        next_kept: 0,
         cols: Vec::new(),
         kept: Vec::new(),
         bar: super::progress(0, "rows"),
