@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
 # bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
-# workspace (release profile; the CLI's in the build `cargo run --release` then reuses) and checks the FMUs with fmpy.
+# workspace (release profile; the CLI's first, in the build `cargo run --release` then reuses), checks the FMUs
+# with fmpy and fuzzes them (random FMI call sequences).
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
@@ -20,3 +21,4 @@ cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release -p railfmu-cli --all-targets
 cargo test --release --workspace --exclude railfmu-cli --all-targets
 python3 fmu/tests/fmpy_check.py
+python3 fmu/tests/fuzz_fmi3.py 200       # >= 200 trials per FMU, each in its own process

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="RailVehicle" instantiationToken="{0b6f8a3e-2c1d-4e5f-9a7b-3c4d5e6f7a81}" description="17-DOF freight car with wheel flats (thesis 3.2, 3.4); couples to RailTrack through the contact-point displacement and the contact force" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="RailVehicle" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="RailVehicle" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -46,16 +46,17 @@
     <Float64Type name="Damping" unit="N.s/m"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError"/>
-    <Category name="logStatusFatal"/>
+    <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
+    <Category name="logStatusError" description="errors: the message names the function and the variable"/>
+    <Category name="logStatusFatal" description="internal errors (a contained panic)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="2e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
-    <Float64 name="speed_m_s" valueReference="1" causality="parameter" variability="fixed" description="constant forward speed" declaredType="Velocity" min="0.0" start="27.77777777777778"/>
-    <Float64 name="static_wheel_load_n" valueReference="2" causality="parameter" variability="fixed" description="static wheel load; gravity on the vehicle masses is scaled to it" declaredType="Force" min="0.0" start="103000.0"/>
-    <Float64 name="modes" valueReference="3" causality="parameter" variability="fixed" description="deflection modes per rail (rounded)" min="1.0" start="100.0"/>
-    <Float64 name="internal_step_s" valueReference="4" causality="parameter" variability="fixed" description="internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps" declaredType="Time" min="0.0" start="4.615e-5"/>
+    <Float64 name="speed_m_s" valueReference="1" causality="parameter" variability="fixed" description="constant forward speed" declaredType="Velocity" min="0.0" max="100.0" start="27.77777777777778"/>
+    <Float64 name="static_wheel_load_n" valueReference="2" causality="parameter" variability="fixed" description="static wheel load; gravity on the vehicle masses is scaled to it" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="modes" valueReference="3" causality="parameter" variability="fixed" description="deflection modes per rail (rounded)" min="1.0" max="4000.0" start="100.0"/>
+    <Float64 name="internal_step_s" valueReference="4" causality="parameter" variability="fixed" description="internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps (at most 1e6); an unstable step is refused at initialization" declaredType="Time" min="1e-7" max="0.001" start="4.615e-5"/>
     <Boolean name="sun_dhanasekar_vehicle" valueReference="5" causality="parameter" variability="fixed" description="Table 4.1 vehicle instead of the freight car" start="false"/>
     <Boolean name="track_4_1" valueReference="6" causality="parameter" variability="fixed" description="Table 4.1 track instead of Table 4.3" start="false"/>
     <Boolean name="nonlinear_pad" valueReference="7" causality="parameter" variability="fixed" description="nonlinear railpad law (eq. 3.40-3.41)" start="true"/>

@@ -220,20 +220,7 @@ pub fn run_recording(
     recorder: &mut dyn Recorder,
 ) -> Result<Summary> {
     let wall = Instant::now();
-    let tp = model.cfg.track.clone();
-    for &i in &opts.observe_sleepers {
-        if i >= tp.sleepers {
-            return Err(crate::error::InputError::Invalid {
-                field: "observe_sleepers".into(),
-                reason: format!(
-                    "sleeper {} does not exist (track has {})",
-                    i + 1,
-                    tp.sleepers
-                ),
-            }
-            .into());
-        }
-    }
+    opts.validate(&model.cfg)?;
     check_on_track(model, opts.duration_s)?;
     let init = initial_state(model)?;
     let omega = highest_omega(model, 0.0, &init.y);
@@ -257,7 +244,6 @@ pub fn run_recording(
     let mut row = vec![0.0; names.len()];
     let mut obs_shape = vec![0.0; k];
     model.fill_shape(opts.observe_x_m, &mut obs_shape);
-    let lp = model.cfg.vehicle.half_primary_gauge_m;
     let mut y = init.y.clone();
     let mut rk = Rk4::new(y.len());
     let record = |m: &Model, t: f64, y: &[f64], dy: &[f64], row: &mut [f64]| {
@@ -271,8 +257,7 @@ pub fn run_recording(
         }
         for q in [x, v, a] {
             for i in 0..NWHEELS {
-                let w = i / 2;
-                push(q[dof::zw(w)] + crate::vehicle::side_sign(i) * lp * q[dof::phi_w(w)]);
+                push(m.cfg.vehicle.contact_point(i, q));
             }
         }
         for z in m.iface.rail_under_wheel_m {
@@ -513,10 +498,7 @@ impl SummaryAccumulator {
         let defective = self.defective;
         let dname = WHEEL_NAMES[defective];
         let (t, force): (Vec<f64>, Vec<f64>) = self.window.iter().copied().unzip();
-        let w = defective / 2;
-        let lp = model.cfg.vehicle.half_primary_gauge_m;
-        let static_wheel =
-            init.y[dof::zw(w)] + crate::vehicle::side_sign(defective) * lp * init.y[dof::phi_w(w)];
+        let static_wheel = model.cfg.vehicle.contact_point(defective, &init.y);
         Summary {
             impact_factor: self.peak_force[defective] / model.cfg.static_wheel_load_n,
             defective_wheel: dname.to_string(),

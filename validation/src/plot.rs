@@ -141,11 +141,11 @@ pub fn plot(
     };
     let (mut x0, mut x1) = range(&mut curves.iter().flat_map(|c| c.x.iter().copied()));
     let (mut y0, mut y1) = range(&mut curves.iter().flat_map(|c| c.y.iter().copied()));
-    if !(x1 > x0) {
+    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
         x0 -= 1.0;
         x1 += 1.0;
     }
-    if !(y1 > y0) {
+    if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y0 -= 1.0;
         y1 += 1.0;
     }

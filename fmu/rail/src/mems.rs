@@ -4,8 +4,10 @@
 //! capacitances, bridge output voltage, stop contact.
 use railfmu::indicator::{Features, Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
-use railfmu_fmi3::{Causality::*, Info, Kind, Slave, Var, Variability::*};
+use railfmu_fmi3::bytes::{Reader, Writer};
+use railfmu_fmi3::{Causality::*, Error, Info, Kind, Result, Slave, Var, Variability::*};
 
+#[allow(clippy::too_many_arguments)] // one argument per column of the variable table
 const fn f64v(
     name: &'static str,
     vr: u32,
@@ -42,7 +44,7 @@ pub static VARIABLES: [Var; 16] = [
     f64v("output_v", 6, Output, Continuous, "Voltage", None, None, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply"),
     Var { name: "on_stop", vr: 7, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "proof mass on a mechanical stop" },
     f64v("speed_m_s", 8, Input, Continuous, "Velocity", Some(0.0), Some(0.0), "vehicle speed, for the revolution window and the indicator"),
-    f64v("wheel_radius_m", 9, Parameter, Fixed, "Length", Some(0.475), Some(0.0), "wheel radius: one revolution is 2 pi R / v"),
+    Var { name: "wheel_radius_m", vr: 9, causality: Parameter, variability: Fixed, kind: Kind::Float64 { declared_type: "Length", start: Some(0.475), min: Some(0.1), max: Some(1.0) }, description: "wheel radius: one revolution is 2 pi R / v" },
     Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
     f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
     f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
@@ -72,6 +74,19 @@ pub struct Mems {
 }
 
 impl Mems {
+    /// The sensor, its sensitivity and the committed indicator fits from the parameters.
+    fn build(&mut self) -> Result<()> {
+        let s = MemsSensor::new(&self.params).map_err(Error::model)?;
+        self.volts_per_g = self
+            .params
+            .design()
+            .map_err(Error::model)?
+            .sensitivity_v_per_g;
+        self.fits = Some(Fits::committed().map_err(Error::model)?);
+        self.sensor = Some(s);
+        Ok(())
+    }
+
     /// A window closed: held features, estimate, alarm.
     fn close_window(&mut self, f: Features) {
         self.held = f;
@@ -129,7 +144,7 @@ impl Slave for Mems {
         }
     }
 
-    fn get_f64(&self, vr: u32) -> Result<f64, String> {
+    fn get_f64(&self, vr: u32) -> Result<f64> {
         match vr {
             1 => Ok(self.params.supply_v),
             2 => Ok(self.accel),
@@ -140,53 +155,73 @@ impl Slave for Mems {
             12 => Ok(self.held.peak_accel_g),
             13 => Ok(self.estimate_mm),
             15 => Ok(self.held.velocity_change_m_s),
-            _ => Err(format!("no Float64 variable with value reference {vr}")),
+            _ => Err(Error::UnknownVariable {
+                vr,
+                kind: "Float64",
+            }),
         }
     }
 
-    fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_f64(&mut self, vr: u32, value: f64) -> Result<()> {
         match vr {
             1 => self.params.supply_v = value,
             2 => self.accel = value,
             8 => self.speed = value,
             9 => self.radius = value,
             11 => self.limit_mm = value,
-            _ => return Err(format!("value reference {vr} is not settable")),
+            _ => {
+                return Err(Error::UnknownVariable {
+                    vr,
+                    kind: "settable Float64",
+                })
+            }
         }
         Ok(())
     }
 
-    fn get_bool(&self, vr: u32) -> Result<bool, String> {
+    fn get_bool(&self, vr: u32) -> Result<bool> {
         match vr {
             7 => Ok(self.on_stop),
             10 => Ok(self.full_load),
             14 => Ok(self.alarm),
-            _ => Err(format!("no Boolean variable with value reference {vr}")),
+            _ => Err(Error::UnknownVariable {
+                vr,
+                kind: "Boolean",
+            }),
         }
     }
 
-    fn set_bool(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    fn set_bool(&mut self, vr: u32, value: bool) -> Result<()> {
         match vr {
             10 => self.full_load = value,
-            _ => return Err(format!("value reference {vr} is not a settable Boolean")),
+            _ => {
+                return Err(Error::UnknownVariable {
+                    vr,
+                    kind: "settable Boolean",
+                })
+            }
         }
         Ok(())
     }
 
-    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
-        let s = MemsSensor::new(&self.params).map_err(|e| e.to_string())?;
-        let d = self.params.design().map_err(|e| e.to_string())?;
-        let c = d.capacitance_f;
-        self.volts_per_g = d.sensitivity_v_per_g;
+    /// The sensor at rest (the same as at `fmi3ExitInitializationMode`).
+    fn outputs_in_initialization(&mut self, start_time_s: f64) -> Result<()> {
+        self.initialize(start_time_s)
+    }
+
+    fn initialize(&mut self, _start_time_s: f64) -> Result<()> {
+        self.build()?;
+        let c = self.params.design().map_err(Error::model)?.capacitance_f;
         self.out = [0.0, c, c, 0.0];
-        self.fits = Some(Fits::committed().map_err(|e| e.to_string())?);
-        self.sensor = Some(s);
         Ok(())
     }
 
-    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<(), String> {
-        let s = self.sensor.as_mut().ok_or("not initialised")?;
-        let r = s.step(self.accel, h_s).map_err(|e| e.to_string())?;
+    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<()> {
+        let s = self
+            .sensor
+            .as_mut()
+            .ok_or_else(|| Error::model("the sensor is not initialised"))?;
+        let r = s.step(self.accel, h_s).map_err(Error::model)?;
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
         // The sensed acceleration (from the output voltage, so saturation and the stops count).
@@ -201,5 +236,54 @@ impl Slave for Mems {
             self.close_window(f);
         }
         Ok(())
+    }
+
+    fn save(&self, out: &mut Vec<u8>) {
+        let mut w = Writer(out);
+        w.f64(self.params.supply_v)
+            .f64(self.accel)
+            .f64s(&self.out)
+            .bool(self.on_stop)
+            .f64(self.speed)
+            .f64(self.radius)
+            .bool(self.full_load)
+            .f64(self.limit_mm)
+            .f64s(&self.monitor.to_values())
+            .f64(self.held.peak_accel_g)
+            .f64(self.held.velocity_change_m_s)
+            .f64(self.estimate_mm)
+            .bool(self.alarm)
+            .bool(self.sensor.is_some());
+        if let Some(s) = &self.sensor {
+            let (x, v) = s.state();
+            w.f64(x).f64(v);
+        }
+    }
+
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = Reader(bytes);
+        self.params.supply_v = r.f64()?;
+        self.accel = r.f64()?;
+        self.out = r.f64_array()?;
+        self.on_stop = r.bool()?;
+        self.speed = r.f64()?;
+        self.radius = r.f64()?;
+        self.full_load = r.bool()?;
+        self.limit_mm = r.f64()?;
+        self.monitor = RevolutionMonitor::from_values(r.f64_array()?);
+        self.held = Features {
+            peak_accel_g: r.f64()?,
+            velocity_change_m_s: r.f64()?,
+        };
+        self.estimate_mm = r.f64()?;
+        self.alarm = r.bool()?;
+        if r.bool()? {
+            let (x, v) = (r.f64()?, r.f64()?);
+            self.build()?;
+            if let Some(s) = &mut self.sensor {
+                s.set_state(x, v);
+            }
+        }
+        r.finish()
     }
 }
