@@ -384,7 +384,7 @@ mod tests {
         let (w_st, _, _) = static_maxima(&b).unwrap();
         for r in [0.1, 0.3, 0.5, 0.75, 0.9, 0.99] {
             let s = SteadyState::new(&b, r * b.critical_speed_m_s(), 0.0).unwrap();
-            let want = 1.0 / (1.0 - r * r as f64).sqrt();
+            let want = 1.0 / (1.0 - r * r).sqrt();
             assert!(
                 (s.deflection_m(0.0) / w_st / want - 1.0).abs() < 1e-9,
                 "r = {r}"
