@@ -304,6 +304,7 @@ fn bad_command_line_values_are_refused_in_the_users_units() {
     // These looped without bound or wrote error rows with exit 0.
     refused(&["cosim", "--steps", "0"], "`--steps` must be > 0");
     refused(&["cosim", "--steps=-1e-5"], "`--steps` must be > 0");
+    refused(&["cosim", "--steps", "1e-15"], "more than the 1e10");
     refused(&["convergence", "--modes", "0"], "`--modes` must be > 0");
     refused(&["modes", "vehicle", "--preset", "nope"], "freight");
 }

@@ -1,6 +1,7 @@
 //! `railfmu cosim`: coupling error of the partitioned vehicle/track run against the monolithic one.
 use super::{Done, Outcome};
 use clap::Args;
+use railfmu::coupled::config::MAX_STEPS;
 use railfmu::coupled::cosim::{run_partitioned, substeps, Scheme};
 use railfmu::coupled::model::{Model, ModelConfig};
 use railfmu::coupled::simulate::{self, RunOptions};
@@ -27,6 +28,17 @@ pub fn run(c: &Cosim) -> Outcome {
     let (cfg, opts) = cases::simulation_scenario(&c.case)?.build()?;
     for &h in &c.steps {
         positive("--steps", h)?;
+        if opts.duration_s / h > MAX_STEPS {
+            return Err(railfmu::InputError::Invalid {
+                field: "--steps".into(),
+                reason: format!(
+                    "{h} s makes {:.3e} steps over the run's {} s, more than the {MAX_STEPS:e} a run may take",
+                    opts.duration_s / h,
+                    opts.duration_s
+                ),
+            }
+            .into());
+        }
         if h > opts.duration_s {
             return Err(railfmu::InputError::Invalid {
                 field: "--steps".into(),
