@@ -150,6 +150,12 @@ pub fn plot(
         y1 += 1.0;
     }
     let pad = 0.05 * (y1 - y0);
+    // Markers at the ends of the x range are drawn whole.
+    let marked = curves
+        .iter()
+        .any(|c| matches!(c.style, Style::Points | Style::LinePoints));
+    let x_pad = if marked { 0.03 * (x1 - x0) } else { 0.0 };
+    let (x0, x1) = (x0 - x_pad, x1 + x_pad);
     let root = SVGBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let root = root

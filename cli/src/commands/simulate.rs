@@ -6,7 +6,7 @@ use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run_recording, step_count, Recorder};
 use railfmu::error::{Error, Result};
 use railfmu::input::scenario::Scenario;
-use railfmu::input::units::{m_s_to_kmh, STANDARD_GRAVITY_M_S2};
+use railfmu::input::units::STANDARD_GRAVITY_M_S2;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -79,16 +79,7 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
     // Opened before the run: an unwritable --out fails now, not after it.
     let csv_path = out.join("timeseries.csv");
     let file = File::create(&csv_path).map_err(io(format!("creating {}", csv_path.display())))?;
-    let title = format!(
-        "{} km/h, {} kN{}",
-        m_s_to_kmh(cfg.speed_m_s),
-        cfg.static_wheel_load_n * 1e-3,
-        match scenario.flats.as_slice() {
-            [] => ", no flat".to_string(),
-            [f] => format!(", {} mm flat on {}", f.length_mm, f.wheel),
-            fs => format!(", {} flats", fs.len()),
-        }
-    );
+    let title = validation::plot::scenario_title(&scenario);
     let mut model = Model::new(cfg);
     eprintln!(
         "simulating {} ({} states, {} steps)…",
