@@ -366,7 +366,7 @@ mod tests {
 
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
-        s.duration_s = Some(0.03);
+        s.duration_s = Some(0.04); // the strike is at 1 m / 117 km/h = 30.8 ms
         s.build().unwrap()
     }
 
