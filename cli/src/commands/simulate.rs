@@ -6,7 +6,7 @@ use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run_recording, step_count, Recorder};
 use railfmu::error::{Error, Result};
 use railfmu::input::scenario::Scenario;
-use railfmu::input::units::{m_s_to_kmh, STANDARD_GRAVITY_M_S2};
+use railfmu::input::units::STANDARD_GRAVITY_M_S2;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -22,6 +22,8 @@ struct CsvRecorder {
     path: String,
     every: usize,
     rows: usize,
+    /// Row index of the next row kept for the plots.
+    next_kept: usize,
     /// Columns of the plotted channels: t, then force and acceleration per plotted wheel.
     cols: Vec<usize>,
     kept: Vec<Vec<f64>>,
@@ -58,15 +60,14 @@ impl Recorder for CsvRecorder {
             }
         }
         writeln!(self.out).map_err(|e| self.err(e))?;
-        if self.rows.is_multiple_of(self.every) {
+        if self.rows == self.next_kept {
+            self.next_kept += self.every;
             for (k, &c) in self.kept.iter_mut().zip(&self.cols) {
                 k.push(row[c]);
             }
-        }
-        self.rows += 1;
-        if self.rows.is_multiple_of(256) {
             self.bar.set_position(self.rows as u64);
         }
+        self.rows += 1;
         Ok(())
     }
 }
@@ -78,16 +79,7 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
     // Opened before the run: an unwritable --out fails now, not after it.
     let csv_path = out.join("timeseries.csv");
     let file = File::create(&csv_path).map_err(io(format!("creating {}", csv_path.display())))?;
-    let title = format!(
-        "{} km/h, {} kN{}",
-        m_s_to_kmh(cfg.speed_m_s),
-        cfg.static_wheel_load_n * 1e-3,
-        match scenario.flats.as_slice() {
-            [] => ", no flat".to_string(),
-            [f] => format!(", {} mm flat on {}", f.length_mm, f.wheel),
-            fs => format!(", {} flats", fs.len()),
-        }
-    );
+    let title = validation::plot::scenario_title(&scenario);
     let mut model = Model::new(cfg);
     eprintln!(
         "simulating {} ({} states, {} steps)…",
@@ -100,6 +92,7 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
         path: csv_path.display().to_string(),
         every: 1,
         rows: 0,
+        next_kept: 0,
         cols: Vec::new(),
         kept: Vec::new(),
         bar: super::progress(0, "rows"),
