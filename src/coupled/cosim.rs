@@ -9,6 +9,11 @@
 //! - [`Scheme::ExtrapolatedAverage`]: the track extrapolates each contact-point displacement with its
 //!   velocity across the step and returns the step-averaged force (impulse / h, integrated with the RK4
 //!   weights of its internal stages); the vehicle applies that force over the same step. Second order.
+//! - [`Scheme::InterfaceMobility`]: as the extrapolated average, but the track integrates a proxy of
+//!   each contact point, z̈ = a_free − Σ_j W_ij P_j, with its rails inside the step, from the vehicle's
+//!   free contact-point acceleration a_free (every contact force zero, minus the flat profile's second
+//!   time derivative) and its constant interface mobility W = B M⁻¹ Bᵀ. With a_free = 0 and W = 0 the
+//!   proxy is the extrapolation z + ż (t − t₀), so one track step serves all three schemes.
 use crate::coupled::model::{Drive, Model, ModelConfig};
 use crate::coupled::simulate::RunOptions;
 use crate::coupled::statics::initial_state;
@@ -23,6 +28,25 @@ use serde::Serialize;
 pub enum Scheme {
     ZeroOrderHold,
     ExtrapolatedAverage,
+    InterfaceMobility,
+}
+
+/// Number of extra state entries of a track unit: a proxy displacement and velocity per wheel.
+pub const PROXY_STATES: usize = 2 * NWHEELS;
+
+/// What the vehicle gives the track for one communication step, at its start t₀.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelInput {
+    /// Wheelset rail positions at t₀ (m); they roll on at `speed_m_s`.
+    pub x_m: [f64; 4],
+    pub speed_m_s: f64,
+    /// Contact-point displacement (wheel minus flat profile, m, down positive) and its rate (m/s).
+    pub z_m: [f64; NWHEELS],
+    pub zdot_m_s: [f64; NWHEELS],
+    /// Free contact-point acceleration (m/s²) at t₀, held over the step; 0 without the mobility scheme.
+    pub a_free_m_s2: [f64; NWHEELS],
+    /// Interface mobility W (1/kg), 0 without the mobility scheme.
+    pub mobility_1_kg: [[f64; NWHEELS]; NWHEELS],
 }
 
 /// Peaks of a partitioned run.
@@ -42,8 +66,9 @@ pub struct CosimResult {
     pub steps: usize,
 }
 
-/// Interface mobility W = B M⁻¹ Bᵀ of the contact points (1/kg).
-fn mobility(model: &Model) -> [[f64; NWHEELS]; NWHEELS] {
+/// Interface mobility W = B M⁻¹ Bᵀ of the contact points (1/kg): contact-point acceleration per unit
+/// contact force. Non-zero only between the two wheels of one wheelset.
+pub fn mobility(model: &Model) -> [[f64; NWHEELS]; NWHEELS] {
     let v = &model.cfg.vehicle;
     let m = v.mass_diagonal();
     let mut w = [[0.0; NWHEELS]; NWHEELS];
@@ -81,44 +106,91 @@ pub fn contact_point(model: &Model, y: &[f64], t_s: f64) -> ([f64; NWHEELS], [f6
     (z, zd)
 }
 
-/// A track unit that accumulates the impulse of its contact forces with the RK4 stage weights.
-struct Impulse<'a> {
+/// Free contact-point acceleration of the vehicle unit at `t_s` (m/s²): every contact force zero, minus
+/// the flat profile's second time derivative (central difference). `dy` is scratch of the state length.
+pub fn free_acceleration(model: &mut Model, y: &[f64], t_s: f64, dy: &mut [f64]) -> [f64; NWHEELS] {
+    let keep = model.drive;
+    model.drive = Drive::Forces([0.0; NWHEELS]);
+    model.rhs(t_s, y, dy);
+    model.drive = keep;
+    let np = model.layout.npos();
+    let dt = 1e-6;
+    std::array::from_fn(|i| {
+        let a: f64 = model
+            .cfg
+            .vehicle
+            .contact_row(i)
+            .iter()
+            .map(|(d, c)| c * dy[np + d])
+            .sum();
+        let r = |t: f64| model.irregularity(i, t);
+        a - (r(t_s + dt) - 2.0 * r(t_s) + r(t_s - dt)) / (dt * dt)
+    })
+}
+
+/// A track unit with its contact-point proxies (the last [`PROXY_STATES`] entries of the state) that
+/// accumulates the impulse of its contact forces with the RK4 stage weights.
+struct TrackStep<'a> {
     model: &'a mut Model,
+    input: &'a WheelInput,
+    t0: f64,
     stage: usize,
     dt: f64,
     impulse: [f64; NWHEELS],
 }
 
-impl System for Impulse<'_> {
+impl System for TrackStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = y.len() - PROXY_STATES;
+        let (y, proxy) = y.split_at(n);
+        let (dy, dproxy) = dy.split_at_mut(n);
+        let inp = self.input;
+        let x_m = inp.x_m.map(|x| x + inp.speed_m_s * (t - self.t0));
+        self.model.drive = Drive::Wheels {
+            z_m: std::array::from_fn(|i| proxy[i]),
+            zdot_m_s: [0.0; NWHEELS],
+            t0_s: t,
+            x_m,
+            speed_m_s: inp.speed_m_s,
+        };
         self.model.rhs(t, y, dy);
+        let p = self.model.iface.contact_force_n;
+        for i in 0..NWHEELS {
+            dproxy[i] = proxy[NWHEELS + i];
+            let wp: f64 = (0..NWHEELS).map(|j| inp.mobility_1_kg[i][j] * p[j]).sum();
+            dproxy[NWHEELS + i] = inp.a_free_m_s2[i] - wp;
+        }
         let w = [1.0, 2.0, 2.0, 1.0][self.stage % 4] * self.dt / 6.0;
-        for (j, p) in self
-            .impulse
-            .iter_mut()
-            .zip(self.model.iface.contact_force_n)
-        {
+        for (j, p) in self.impulse.iter_mut().zip(p) {
             *j += w * p;
         }
         self.stage += 1;
     }
 }
 
-/// Advances a track unit (its [`Drive::Wheels`] already set) over [t, t + h] in `substeps` RK4 steps
-/// and returns the step-averaged contact force per wheel (impulse / h with the RK4 stage weights).
-/// `each(k, forces)` sees the forces at the start of every sub-step.
+/// Advances a track unit over [t, t + h] in `substeps` RK4 steps and returns the step-averaged contact
+/// force per wheel (impulse / h with the RK4 stage weights). `y` is the track state followed by the
+/// [`PROXY_STATES`] proxy entries, which start from the input's z and ż. `each(k, forces)` sees the
+/// forces at the start of every sub-step.
+#[allow(clippy::too_many_arguments)]
 pub fn advance_track(
     model: &mut Model,
     rk: &mut Rk4,
     y: &mut [f64],
+    input: &WheelInput,
     t: f64,
     h: f64,
     substeps: usize,
     mut each: impl FnMut(usize, &[f64; NWHEELS]),
 ) -> [f64; NWHEELS] {
+    let n = y.len() - PROXY_STATES;
+    y[n..n + NWHEELS].copy_from_slice(&input.z_m);
+    y[n + NWHEELS..].copy_from_slice(&input.zdot_m_s);
     let dt = h / substeps as f64;
-    let mut unit = Impulse {
+    let mut unit = TrackStep {
         model,
+        input,
+        t0: t,
         stage: 0,
         dt,
         impulse: [0.0; NWHEELS],
@@ -164,12 +236,14 @@ pub fn run_partitioned(
     let mut veh = Model::new(cfg.clone());
     let mut trk = Model::new(cfg);
     let y0 = initial_state(&mut veh)?.y;
-    let (mut yv, mut yt) = (y0.clone(), y0.clone());
-    let n = yv.len();
-    let (mut rkv, mut rkt) = (Rk4::new(n), Rk4::new(n));
+    let n = y0.len();
+    let mut yt = y0.clone();
+    yt.extend([0.0; PROXY_STATES]);
+    let mut yv = y0;
+    let (mut rkv, mut rkt) = (Rk4::new(n), Rk4::new(n + PROXY_STATES));
     // Static contact forces: the coupled right-hand side at t = 0.
     let mut scratch = vec![0.0; n];
-    trk.rhs(0.0, &yt, &mut scratch);
+    trk.rhs(0.0, &yt[..n], &mut scratch);
     let mut p_last = trk.iface.contact_force_n;
     let mut peak = p_last;
     let steps = (opts.duration_s / h_s).round() as usize;
@@ -181,33 +255,46 @@ pub fn run_partitioned(
     let mut peak_acc = [0.0_f64; NWHEELS];
     for s in 0..steps {
         let t = s as f64 * h_s;
-        let (z, zd) = contact_point(&veh, &yv, t);
-        let x_m = [0, 1, 2, 3].map(|w| veh.wheelset_x(w, t));
-        let zdot_m_s = if scheme == Scheme::ZeroOrderHold {
-            [0.0; NWHEELS]
-        } else {
-            zd
-        };
-        trk.drive = Drive::Wheels {
-            z_m: z,
-            zdot_m_s,
-            t0_s: t,
-            x_m,
+        let (z_m, zd) = contact_point(&veh, &yv, t);
+        let mut input = WheelInput {
+            x_m: [0, 1, 2, 3].map(|w| veh.wheelset_x(w, t)),
             speed_m_s: veh.cfg.speed_m_s,
+            z_m,
+            zdot_m_s: [0.0; NWHEELS],
+            a_free_m_s2: [0.0; NWHEELS],
+            mobility_1_kg: [[0.0; NWHEELS]; NWHEELS],
         };
-        let avg = advance_track(&mut trk, &mut rkt, &mut yt, t, h_s, substeps, |k, p| {
-            p_sub[k] = *p;
-            for (m, p) in peak.iter_mut().zip(p) {
-                *m = m.max(*p);
-            }
-        });
+        if scheme != Scheme::ZeroOrderHold {
+            input.zdot_m_s = zd;
+        }
+        if scheme == Scheme::InterfaceMobility {
+            input.a_free_m_s2 = free_acceleration(&mut veh, &yv, t, &mut scratch);
+            input.mobility_1_kg = w;
+        }
+        let avg = advance_track(
+            &mut trk,
+            &mut rkt,
+            &mut yt,
+            &input,
+            t,
+            h_s,
+            substeps,
+            |k, p| {
+                p_sub[k] = *p;
+                for (m, p) in peak.iter_mut().zip(p) {
+                    *m = m.max(*p);
+                }
+            },
+        );
         let force = match scheme {
             Scheme::ZeroOrderHold => p_last,
-            Scheme::ExtrapolatedAverage => avg,
+            Scheme::ExtrapolatedAverage | Scheme::InterfaceMobility => avg,
         };
         // The force at the end of the track step (for the next hold).
-        trk.rhs(t + h_s, &yt, &mut scratch);
-        p_last = trk.iface.contact_force_n;
+        if scheme == Scheme::ZeroOrderHold {
+            trk.rhs(t + h_s, &yt[..n], &mut scratch);
+            p_last = trk.iface.contact_force_n;
+        }
         advance_vehicle(
             &mut veh,
             &mut rkv,
@@ -363,6 +450,7 @@ mod tests {
 
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+        s.settings = crate::input::scenario::Settings::Thesis;
         s.duration_s = Some(0.03);
         s.build().unwrap()
     }
@@ -407,5 +495,44 @@ mod tests {
             e3 < 0.05 && e0 > 3.0 * e3,
             "h = 1e-4: S3 error {e3}, hold error {e0}"
         );
+    }
+
+    /// Issue 13 item 8: the interface-mobility scheme at h = 1e-4 s is within 0.5 % of the monolithic
+    /// impact factor and peak wheel acceleration (same internal step), on both reference cases; at
+    /// h = 2e-5 s within 0.1 %.
+    #[test]
+    fn interface_mobility_is_within_half_a_percent_at_1e_4() {
+        let mut s43 = reference::section_4_3();
+        let mut sd = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+        for s in [&mut s43, &mut sd] {
+            s.settings = crate::input::scenario::Settings::Thesis;
+        }
+        for (name, s) in [("Sun-Dhanasekar", sd), ("sec. 4.3", s43)] {
+            let (cfg, opts) = s.build().unwrap();
+            let wheel = cfg.reference_wheel;
+            for (h, tol) in [(1e-4, 0.005), (2e-5, 0.001)] {
+                let sub = (h / opts.dt_s - 1e-9).ceil().max(1.0);
+                let o = RunOptions {
+                    dt_s: h / sub,
+                    record_every: 1,
+                    ..opts.clone()
+                };
+                let mono = run(&mut Model::new(cfg.clone()), &o).unwrap().summary;
+                let s5 = run_partitioned(cfg.clone(), &opts, h, Scheme::InterfaceMobility).unwrap();
+                let e_if = s5.impact_factor / mono.impact_factor - 1.0;
+                let e_acc = s5.peak_wheel_accel_g[wheel]
+                    / mono.peak_wheel_accel_g[crate::vehicle::WHEEL_NAMES[wheel]]
+                    - 1.0;
+                println!(
+                    "{name}, h = {h:e}: impact factor {:+.3} %, peak wheel acceleration {:+.3} %",
+                    100.0 * e_if,
+                    100.0 * e_acc
+                );
+                assert!(
+                    e_if.abs() < tol && e_acc.abs() < tol,
+                    "{name}, h = {h:e}: {e_if:+e}, {e_acc:+e}"
+                );
+            }
+        }
     }
 }

@@ -38,10 +38,13 @@ struct Problem<'a> {
     wheel_x: [f64; 4],
     kh: f64,
     d0: f64,
+    /// Prescribed contact forces (N): the track alone under given wheel loads, the vehicle coordinates
+    /// held at zero.
+    loads: Option<[f64; NWHEELS]>,
 }
 
 impl<'a> Problem<'a> {
-    fn new(model: &'a Model, t_s: f64) -> Self {
+    fn new(model: &'a Model, t_s: f64, loads: Option<[f64; NWHEELS]>) -> Self {
         let tp = &model.cfg.track;
         let n = tp.sleepers;
         let k = model.layout.modes;
@@ -74,6 +77,7 @@ impl<'a> Problem<'a> {
             wheel_x: std::array::from_fn(|w| model.wheelset_x(w, t_s)),
             kh: linearised_stiffness(c_h, p0),
             d0: hertz_overlap(c_h, p0),
+            loads,
         }
     }
 
@@ -122,12 +126,20 @@ impl<'a> Problem<'a> {
             &u[NDOF + 3 * n..NDOF + 4 * n],
         ];
         let pc = &u[NDOF + 4 * n..];
+        if let Some(loads) = self.loads {
+            for row in 0..NDOF {
+                r[row] = xv[row] * p0;
+            }
+            for i in 0..NWHEELS {
+                r[NDOF + 4 * n + i] = pc[i] - loads[i];
+            }
+        }
         // Vehicle.
         let kv = m.vehicle_stiffness();
-        for row in 0..NDOF {
+        for row in (0..NDOF).filter(|_| self.loads.is_none()) {
             r[row] = m.gravity()[row] - (0..NDOF).map(|c| kv[row][c] * xv[c]).sum::<f64>();
         }
-        for i in 0..NWHEELS {
+        for i in (0..NWHEELS).filter(|_| self.loads.is_none()) {
             r[dof::zw(i / 2)] -= pc[i];
             r[dof::phi_w(i / 2)] -= vehicle::side_sign(i) * lp * pc[i];
         }
@@ -143,6 +155,9 @@ impl<'a> Problem<'a> {
             for rail in 0..2 {
                 r[NDOF + 2 * n + rail * n + i] = fpad[rail][i] - pad_f(zrail[rail][i] - seat[rail]);
             }
+        }
+        if self.loads.is_some() {
+            return;
         }
         for i in 0..NWHEELS {
             let zw = xv[dof::zw(i / 2)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(i / 2)];
@@ -279,13 +294,21 @@ pub fn dynamic_residual(model: &mut Model, t_s: f64, x: &[f64]) -> f64 {
 /// Static equilibrium at time `t_s` (wheel positions and flats at that instant). Newton starts from the
 /// solution with every law linearised (a linear solve), which keeps all wheels in contact on the way.
 pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
+    solve(model, t_s, None)
+}
+
+fn solve(model: &mut Model, t_s: f64, loads: Option<[f64; NWHEELS]>) -> Result<StaticState> {
     let (positions, iterations) = {
-        let prob = Problem::new(model, t_s);
+        let prob = Problem::new(model, t_s, loads);
         let (u, it0) = prob.newton(vec![0.0; prob.len()], true)?;
         let (u, it1) = prob.newton(u, false)?;
         (prob.positions(&u), it0 + it1)
     };
-    let residual_n = dynamic_residual(model, t_s, &positions);
+    let residual_n = if loads.is_some() {
+        0.0 // the vehicle block is not in equilibrium: it is not part of the track unit
+    } else {
+        dynamic_residual(model, t_s, &positions)
+    };
     Ok(StaticState {
         positions,
         residual_n,
@@ -293,24 +316,80 @@ pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
     })
 }
 
-/// The initial state at t = 0: static positions, and velocities `v · ∂x_static/∂s` of the quasi-static
-/// solution moving with the vehicle (central difference over ±1 mm of travel).
-pub fn initial_state(model: &mut Model) -> Result<InitialState> {
-    let st = solve_static(model, 0.0)?;
+/// Positions and quasi-static velocities `v · ∂x/∂s` (central difference over ±1 mm of travel) from a
+/// static solve at t = 0 and ±1 mm.
+/// Also returns the travel time h and the positions at ±h.
+fn moving_state(
+    model: &mut Model,
+    mut solve_at: impl FnMut(&mut Model, f64) -> Result<StaticState>,
+) -> Result<(InitialState, f64, [Vec<f64>; 2])> {
+    let st = solve_at(model, 0.0)?;
     let h = 1e-3 / model.cfg.speed_m_s;
-    let plus = solve_static(model, h)?;
-    let minus = solve_static(model, -h)?;
+    let plus = solve_at(model, h)?;
+    let minus = solve_at(model, -h)?;
     let np = st.positions.len();
     let mut y = vec![0.0; 2 * np];
     y[..np].copy_from_slice(&st.positions);
     for i in 0..np {
         y[np + i] = (plus.positions[i] - minus.positions[i]) / (2.0 * h);
     }
-    Ok(InitialState {
+    let state = InitialState {
         y,
         static_residual_n: st.residual_n,
         newton_iterations: st.iterations,
+    };
+    Ok((state, h, [plus.positions, minus.positions]))
+}
+
+/// The initial state at t = 0: static positions, and velocities `v · ∂x_static/∂s` of the quasi-static
+/// solution moving with the vehicle (central difference over ±1 mm of travel).
+pub fn initial_state(model: &mut Model) -> Result<InitialState> {
+    Ok(moving_state(model, |m, t| solve(m, t, None))?.0)
+}
+
+/// The track alone at t = 0 under prescribed static wheel loads (N, 0 for a wheel that is not there)
+/// at the model's wheelset positions, moving at the model's speed.
+#[derive(Debug, Clone)]
+pub struct TrackStatic {
+    /// Full state (the vehicle block zero): track positions and quasi-static velocities.
+    pub initial: InitialState,
+    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it plus the
+    /// Hertz overlap of its load (eq. 3.47 inverted).
+    pub z_m: [f64; NWHEELS],
+    /// Its quasi-static rate while rolling (m/s).
+    pub zdot_m_s: [f64; NWHEELS],
+}
+
+/// Static state of the track alone under the wheel loads `loads_n` (N): the track unit's initial state.
+pub fn track_initial_state(model: &mut Model, loads_n: [f64; NWHEELS]) -> Result<TrackStatic> {
+    let (initial, h, [plus, minus]) = moving_state(model, |m, t| solve(m, t, Some(loads_n)))?;
+    let overlap = loads_n.map(|p| hertz_overlap(model.cfg.hertz_n_m15, p));
+    let z_m = rail_under_wheels(model, &initial.y, 0.0);
+    let (zp, zm) = (
+        rail_under_wheels(model, &plus, h),
+        rail_under_wheels(model, &minus, -h),
+    );
+    Ok(TrackStatic {
+        initial,
+        z_m: std::array::from_fn(|i| z_m[i] + overlap[i]),
+        zdot_m_s: std::array::from_fn(|i| (zp[i] - zm[i]) / (2.0 * h)),
     })
+}
+
+/// Rail deflection under each wheel (m) for positions `x` with the wheelsets where they are at `t_s`.
+fn rail_under_wheels(model: &Model, x: &[f64], t_s: f64) -> [f64; NWHEELS] {
+    let k = model.layout.modes;
+    let mut shape = vec![0.0; k];
+    let mut z = [0.0; NWHEELS];
+    for (i, z) in z.iter_mut().enumerate() {
+        model.fill_shape(model.wheelset_x(i / 2, t_s), &mut shape);
+        *z = shape
+            .iter()
+            .zip(model.rail_q(x, i % 2))
+            .map(|(a, b)| a * b)
+            .sum();
+    }
+    z
 }
 
 #[cfg(test)]
@@ -337,5 +416,37 @@ mod tests {
             "dynamic residual {} N",
             st.residual_n
         );
+    }
+
+    /// The track alone under the coupled state's contact forces is the coupled state's track, and the
+    /// contact-point displacement it asks for is the vehicle's.
+    #[test]
+    fn track_alone_under_the_static_loads_reproduces_the_coupled_state() {
+        let mut m = small_model(24);
+        let full = initial_state(&mut m).unwrap();
+        let mut dy = vec![0.0; full.y.len()];
+        m.rhs(0.0, &full.y, &mut dy);
+        let loads = m.iface.contact_force_n;
+        let wheel = m.iface.wheel_m;
+        let irr = m.iface.irregularity_m;
+        let trk = track_initial_state(&mut m, loads).unwrap();
+        let np = m.layout.npos();
+        let scale = full.y[NDOF..np].iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+        for i in NDOF..np {
+            assert!(
+                (trk.initial.y[i] - full.y[i]).abs() < 1e-9 * scale,
+                "coordinate {i}: {} vs {}",
+                trk.initial.y[i],
+                full.y[i]
+            );
+        }
+        for i in 0..NWHEELS {
+            let z = wheel[i] - irr[i];
+            assert!(
+                (trk.z_m[i] - z).abs() < 1e-9 * z.abs(),
+                "wheel {i}: {} vs {z}",
+                trk.z_m[i]
+            );
+        }
     }
 }

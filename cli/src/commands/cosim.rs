@@ -28,7 +28,8 @@ pub fn run(c: &Cosim) -> Result<()> {
 }
 
 /// Coupling error table: impact factor and peak wheel acceleration of the defective wheel, partitioned
-/// against monolithic at the same internal step, for each communication step and scheme (markdown).
+/// against monolithic at the same internal step, for each communication step and scheme (markdown),
+/// and the interface-mobility run's wall time (initialisation included) over the monolithic one's.
 pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Result<String> {
     let wheel = railfmu::vehicle::WHEEL_NAMES[cfg.reference_wheel];
     let rows: Vec<String> = steps
@@ -40,12 +41,23 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
                 record_every: 1,
                 ..opts.clone()
             };
+            let wall = std::time::Instant::now();
             let mono = simulate::run(&mut Model::new(cfg.clone()), &o)?.summary;
+            let mono_s = wall.elapsed().as_secs_f64();
             let (mi, ma) = (mono.impact_factor, mono.peak_wheel_accel_g[wheel]);
             let mut line = format!("| {h:.3e} | {:.3e} | {mi:.4} | {ma:.2} |", h / sub);
-            for scheme in [Scheme::ZeroOrderHold, Scheme::ExtrapolatedAverage] {
+            let mut cost = f64::NAN;
+            for scheme in [
+                Scheme::ZeroOrderHold,
+                Scheme::ExtrapolatedAverage,
+                Scheme::InterfaceMobility,
+            ] {
+                let wall = std::time::Instant::now();
                 match run_partitioned(cfg.clone(), opts, h, scheme) {
                     Ok(r) => {
+                        if scheme == Scheme::InterfaceMobility {
+                            cost = wall.elapsed().as_secs_f64() / mono_s;
+                        }
                         let i = cfg.reference_wheel;
                         line += &format!(
                             " {:+.2} | {:+.2} |",
@@ -56,10 +68,11 @@ pub fn error_table(cfg: &ModelConfig, opts: &RunOptions, steps: &[f64]) -> Resul
                     Err(e) => line += &format!(" {e} | |"),
                 }
             }
+            line += &format!(" {cost:.2} |");
             Ok(line)
         })
         .collect::<Result<_>>()?;
-    let mut out = String::from("| h (s) | internal dt (s) | monolithic IF | monolithic peak wheel accel (g) | hold: IF error % | hold: accel error % | extrapolated-average: IF error % | extrapolated-average: accel error % |\n|---|---|---|---|---|---|---|---|\n");
+    let mut out = String::from("| h (s) | internal dt (s) | monolithic IF | monolithic peak wheel accel (g) | hold: IF error % | hold: accel error % | extrapolated-average: IF error % | extrapolated-average: accel error % | interface-mobility: IF error % | interface-mobility: accel error % | interface-mobility: wall time / monolithic |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
         out += &r;
         out.push('\n');

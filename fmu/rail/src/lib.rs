@@ -2,7 +2,9 @@
 //! (recommended scheme: the track extrapolates each contact-point displacement with its velocity and
 //! returns the step-averaged force; see `railfmu::coupled::cosim` and `validation/cosim.md`). Both expose the
 //! same scenario parameters ([`railfmu::coupled::cosim::UnitParams`]) so a pair starts from one static state.
-use railfmu::coupled::cosim::{advance_track, advance_vehicle, contact_point, UnitParams};
+use railfmu::coupled::cosim::{
+    advance_track, advance_vehicle, contact_point, UnitParams, WheelInput, PROXY_STATES,
+};
 use railfmu::coupled::model::{Drive, Model};
 use railfmu::coupled::statics::initial_state;
 use railfmu::numerics::integrate::Rk4;
@@ -467,8 +469,9 @@ pub struct Track {
 impl Track {
     fn outputs(&mut self, t: f64) {
         let m = self.model.as_mut().expect("initialised");
-        let mut dy = vec![0.0; self.y.len()];
-        m.rhs(t, &self.y, &mut dy);
+        let y = &self.y[..self.y.len() - PROXY_STATES];
+        let mut dy = vec![0.0; y.len()];
+        m.rhs(t, y, &mut dy);
         self.rail = m.iface.rail_under_wheel_m;
         let np = m.layout.npos();
         let mut shape = vec![0.0; m.layout.modes];
@@ -484,26 +487,27 @@ impl Track {
             acc(0),
             acc(1),
             m.pad_forces(0)[self.observe_sleeper],
-            m.ballast_force(&self.y, self.observe_sleeper, 0),
+            m.ballast_force(y, self.observe_sleeper, 0),
         ];
     }
 
-    fn drive(&self, t: f64) -> Drive {
-        let z = std::array::from_fn(|i| if self.active[i] { self.z[i] } else { -1.0 });
-        let zd = std::array::from_fn(|i| if self.active[i] { self.zd[i] } else { 0.0 });
-        let x = std::array::from_fn(|w| {
+    fn input(&self) -> WheelInput {
+        let z_m = std::array::from_fn(|i| if self.active[i] { self.z[i] } else { -1.0 });
+        let zdot_m_s = std::array::from_fn(|i| if self.active[i] { self.zd[i] } else { 0.0 });
+        let x_m = std::array::from_fn(|w| {
             if self.active[2 * w] {
                 self.x[2 * w]
             } else {
                 self.x[2 * w + 1]
             }
         });
-        Drive::Wheels {
-            z_m: z,
-            zdot_m_s: zd,
-            t0_s: t,
-            x_m: x,
+        WheelInput {
+            x_m,
             speed_m_s: self.p.speed_m_s,
+            z_m,
+            zdot_m_s,
+            a_free_m_s2: [0.0; NWHEELS],
+            mobility_1_kg: [[0.0; NWHEELS]; NWHEELS],
         }
     }
 }
@@ -733,9 +737,10 @@ impl Slave for Track {
         }
         m.set_start_positions(x0);
         self.y = initial_state(&mut m).map_err(|e| e.to_string())?.y;
-        self.rk = Some(Rk4::new(self.y.len()));
         let mut dy = vec![0.0; self.y.len()];
         m.rhs(0.0, &self.y, &mut dy);
+        self.y.extend([0.0; PROXY_STATES]);
+        self.rk = Some(Rk4::new(self.y.len()));
         self.avg = m.iface.contact_force_n;
         self.peak = self.avg;
         self.model = Some(m);
@@ -744,17 +749,17 @@ impl Slave for Track {
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        let drive = self.drive(t);
+        let input = self.input();
         let (m, rk) = (
             self.model.as_mut().ok_or("not initialised")?,
             self.rk.as_mut().ok_or("not initialised")?,
         );
-        m.drive = drive;
         let mut peak = [0.0_f64; NWHEELS];
         self.avg = advance_track(
             m,
             rk,
             &mut self.y,
+            &input,
             t,
             h,
             substeps(h, self.p.internal_step_s),
