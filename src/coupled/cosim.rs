@@ -14,6 +14,7 @@
 //!   free contact-point acceleration a_free (every contact force zero, minus the flat profile's second
 //!   time derivative) and its constant interface mobility W = B M⁻¹ Bᵀ. With a_free = 0 and W = 0 the
 //!   proxy is the extrapolation z + ż (t − t₀), so one track step serves all three schemes.
+use crate::coupled::flat::WheelProfile;
 use crate::coupled::model::{Drive, Model, ModelConfig};
 use crate::coupled::simulate::RunOptions;
 use crate::coupled::statics::initial_state;
@@ -110,6 +111,40 @@ pub fn contact_point(model: &Model, y: &[f64], t_s: f64) -> ([f64; NWHEELS], [f6
     (z, zd)
 }
 
+/// Wheel flats the track unit applies itself, for a vehicle without a flat model: wheel i's
+/// irregularity at rail position x is its profile at rolled arc u = x − `origin_x_m[i]` (the rail
+/// position where the wheel's arc 0, the phase-0 point, touches the rail).
+#[derive(Debug, Clone)]
+pub struct TrackFlats {
+    pub profiles: Vec<WheelProfile>,
+    pub origin_x_m: [f64; NWHEELS],
+}
+
+impl TrackFlats {
+    /// No flats.
+    pub fn none(radius_m: f64) -> Self {
+        Self {
+            profiles: (0..NWHEELS)
+                .map(|_| WheelProfile::new(radius_m, Vec::new(), Default::default()))
+                .collect(),
+            origin_x_m: [0.0; NWHEELS],
+        }
+    }
+
+    /// The flats of `model`'s vehicle, placed on the rail where that model's timeline strikes them.
+    pub fn of_model(model: &Model) -> Self {
+        Self {
+            profiles: (0..NWHEELS).map(|i| model.profile(i).clone()).collect(),
+            origin_x_m: std::array::from_fn(|i| model.wheelset_x(i / 2, 0.0) + model.cfg.lead_in_m),
+        }
+    }
+
+    /// Irregularity of `wheel` standing at rail position `x_m` (m).
+    pub fn irregularity(&self, wheel: usize, x_m: f64) -> f64 {
+        self.profiles[wheel].irregularity(x_m - self.origin_x_m[wheel])
+    }
+}
+
 /// Free contact-point acceleration of the vehicle unit at `t_s` (m/s²): every contact force zero, minus
 /// the flat profile's second time derivative (central difference). `dy` is scratch of the state length.
 pub fn free_acceleration(model: &mut Model, y: &[f64], t_s: f64, dy: &mut [f64]) -> [f64; NWHEELS] {
@@ -131,6 +166,7 @@ pub fn free_acceleration(model: &mut Model, y: &[f64], t_s: f64, dy: &mut [f64])
 struct TrackStep<'a> {
     model: &'a mut Model,
     input: &'a WheelInput,
+    flats: Option<&'a TrackFlats>,
     t0: f64,
     stage: usize,
     dt: f64,
@@ -144,8 +180,11 @@ impl System for TrackStep<'_> {
         let (dy, dproxy) = dy.split_at_mut(n);
         let inp = self.input;
         let x_m = inp.x_m.map(|x| x + inp.speed_m_s * (t - self.t0));
+        let flats = self.flats;
         self.model.drive = Drive::Wheels {
-            z_m: std::array::from_fn(|i| proxy[i]),
+            z_m: std::array::from_fn(|i| {
+                proxy[i] - flats.map_or(0.0, |f| f.irregularity(i, x_m[i / 2]))
+            }),
             zdot_m_s: [0.0; NWHEELS],
             t0_s: t,
             x_m,
@@ -168,14 +207,16 @@ impl System for TrackStep<'_> {
 
 /// Advances a track unit over [t, t + h] in `substeps` RK4 steps and returns the step-averaged contact
 /// force per wheel (impulse / h with the RK4 stage weights). `y` is the track state followed by the
-/// [`PROXY_STATES`] proxy entries, which start from the input's z and ż. `each(k, forces)` sees the
-/// forces at the start of every sub-step.
+/// [`PROXY_STATES`] proxy entries, which start from the input's z and ż; with `flats` the track
+/// subtracts those flats' irregularity from them. `each(k, forces)` sees the forces at the start of
+/// every sub-step.
 #[allow(clippy::too_many_arguments)]
 pub fn advance_track(
     model: &mut Model,
     rk: &mut Rk4,
     y: &mut [f64],
     input: &WheelInput,
+    flats: Option<&TrackFlats>,
     t: f64,
     h: f64,
     substeps: usize,
@@ -188,6 +229,7 @@ pub fn advance_track(
     let mut unit = TrackStep {
         model,
         input,
+        flats,
         t0: t,
         stage: 0,
         dt,
@@ -229,11 +271,31 @@ pub fn run_partitioned(
     h_s: f64,
     scheme: Scheme,
 ) -> Result<CosimResult> {
+    run_partitioned_with(cfg, opts, h_s, scheme, false)
+}
+
+/// [`run_partitioned`]; with `flats_on_track` the vehicle unit has no flats and the track unit
+/// applies them ([`TrackFlats`]), as it does for a vehicle without a flat model.
+pub fn run_partitioned_with(
+    cfg: ModelConfig,
+    opts: &RunOptions,
+    h_s: f64,
+    scheme: Scheme,
+    flats_on_track: bool,
+) -> Result<CosimResult> {
     positive("communication_step_s", h_s)?;
     let substeps = substeps(h_s, opts.dt_s);
     let dt = h_s / substeps as f64;
-    let mut veh = Model::new(cfg.clone());
-    let mut trk = Model::new(cfg);
+    let mut trk = Model::new(cfg.clone());
+    let track_flats = flats_on_track.then(|| TrackFlats::of_model(&trk));
+    let mut veh = Model::new(ModelConfig {
+        flats: if flats_on_track {
+            Vec::new()
+        } else {
+            cfg.flats.clone()
+        },
+        ..cfg
+    });
     let y0 = initial_state(&mut veh)?.y;
     let n = y0.len();
     let mut yt = y0.clone();
@@ -275,6 +337,7 @@ pub fn run_partitioned(
             &mut rkt,
             &mut yt,
             &input,
+            track_flats.as_ref(),
             t,
             h_s,
             substeps,
@@ -530,6 +593,26 @@ mod tests {
                     "{name}, h = {h:e}: {e_if:+e}, {e_acc:+e}"
                 );
             }
+        }
+    }
+
+    /// Issue 13 item 3: the track applying the flat itself (vehicle without a flat model) gives the
+    /// impact the vehicle-side flat gives.
+    #[test]
+    fn flats_applied_by_the_track_give_the_same_impact() {
+        let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+        s.settings = crate::input::scenario::Settings::Thesis;
+        let (cfg, opts) = s.build().unwrap();
+        for scheme in [Scheme::ExtrapolatedAverage, Scheme::InterfaceMobility] {
+            let veh = run_partitioned_with(cfg.clone(), &opts, 2e-5, scheme, false).unwrap();
+            let trk = run_partitioned_with(cfg.clone(), &opts, 2e-5, scheme, true).unwrap();
+            let e = trk.impact_factor / veh.impact_factor - 1.0;
+            assert!(
+                e.abs() < 1e-3 && veh.impact_factor > 2.0,
+                "{scheme:?}: track-side {} vs vehicle-side {}",
+                trk.impact_factor,
+                veh.impact_factor
+            );
         }
     }
 }

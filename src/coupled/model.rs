@@ -393,6 +393,11 @@ impl Model {
         self.profiles[wheel].irregularity(self.cfg.speed_m_s * t_s - self.cfg.lead_in_m)
     }
 
+    /// The flats of `wheel` as the contact sees them.
+    pub fn profile(&self, wheel: usize) -> &WheelProfile {
+        &self.profiles[wheel]
+    }
+
     /// Whether `wheel` carries a flat.
     pub fn has_flat(&self, wheel: usize) -> bool {
         self.profiles[wheel].has_flats()

@@ -760,6 +760,7 @@ impl Slave for Track {
             rk,
             &mut self.y,
             &input,
+            None,
             t,
             h,
             substeps(h, self.p.internal_step_s),
