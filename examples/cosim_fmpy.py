@@ -32,11 +32,13 @@ def run(h=2e-5, stop=0.06, case=SUN_DHANASEKAR):
     """Returns (impact factor, peak 1L axle-box acceleration in g) of the coupled FMUs."""
     veh, vv = load("RailVehicle")
     trk, tv = load("RailTrack")
-    common = {"speed_m_s": case["speed_m_s"], "static_wheel_load_n": case["load_n"]}
-    for fmu, vr in ((veh, vv), (trk, tv)):
+    for fmu in (veh, trk):
         fmu.instantiate()
-        fmu.setBoolean([vr["sun_dhanasekar_vehicle"], vr["track_4_1"]], [case["sun_dhanasekar"]] * 2)
-        fmu.setFloat64([vr[k] for k in common], list(common.values()))
+    veh.setBoolean([vv["sun_dhanasekar_vehicle"], vv["track_4_1"]], [case["sun_dhanasekar"]] * 2)
+    veh.setFloat64([vv["speed_m_s"], vv["static_wheel_load_n"]], [case["speed_m_s"], case["load_n"]])
+    # The track (fmu/INTERFACE.md): same track and numerics, speed, and the wheels' static loads.
+    trk.setInt64([tv["track_preset"], tv["settings"]], [2 if case["sun_dhanasekar"] else 1, 1])
+    trk.setFloat64([tv["speed_m_s"]] + [tv[f"static_load_{w}_n"] for w in WHEELS], [case["speed_m_s"]] + [case["load_n"]] * 8)
     veh.setFloat64([vv["flat_length_1L_m"], vv["flat_depth_1L_m"]], list(case["flat_m"]))
     veh.enterInitializationMode(startTime=0.0)
     veh.exitInitializationMode()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RailTrack" instantiationToken="{5d2e7c91-8a4b-4f3e-b6d0-1e2f3a4b5c62}" description="Two Timoshenko rails on discrete pads, sleepers and ballast with nonlinear Hertz contact (thesis 3.3-3.5); inputs per wheel: position, contact-point displacement and velocity; outputs the step-averaged contact force" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RailTrack" instantiationToken="{5d2e7c91-8a4b-4f3e-b6d0-1e2f3a4b5c63}" description="Two Timoshenko rails on discrete pads, sleepers and ballast with the nonlinear Hertz contact of up to eight wheels (thesis 3.3-3.5): inputs per wheel position, contact-point displacement and rate (and optionally its free acceleration and mobility); outputs the step-averaged contact force and the rest z each wheel must send. Contract: documentation/INTERFACE.md" generationTool="railfmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RailTrack" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -17,6 +17,18 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" unit="s"/>
@@ -24,142 +36,307 @@
     <Float64Type name="Velocity" unit="m/s"/>
     <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
+    <Float64Type name="Inertia" unit="kg.m2"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
+    <EnumerationType name="Settings" description="numerical settings, as the CLI's `settings`">
+      <Item name="thesis" value="1" description="100 modes per rail, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2)"/>
+      <Item name="converged" value="2" description="1600 modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s (recommended)"/>
+    </EnumerationType>
+    <EnumerationType name="TrackPreset" description="track table the unset track parameters follow">
+      <Item name="thesis_4_3" value="1" description="Table 4.3 (the freight-car track of sec. 4.3)"/>
+      <Item name="thesis_4_1" value="2" description="Table 4.1 (the Sun-Dhanasekar validation track)"/>
+    </EnumerationType>
+    <EnumerationType name="SupportLaw" description="railpad or ballast law">
+      <Item name="linear" value="1" description="linear spring-damper"/>
+      <Item name="nonlinear" value="2" description="nonlinear law (pad eq. 3.40-3.41, ballast eq. 3.43-3.44)"/>
+    </EnumerationType>
+    <EnumerationType name="ForceLaw" description="how a nonlinear stiffness K(z) becomes a force">
+      <Item name="tangent" value="1" description="F = integral of K from 0 to z (K is the tangent stiffness)"/>
+      <Item name="secant" value="2" description="F = K(z) z, as eq. 3.59 reads literally"/>
+    </EnumerationType>
+    <EnumerationType name="FlatShape" description="wheel-flat geometry">
+      <Item name="haversine" value="1" description="eq. 3.50: r = D/2 (1 - cos 2 pi x / L)"/>
+      <Item name="chord" value="2" description="a fresh flat: the chord of length L"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
     <Category name="logStatusError" description="errors: the message names the function and the variable"/>
     <Category name="logStatusFatal" description="internal errors (a contained panic)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="2e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.02" stepSize="0.0001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
-    <Float64 name="speed_m_s" valueReference="1" causality="parameter" variability="fixed" description="constant forward speed" declaredType="Velocity" min="0.0" start="27.77777777777778"/>
-    <Float64 name="static_wheel_load_n" valueReference="2" causality="parameter" variability="fixed" description="static wheel load; gravity on the vehicle masses is scaled to it" declaredType="Force" min="0.0" start="103000.0"/>
-    <Float64 name="modes" valueReference="3" causality="parameter" variability="fixed" description="deflection modes per rail (rounded)" min="1.0" start="100.0"/>
-    <Float64 name="internal_step_s" valueReference="4" causality="parameter" variability="fixed" description="internal RK4 step; a communication step is cut into ceil(h/dt) sub-steps" declaredType="Time" min="0.0" start="4.615e-5"/>
-    <Boolean name="sun_dhanasekar_vehicle" valueReference="5" causality="parameter" variability="fixed" description="Table 4.1 vehicle instead of the freight car" start="false"/>
-    <Boolean name="track_4_1" valueReference="6" causality="parameter" variability="fixed" description="Table 4.1 track instead of Table 4.3" start="false"/>
-    <Boolean name="nonlinear_pad" valueReference="7" causality="parameter" variability="fixed" description="nonlinear railpad law (eq. 3.40-3.41)" start="true"/>
-    <Boolean name="nonlinear_ballast" valueReference="8" causality="parameter" variability="fixed" description="nonlinear ballast law (eq. 3.43-3.44)" start="true"/>
-    <Float64 name="observe_x_m" valueReference="9" causality="parameter" variability="fixed" description="rail position of the observation point" declaredType="Length" min="0.0" start="30.0"/>
-    <Float64 name="observe_sleeper" valueReference="50" causality="parameter" variability="fixed" description="observation sleeper (1-based)" min="1.0" start="50.0"/>
-    <Boolean name="wheel_active_1L" valueReference="130" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_1L_m" valueReference="100" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_1L_m" valueReference="110" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_1L_m_s" valueReference="120" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_1R" valueReference="131" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_1R_m" valueReference="101" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_1R_m" valueReference="111" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_1R_m_s" valueReference="121" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_2L" valueReference="132" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_2L_m" valueReference="102" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_2L_m" valueReference="112" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_2L_m_s" valueReference="122" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_2R" valueReference="133" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_2R_m" valueReference="103" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_2R_m" valueReference="113" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_2R_m_s" valueReference="123" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_3L" valueReference="134" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_3L_m" valueReference="104" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_3L_m" valueReference="114" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_3L_m_s" valueReference="124" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_3R" valueReference="135" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_3R_m" valueReference="105" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_3R_m" valueReference="115" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_3R_m_s" valueReference="125" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_4L" valueReference="136" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_4L_m" valueReference="106" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_4L_m" valueReference="116" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_4L_m_s" valueReference="126" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Boolean name="wheel_active_4R" valueReference="137" causality="parameter" variability="fixed" description="false: this wheel does not exist (no contact)" start="true"/>
-    <Float64 name="x_4R_m" valueReference="107" causality="input" variability="continuous" description="wheel position on the rail" declaredType="Length" start="0.0"/>
-    <Float64 name="z_4R_m" valueReference="117" causality="input" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile)" declaredType="Length" start="0.0"/>
-    <Float64 name="zdot_4R_m_s" valueReference="127" causality="input" variability="continuous" description="its rate, used to extrapolate across the step" declaredType="Velocity" start="0.0"/>
-    <Float64 name="contact_force_1L_n" valueReference="200" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_1L_n" valueReference="210" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_1L_m" valueReference="220" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_1R_n" valueReference="201" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_1R_n" valueReference="211" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_1R_m" valueReference="221" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_2L_n" valueReference="202" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_2L_n" valueReference="212" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_2L_m" valueReference="222" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_2R_n" valueReference="203" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_2R_n" valueReference="213" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_2R_m" valueReference="223" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_3L_n" valueReference="204" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_3L_n" valueReference="214" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_3L_m" valueReference="224" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_3R_n" valueReference="205" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_3R_n" valueReference="215" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_3R_m" valueReference="225" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_4L_n" valueReference="206" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_4L_n" valueReference="216" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_4L_m" valueReference="226" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="contact_force_4R_n" valueReference="207" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h)" declaredType="Force"/>
-    <Float64 name="peak_contact_force_4R_n" valueReference="217" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
-    <Float64 name="rail_deflection_4R_m" valueReference="227" causality="output" variability="continuous" description="rail deflection under the wheel" declaredType="Length"/>
-    <Float64 name="rail_accel_obs_L_m_s2" valueReference="240" causality="output" variability="continuous" description="observation point / sleeper" declaredType="Acceleration"/>
-    <Float64 name="rail_accel_obs_R_m_s2" valueReference="241" causality="output" variability="continuous" description="observation point / sleeper" declaredType="Acceleration"/>
-    <Float64 name="pad_force_obs_L_n" valueReference="242" causality="output" variability="continuous" description="observation point / sleeper" declaredType="Force"/>
-    <Float64 name="ballast_force_obs_L_n" valueReference="243" causality="output" variability="continuous" description="observation point / sleeper" declaredType="Force"/>
+    <Enumeration name="settings" valueReference="1" causality="parameter" variability="fixed" description="numerical settings (modes, internal step, rotary cut-off) unless modes / internal_step_s are set" declaredType="Settings" start="1"/>
+    <Enumeration name="track_preset" valueReference="2" causality="parameter" variability="fixed" description="track table the unset track_* parameters follow" declaredType="TrackPreset" start="1"/>
+    <Enumeration name="pad_law" valueReference="3" causality="parameter" variability="fixed" description="railpad law" declaredType="SupportLaw" start="2"/>
+    <Enumeration name="ballast_law" valueReference="4" causality="parameter" variability="fixed" description="ballast law" declaredType="SupportLaw" start="2"/>
+    <Enumeration name="force_law" valueReference="5" causality="parameter" variability="fixed" description="force of the nonlinear laws" declaredType="ForceLaw" start="1"/>
+    <Int32 name="modes" valueReference="6" causality="parameter" variability="fixed" description="deflection modes per rail; 0 = from settings" min="0" max="20000" start="0"/>
+    <Float64 name="internal_step_s" valueReference="7" causality="parameter" variability="fixed" description="largest internal RK4 step; 0 = from settings. A communication step h is cut into ceil(h/dt) steps (at most 200000); an unstable step is refused at exitInitializationMode with the largest stable one" declaredType="Time" min="0.0" max="0.001" start="0.0"/>
+    <Float64 name="hertz_constant_n_m1_5" valueReference="8" causality="parameter" variability="fixed" description="Hertz constant C_H of P = C_H d^1.5 (eq. 3.47) (N/m^1.5)" min="100000000.0" max="10000000000000.0" start="87000000000.0"/>
+    <Float64 name="speed_m_s" valueReference="9" causality="parameter" variability="fixed" description="speed at which the track moves each wheel from its input x across a step" declaredType="Velocity" min="0.01" max="150.0" start="27.77777777777778"/>
+    <Float64 name="track_rail_mass_kg_m" valueReference="10" causality="parameter" variability="fixed" description="rail mass per unit length m_r (kg/m)" min="1.0" max="500.0" start="60.64"/>
+    <Float64 name="track_rail_youngs_modulus_pa" valueReference="11" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
+    <Float64 name="track_rail_second_moment_m4" valueReference="12" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" min="1e-7" max="0.01" start="2.94e-5"/>
+    <Float64 name="track_rail_area_m2" valueReference="13" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" min="0.0001" max="0.1" start="0.00777"/>
+    <Float64 name="track_rail_shear_modulus_pa" valueReference="14" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" min="100000000.0" max="1000000000000.0" start="8100000000.0"/>
+    <Float64 name="track_rail_shear_coefficient" valueReference="15" causality="parameter" variability="fixed" description="Timoshenko shear coefficient kappa (-)" min="0.01" max="1.0" start="0.34"/>
+    <Float64 name="track_foundation_shear_n" valueReference="16" causality="parameter" variability="fixed" description="Pasternak shear-layer parameter k_1 under each rail (N)" declaredType="Force" min="0.0" max="1000000000.0" start="666870.0"/>
+    <Float64 name="track_sleeper_mass_kg" valueReference="17" causality="parameter" variability="fixed" description="sleeper mass M_s (kg)" declaredType="Mass" min="1.0" max="5000.0" start="250.0"/>
+    <Float64 name="track_sleeper_roll_inertia_kg_m2" valueReference="18" causality="parameter" variability="fixed" description="sleeper roll inertia J_s (kg.m2)" declaredType="Inertia" min="0.1" max="10000.0" start="90.0"/>
+    <Float64 name="track_pad_stiffness_n_m" valueReference="19" causality="parameter" variability="fixed" description="linear railpad stiffness (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="140000000.0"/>
+    <Float64 name="track_pad_damping_n_s_m" valueReference="20" causality="parameter" variability="fixed" description="linear railpad damping (N.s/m)" declaredType="Damping" min="0.0" max="100000000.0" start="45000.0"/>
+    <Float64 name="track_ballast_stiffness_n_m" valueReference="21" causality="parameter" variability="fixed" description="linear ballast stiffness per rail seat (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="40000000.0"/>
+    <Float64 name="track_ballast_damping_n_s_m" valueReference="22" causality="parameter" variability="fixed" description="linear ballast damping per rail seat (N.s/m)" declaredType="Damping" min="0.0" max="100000000.0" start="50000.0"/>
+    <Float64 name="track_pad_k0_n_m" valueReference="23" causality="parameter" variability="fixed" description="unloaded railpad stiffness k_0 (eq. 3.40) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="115200000.0"/>
+    <Float64 name="track_pad_exponent_1_m" valueReference="24" causality="parameter" variability="fixed" description="railpad stiffening exponent b (eq. 3.40) (1/m)" min="0.0" max="1000000.0" start="7490.0"/>
+    <Float64 name="track_pad_loss_factor" valueReference="25" causality="parameter" variability="fixed" description="railpad loss factor eta_1 (eq. 3.41) (-)" min="0.0" max="10.0" start="0.25"/>
+    <Float64 name="track_ballast_k0_n_m" valueReference="26" causality="parameter" variability="fixed" description="ballast stiffness constant term (eq. 3.43) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="22750000.0"/>
+    <Float64 name="track_ballast_k2_n_m3" valueReference="27" causality="parameter" variability="fixed" description="ballast stiffness quadratic coefficient (eq. 3.43) (N/m3)" min="0.0" max="1e20" start="260000000000000.0"/>
+    <Float64 name="track_ballast_loss_factor" valueReference="28" causality="parameter" variability="fixed" description="ballast loss factor eta_2 (eq. 3.44) (-)" min="0.0" max="10.0" start="1.0"/>
+    <Float64 name="track_length_m" valueReference="29" causality="parameter" variability="fixed" description="rail length L between the simple supports (m)" declaredType="Length" min="1.0" max="1000.0" start="60.0"/>
+    <Int32 name="track_sleepers" valueReference="30" causality="parameter" variability="fixed" description="number of sleepers N (1)" min="1" max="2000" start="100"/>
+    <Float64 name="track_sleeper_spacing_m" valueReference="31" causality="parameter" variability="fixed" description="sleeper spacing (m)" declaredType="Length" min="0.1" max="5.0" start="0.6"/>
+    <Float64 name="track_first_sleeper_m" valueReference="32" causality="parameter" variability="fixed" description="position of the first sleeper (m)" declaredType="Length" min="0.001" max="100.0" start="0.3"/>
+    <Float64 name="track_half_pad_gauge_m" valueReference="33" causality="parameter" variability="fixed" description="half distance between the left and right railpads L_s (m)" declaredType="Length" min="0.1" max="2.0" start="0.8"/>
+    <Float64 name="observe_x_m" valueReference="34" causality="parameter" variability="fixed" description="rail position of the observation point" declaredType="Length" min="0.0" max="1000.0" start="30.0"/>
+    <Int32 name="observe_sleeper" valueReference="35" causality="parameter" variability="fixed" description="observation sleeper (1-based)" min="1" max="2000" start="50"/>
+    <Boolean name="wheel_active_1L" valueReference="36" causality="parameter" variability="fixed" description="slot 1L (rail L): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_1L_n" valueReference="37" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_1L_m" valueReference="38" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_1L_m" valueReference="39" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_1L" valueReference="40" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_1L_m" valueReference="41" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_1L_m" valueReference="42" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_1L_m" valueReference="43" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="36.43"/>
+    <Float64 name="z_1L_m" valueReference="44" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011632801258386364"/>
+    <Float64 name="zdot_1L_m_s" valueReference="45" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="0.006606400073820569"/>
+    <Float64 name="a_free_1L_m_s2" valueReference="46" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_1L_1_kg" valueReference="47" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_1R" valueReference="48" causality="parameter" variability="fixed" description="slot 1R (rail R): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_1R_n" valueReference="49" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_1R_m" valueReference="50" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_1R_m" valueReference="51" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_1R" valueReference="52" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_1R_m" valueReference="53" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_1R_m" valueReference="54" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_1R_m" valueReference="55" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="36.43"/>
+    <Float64 name="z_1R_m" valueReference="56" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011632801258416921"/>
+    <Float64 name="zdot_1R_m_s" valueReference="57" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="0.006606400053313079"/>
+    <Float64 name="a_free_1R_m_s2" valueReference="58" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_1R_1_kg" valueReference="59" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_2L" valueReference="60" causality="parameter" variability="fixed" description="slot 2L (rail L): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_2L_n" valueReference="61" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_2L_m" valueReference="62" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_2L_m" valueReference="63" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_2L" valueReference="64" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_2L_m" valueReference="65" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_2L_m" valueReference="66" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_2L_m" valueReference="67" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="33.93"/>
+    <Float64 name="z_2L_m" valueReference="68" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.001144330088742923"/>
+    <Float64 name="zdot_2L_m_s" valueReference="69" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="0.0009654160450523483"/>
+    <Float64 name="a_free_2L_m_s2" valueReference="70" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_2L_1_kg" valueReference="71" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_2R" valueReference="72" causality="parameter" variability="fixed" description="slot 2R (rail R): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_2R_n" valueReference="73" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_2R_m" valueReference="74" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_2R_m" valueReference="75" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_2R" valueReference="76" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_2R_m" valueReference="77" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_2R_m" valueReference="78" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_2R_m" valueReference="79" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="33.93"/>
+    <Float64 name="z_2R_m" valueReference="80" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011443300887427428"/>
+    <Float64 name="zdot_2R_m_s" valueReference="81" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="0.0009654160565398949"/>
+    <Float64 name="a_free_2R_m_s2" valueReference="82" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_2R_1_kg" valueReference="83" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_3L" valueReference="84" causality="parameter" variability="fixed" description="slot 3L (rail L): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_3L_n" valueReference="85" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_3L_m" valueReference="86" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_3L_m" valueReference="87" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_3L" valueReference="88" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_3L_m" valueReference="89" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_3L_m" valueReference="90" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_3L_m" valueReference="91" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="26.07"/>
+    <Float64 name="z_3L_m" valueReference="92" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011443300887428586"/>
+    <Float64 name="zdot_3L_m_s" valueReference="93" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="-0.0009654160402295621"/>
+    <Float64 name="a_free_3L_m_s2" valueReference="94" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_3L_1_kg" valueReference="95" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_3R" valueReference="96" causality="parameter" variability="fixed" description="slot 3R (rail R): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_3R_n" valueReference="97" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_3R_m" valueReference="98" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_3R_m" valueReference="99" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_3R" valueReference="100" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_3R_m" valueReference="101" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_3R_m" valueReference="102" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_3R_m" valueReference="103" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="26.07"/>
+    <Float64 name="z_3R_m" valueReference="104" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011443300887415174"/>
+    <Float64 name="zdot_3R_m_s" valueReference="105" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="-0.0009654160408051702"/>
+    <Float64 name="a_free_3R_m_s2" valueReference="106" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_3R_1_kg" valueReference="107" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_4L" valueReference="108" causality="parameter" variability="fixed" description="slot 4L (rail L): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_4L_n" valueReference="109" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_4L_m" valueReference="110" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_4L_m" valueReference="111" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_4L" valueReference="112" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_4L_m" valueReference="113" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_4L_m" valueReference="114" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_4L_m" valueReference="115" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="23.57"/>
+    <Float64 name="z_4L_m" valueReference="116" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011632801258406593"/>
+    <Float64 name="zdot_4L_m_s" valueReference="117" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="-0.006606400093560529"/>
+    <Float64 name="a_free_4L_m_s2" valueReference="118" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_4L_1_kg" valueReference="119" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Boolean name="wheel_active_4R" valueReference="120" causality="parameter" variability="fixed" description="slot 4R (rail R): false = no wheel, no load, no contact" start="true"/>
+    <Float64 name="static_load_4R_n" valueReference="121" causality="parameter" variability="fixed" description="static wheel load the initial state carries" declaredType="Force" min="0.0" max="1000000.0" start="103000.0"/>
+    <Float64 name="flat_length_4R_m" valueReference="122" causality="parameter" variability="fixed" description="a flat the track applies to this wheel (0 = none): for a vehicle without a flat model" declaredType="Length" min="0.0" max="0.5" start="0.0"/>
+    <Float64 name="flat_depth_4R_m" valueReference="123" causality="parameter" variability="fixed" description="its depth; 0 = L^2/16R (eq. 3.51)" declaredType="Length" min="0.0" max="0.05" start="0.0"/>
+    <Enumeration name="flat_shape_4R" valueReference="124" causality="parameter" variability="fixed" description="its shape" declaredType="FlatShape" start="1"/>
+    <Float64 name="flat_x_4R_m" valueReference="125" causality="parameter" variability="fixed" description="rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel" declaredType="Length" min="-1000.0" max="1000.0" start="30.0"/>
+    <Float64 name="wheel_radius_4R_m" valueReference="126" causality="parameter" variability="fixed" description="wheel radius (for the flats the track applies)" declaredType="Length" min="0.1" max="1.5" start="0.475"/>
+    <Float64 name="x_4R_m" valueReference="127" causality="input" variability="continuous" description="wheel position on the rail; accepted until the first doStep (the initial state follows it)" declaredType="Length" start="23.57"/>
+    <Float64 name="z_4R_m" valueReference="128" causality="input" variability="continuous" description="contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z" declaredType="Length" start="0.0011632801258388053"/>
+    <Float64 name="zdot_4R_m_s" valueReference="129" causality="input" variability="continuous" description="its rate" declaredType="Velocity" start="-0.006606400086775337"/>
+    <Float64 name="a_free_4R_m_s2" valueReference="130" causality="input" variability="continuous" description="free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="mobility_4R_1_kg" valueReference="131" causality="input" variability="continuous" description="interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given" start="0.0"/>
+    <Float64 name="mobility_cross_1_1_kg" valueReference="132" causality="input" variability="continuous" description="interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)" start="0.0"/>
+    <Float64 name="mobility_cross_2_1_kg" valueReference="133" causality="input" variability="continuous" description="interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)" start="0.0"/>
+    <Float64 name="mobility_cross_3_1_kg" valueReference="134" causality="input" variability="continuous" description="interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)" start="0.0"/>
+    <Float64 name="mobility_cross_4_1_kg" valueReference="135" causality="input" variability="continuous" description="interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)" start="0.0"/>
+    <Float64 name="contact_force_1L_n" valueReference="136" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_1L_n" valueReference="137" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_1L_m" valueReference="138" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_1L_m" valueReference="139" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_1L_m_s" valueReference="140" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_1R_n" valueReference="141" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_1R_n" valueReference="142" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_1R_m" valueReference="143" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_1R_m" valueReference="144" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_1R_m_s" valueReference="145" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_2L_n" valueReference="146" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_2L_n" valueReference="147" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_2L_m" valueReference="148" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_2L_m" valueReference="149" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_2L_m_s" valueReference="150" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_2R_n" valueReference="151" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_2R_n" valueReference="152" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_2R_m" valueReference="153" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_2R_m" valueReference="154" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_2R_m_s" valueReference="155" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_3L_n" valueReference="156" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_3L_n" valueReference="157" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_3L_m" valueReference="158" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_3L_m" valueReference="159" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_3L_m_s" valueReference="160" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_3R_n" valueReference="161" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_3R_n" valueReference="162" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_3R_m" valueReference="163" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_3R_m" valueReference="164" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_3R_m_s" valueReference="165" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_4L_n" valueReference="166" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_4L_n" valueReference="167" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_4L_m" valueReference="168" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_4L_m" valueReference="169" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_4L_m_s" valueReference="170" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="contact_force_4R_n" valueReference="171" causality="output" variability="continuous" description="contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give" declaredType="Force"/>
+    <Float64 name="peak_contact_force_4R_n" valueReference="172" causality="output" variability="continuous" description="largest contact force at the internal steps of the last step" declaredType="Force"/>
+    <Float64 name="rail_deflection_4R_m" valueReference="173" causality="output" variability="continuous" description="rail deflection under the wheel, down positive" declaredType="Length"/>
+    <Float64 name="rest_z_4R_m" valueReference="174" causality="output" variability="continuous" description="the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode" declaredType="Length"/>
+    <Float64 name="rest_zdot_4R_m_s" valueReference="175" causality="output" variability="continuous" description="the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)" declaredType="Velocity"/>
+    <Float64 name="rail_accel_obs_L_m_s2" valueReference="176" causality="output" variability="continuous" description="left rail acceleration at observe_x_m" declaredType="Acceleration"/>
+    <Float64 name="rail_accel_obs_R_m_s2" valueReference="177" causality="output" variability="continuous" description="right rail acceleration at observe_x_m" declaredType="Acceleration"/>
+    <Float64 name="pad_force_obs_L_n" valueReference="178" causality="output" variability="continuous" description="left railpad force at observe_sleeper" declaredType="Force"/>
+    <Float64 name="ballast_force_obs_L_n" valueReference="179" causality="output" variability="continuous" description="left ballast force at observe_sleeper" declaredType="Force"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="200"/>
-    <Output valueReference="210"/>
-    <Output valueReference="220"/>
-    <Output valueReference="201"/>
-    <Output valueReference="211"/>
-    <Output valueReference="221"/>
-    <Output valueReference="202"/>
-    <Output valueReference="212"/>
-    <Output valueReference="222"/>
-    <Output valueReference="203"/>
-    <Output valueReference="213"/>
-    <Output valueReference="223"/>
-    <Output valueReference="204"/>
-    <Output valueReference="214"/>
-    <Output valueReference="224"/>
-    <Output valueReference="205"/>
-    <Output valueReference="215"/>
-    <Output valueReference="225"/>
-    <Output valueReference="206"/>
-    <Output valueReference="216"/>
-    <Output valueReference="226"/>
-    <Output valueReference="207"/>
-    <Output valueReference="217"/>
-    <Output valueReference="227"/>
-    <Output valueReference="240"/>
-    <Output valueReference="241"/>
-    <Output valueReference="242"/>
-    <Output valueReference="243"/>
-    <InitialUnknown valueReference="200"/>
-    <InitialUnknown valueReference="210"/>
-    <InitialUnknown valueReference="220"/>
-    <InitialUnknown valueReference="201"/>
-    <InitialUnknown valueReference="211"/>
-    <InitialUnknown valueReference="221"/>
-    <InitialUnknown valueReference="202"/>
-    <InitialUnknown valueReference="212"/>
-    <InitialUnknown valueReference="222"/>
-    <InitialUnknown valueReference="203"/>
-    <InitialUnknown valueReference="213"/>
-    <InitialUnknown valueReference="223"/>
-    <InitialUnknown valueReference="204"/>
-    <InitialUnknown valueReference="214"/>
-    <InitialUnknown valueReference="224"/>
-    <InitialUnknown valueReference="205"/>
-    <InitialUnknown valueReference="215"/>
-    <InitialUnknown valueReference="225"/>
-    <InitialUnknown valueReference="206"/>
-    <InitialUnknown valueReference="216"/>
-    <InitialUnknown valueReference="226"/>
-    <InitialUnknown valueReference="207"/>
-    <InitialUnknown valueReference="217"/>
-    <InitialUnknown valueReference="227"/>
-    <InitialUnknown valueReference="240"/>
-    <InitialUnknown valueReference="241"/>
-    <InitialUnknown valueReference="242"/>
-    <InitialUnknown valueReference="243"/>
+    <Output valueReference="136"/>
+    <Output valueReference="137"/>
+    <Output valueReference="138"/>
+    <Output valueReference="139"/>
+    <Output valueReference="140"/>
+    <Output valueReference="141"/>
+    <Output valueReference="142"/>
+    <Output valueReference="143"/>
+    <Output valueReference="144"/>
+    <Output valueReference="145"/>
+    <Output valueReference="146"/>
+    <Output valueReference="147"/>
+    <Output valueReference="148"/>
+    <Output valueReference="149"/>
+    <Output valueReference="150"/>
+    <Output valueReference="151"/>
+    <Output valueReference="152"/>
+    <Output valueReference="153"/>
+    <Output valueReference="154"/>
+    <Output valueReference="155"/>
+    <Output valueReference="156"/>
+    <Output valueReference="157"/>
+    <Output valueReference="158"/>
+    <Output valueReference="159"/>
+    <Output valueReference="160"/>
+    <Output valueReference="161"/>
+    <Output valueReference="162"/>
+    <Output valueReference="163"/>
+    <Output valueReference="164"/>
+    <Output valueReference="165"/>
+    <Output valueReference="166"/>
+    <Output valueReference="167"/>
+    <Output valueReference="168"/>
+    <Output valueReference="169"/>
+    <Output valueReference="170"/>
+    <Output valueReference="171"/>
+    <Output valueReference="172"/>
+    <Output valueReference="173"/>
+    <Output valueReference="174"/>
+    <Output valueReference="175"/>
+    <Output valueReference="176"/>
+    <Output valueReference="177"/>
+    <Output valueReference="178"/>
+    <Output valueReference="179"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
+    <InitialUnknown valueReference="162"/>
+    <InitialUnknown valueReference="163"/>
+    <InitialUnknown valueReference="164"/>
+    <InitialUnknown valueReference="165"/>
+    <InitialUnknown valueReference="166"/>
+    <InitialUnknown valueReference="167"/>
+    <InitialUnknown valueReference="168"/>
+    <InitialUnknown valueReference="169"/>
+    <InitialUnknown valueReference="170"/>
+    <InitialUnknown valueReference="171"/>
+    <InitialUnknown valueReference="172"/>
+    <InitialUnknown valueReference="173"/>
+    <InitialUnknown valueReference="174"/>
+    <InitialUnknown valueReference="175"/>
+    <InitialUnknown valueReference="176"/>
+    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="178"/>
+    <InitialUnknown valueReference="179"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,9 +7,10 @@ use railfmu::coupled::cosim::UnitParams;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunOptions};
 use railfmu_fmi3::Slave;
-use railfmu_rail_fmus::{Track, Vehicle};
+use railfmu_rail_fmus::Vehicle;
 use std::path::PathBuf;
 use std::time::Instant;
+use RailTrack::RailTrack as Track;
 
 const WHEELS: [&str; 8] = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"];
 
@@ -56,7 +57,6 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
         ("track_4_1", p.track_4_1),
     ] {
         veh.set_boolean(&[vr::<Vehicle>(b)], &[val]).unwrap();
-        trk.set_boolean(&[vr::<Track>(b)], &[val]).unwrap();
     }
     for (n, val) in [
         ("speed_m_s", p.speed_m_s),
@@ -64,8 +64,26 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
         ("internal_step_s", p.internal_step_s),
     ] {
         veh.set_float64(&[vr::<Vehicle>(n)], &[val]).unwrap();
-        trk.set_float64(&[vr::<Track>(n)], &[val]).unwrap();
     }
+    // The track: the same track, numerics, speed and wheel loads (fmu/INTERFACE.md).
+    let preset = if p.track_4_1 { 2 } else { 1 };
+    trk.set_int64(
+        &[vr::<Track>("track_preset"), vr::<Track>("settings")],
+        &[preset, 1],
+    )
+    .unwrap();
+    trk.set_int32(&[vr::<Track>("modes")], &[p.modes as i32])
+        .unwrap();
+    trk.set_float64(
+        &[vr::<Track>("speed_m_s"), vr::<Track>("internal_step_s")],
+        &[p.speed_m_s, p.internal_step_s],
+    )
+    .unwrap();
+    trk.set_float64(
+        &vrs::<Track>(|w| format!("static_load_{w}_n")),
+        &[p.static_wheel_load_n; 8],
+    )
+    .unwrap();
     veh.set_float64(
         &[
             vr::<Vehicle>("flat_length_1L_m"),

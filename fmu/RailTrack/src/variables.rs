@@ -1,0 +1,504 @@
+//! The RailTrack variable table, written once: value references (the row order), start values,
+//! bounds, units and docs. It drives get/set, the FMU state and `modelDescription.xml`.
+use crate::model::{Track, MAX_SUBSTEPS};
+use railfmu::coupled::flat::FlatShape;
+use railfmu::input::scenario::Settings;
+use railfmu::track::{ForceLaw, Law, TrackParams};
+use railfmu::vehicle::WHEEL_NAMES;
+use railfmu_fmi3::{Causality, EnumType, Kind, Variability};
+use railfmu_fmu_table::{Access, Rows};
+use std::sync::OnceLock;
+
+pub static SETTINGS: EnumType = EnumType {
+    name: "Settings",
+    description: "numerical settings, as the CLI's `settings`",
+    items: &[
+        (
+            "thesis",
+            1,
+            "100 modes per rail, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2)",
+        ),
+        (
+            "converged",
+            2,
+            "1600 modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s (recommended)",
+        ),
+    ],
+};
+pub static TRACK_PRESET: EnumType = EnumType {
+    name: "TrackPreset",
+    description: "track table the unset track parameters follow",
+    items: &[
+        (
+            "thesis_4_3",
+            1,
+            "Table 4.3 (the freight-car track of sec. 4.3)",
+        ),
+        (
+            "thesis_4_1",
+            2,
+            "Table 4.1 (the Sun-Dhanasekar validation track)",
+        ),
+    ],
+};
+pub static LAW: EnumType = EnumType {
+    name: "SupportLaw",
+    description: "railpad or ballast law",
+    items: &[
+        ("linear", 1, "linear spring-damper"),
+        (
+            "nonlinear",
+            2,
+            "nonlinear law (pad eq. 3.40-3.41, ballast eq. 3.43-3.44)",
+        ),
+    ],
+};
+pub static FORCE_LAW: EnumType = EnumType {
+    name: "ForceLaw",
+    description: "how a nonlinear stiffness K(z) becomes a force",
+    items: &[
+        (
+            "tangent",
+            1,
+            "F = integral of K from 0 to z (K is the tangent stiffness)",
+        ),
+        ("secant", 2, "F = K(z) z, as eq. 3.59 reads literally"),
+    ],
+};
+pub static FLAT_SHAPE: EnumType = EnumType {
+    name: "FlatShape",
+    description: "wheel-flat geometry",
+    items: &[
+        ("haversine", 1, "eq. 3.50: r = D/2 (1 - cos 2 pi x / L)"),
+        ("chord", 2, "a fresh flat: the chord of length L"),
+    ],
+};
+
+fn settings_index(s: Settings) -> i64 {
+    match s {
+        Settings::Thesis => 1,
+        Settings::Converged => 2,
+    }
+}
+fn law_index(l: Law) -> i64 {
+    match l {
+        Law::Linear => 1,
+        Law::Nonlinear => 2,
+    }
+}
+fn law(v: i64) -> Law {
+    if v == 1 {
+        Law::Linear
+    } else {
+        Law::Nonlinear
+    }
+}
+fn shape_index(s: FlatShape) -> i64 {
+    match s {
+        FlatShape::Haversine => 1,
+        FlatShape::Chord => 2,
+    }
+}
+
+/// The table.
+pub fn rows() -> &'static Rows<Track> {
+    static T: OnceLock<Rows<Track>> = OnceLock::new();
+    T.get_or_init(build)
+}
+
+fn build() -> Rows<Track> {
+    use Causality::*;
+    use Variability::*;
+    let mut d = Track::new();
+    // The z / zdot start values are the default configuration's rest state, so the FMU run alone
+    // with its defaults carries its wheels at rest.
+    d.outputs_in_initialization()
+        .expect("the default configuration is valid");
+    let mut t: Rows<Track> = Rows::new();
+    t.enumeration(
+        "settings",
+        &SETTINGS,
+        settings_index(d.settings),
+        "numerical settings (modes, internal step, rotary cut-off) unless modes / internal_step_s are set",
+        0,
+        |m, _| settings_index(m.settings),
+        |m, _, v| {
+            m.settings = if v == 1 { Settings::Thesis } else { Settings::Converged };
+            m.stale = true;
+        },
+    );
+    t.enumeration(
+        "track_preset",
+        &TRACK_PRESET,
+        1,
+        "track table the unset track_* parameters follow",
+        0,
+        |m, _| m.preset as i64 + 1,
+        |m, _, v| {
+            m.preset = (v - 1) as usize;
+            m.stale = true;
+        },
+    );
+    t.enumeration(
+        "pad_law",
+        &LAW,
+        law_index(d.pad),
+        "railpad law",
+        0,
+        |m, _| law_index(m.pad),
+        |m, _, v| {
+            m.pad = law(v);
+            m.stale = true;
+        },
+    );
+    t.enumeration(
+        "ballast_law",
+        &LAW,
+        law_index(d.ballast),
+        "ballast law",
+        0,
+        |m, _| law_index(m.ballast),
+        |m, _, v| {
+            m.ballast = law(v);
+            m.stale = true;
+        },
+    );
+    t.enumeration(
+        "force_law",
+        &FORCE_LAW,
+        1,
+        "force of the nonlinear laws",
+        0,
+        |m, _| match m.force_law {
+            ForceLaw::Tangent => 1,
+            ForceLaw::Secant => 2,
+        },
+        |m, _, v| {
+            m.force_law = if v == 1 {
+                ForceLaw::Tangent
+            } else {
+                ForceLaw::Secant
+            };
+            m.stale = true;
+        },
+    );
+    t.push(
+        "modes",
+        Parameter,
+        Fixed,
+        Kind::Int32 {
+            start: Some(0),
+            min: Some(0),
+            max: Some(railfmu::coupled::config::MAX_MODES as i32),
+        },
+        "deflection modes per rail; 0 = from settings",
+        0,
+        Access::Int(
+            |m, _| m.modes,
+            Some(|m, _, v| {
+                m.modes = v;
+                m.stale = true;
+            }),
+        ),
+    );
+    t.parameter(
+        "internal_step_s",
+        "Time",
+        0.0,
+        (0.0, 1e-3),
+        format!("largest internal RK4 step; 0 = from settings. A communication step h is cut into ceil(h/dt) steps (at most {MAX_SUBSTEPS}); an unstable step is refused at exitInitializationMode with the largest stable one"),
+        0,
+        |m, _| m.internal_step_s,
+        |m, _, v| {
+            m.internal_step_s = v;
+            m.stale = true;
+        },
+    );
+    t.parameter(
+        "hertz_constant_n_m1_5",
+        "",
+        d.hertz_n_m15,
+        (1e8, 1e13),
+        "Hertz constant C_H of P = C_H d^1.5 (eq. 3.47) (N/m^1.5)",
+        0,
+        |m, _| m.hertz_n_m15,
+        |m, _, v| {
+            m.hertz_n_m15 = v;
+            m.stale = true;
+        },
+    );
+    t.parameter(
+        "speed_m_s",
+        "Velocity",
+        d.speed_m_s,
+        (0.01, railfmu::coupled::config::MAX_SPEED_M_S),
+        "speed at which the track moves each wheel from its input x across a step",
+        0,
+        |m, _| m.speed_m_s,
+        |m, _, v| {
+            m.speed_m_s = v;
+            m.stale = true;
+        },
+    );
+    t.params::<TrackParams>(
+        "track_",
+        &d.preset_params(),
+        |m, k| m.param(k),
+        |m, k, v| {
+            m.overrides[k] = Some(v);
+            m.stale = true;
+        },
+    );
+    t.parameter(
+        "observe_x_m",
+        "Length",
+        d.observe_x_m,
+        (0.0, 1000.0),
+        "rail position of the observation point",
+        0,
+        |m, _| m.observe_x_m,
+        |m, _, v| m.observe_x_m = v,
+    );
+    t.push(
+        "observe_sleeper",
+        Parameter,
+        Fixed,
+        Kind::Int32 {
+            start: Some(d.observe_sleeper as i32),
+            min: Some(1),
+            max: Some(2000),
+        },
+        "observation sleeper (1-based)",
+        0,
+        Access::Int(
+            |m, _| m.observe_sleeper,
+            Some(|m, _, v| m.observe_sleeper = v),
+        ),
+    );
+    for (i, w) in WHEEL_NAMES.iter().enumerate() {
+        let dw = d.wheels[i];
+        t.push(
+            format!("wheel_active_{w}"),
+            Parameter,
+            Fixed,
+            Kind::Boolean { start: Some(true) },
+            format!(
+                "slot {w} (rail {}): false = no wheel, no load, no contact",
+                if i % 2 == 0 { "L" } else { "R" }
+            ),
+            i,
+            Access::Bool(
+                |m, i| m.wheels[i].active,
+                Some(|m, i, v| {
+                    m.wheels[i].active = v;
+                    m.stale = true;
+                }),
+            ),
+        );
+        t.parameter(
+            format!("static_load_{w}_n"),
+            "Force",
+            dw.static_load_n,
+            (0.0, railfmu::coupled::config::MAX_WHEEL_LOAD_N),
+            "static wheel load the initial state carries",
+            i,
+            |m, i| m.wheels[i].static_load_n,
+            |m, i, v| {
+                m.wheels[i].static_load_n = v;
+                m.stale = true;
+            },
+        );
+        t.parameter(
+            format!("flat_length_{w}_m"),
+            "Length",
+            0.0,
+            (0.0, 0.5),
+            "a flat the track applies to this wheel (0 = none): for a vehicle without a flat model",
+            i,
+            |m, i| m.wheels[i].flat_length_m,
+            |m, i, v| {
+                m.wheels[i].flat_length_m = v;
+                m.stale = true;
+            },
+        );
+        t.parameter(
+            format!("flat_depth_{w}_m"),
+            "Length",
+            0.0,
+            (0.0, 0.05),
+            "its depth; 0 = L^2/16R (eq. 3.51)",
+            i,
+            |m, i| m.wheels[i].flat_depth_m,
+            |m, i, v| {
+                m.wheels[i].flat_depth_m = v;
+                m.stale = true;
+            },
+        );
+        t.enumeration(
+            format!("flat_shape_{w}"),
+            &FLAT_SHAPE,
+            shape_index(dw.flat_shape),
+            "its shape",
+            i,
+            |m, i| shape_index(m.wheels[i].flat_shape),
+            |m, i, v| {
+                m.wheels[i].flat_shape = if v == 2 {
+                    FlatShape::Chord
+                } else {
+                    FlatShape::Haversine
+                };
+                m.stale = true;
+            },
+        );
+        t.parameter(
+            format!("flat_x_{w}_m"),
+            "Length",
+            dw.flat_x_m,
+            (-1000.0, 1000.0),
+            "rail position where the flat's centre first touches the rail; it recurs every 2 pi R of travel",
+            i,
+            |m, i| m.wheels[i].flat_x_m,
+            |m, i, v| {
+                m.wheels[i].flat_x_m = v;
+                m.stale = true;
+            },
+        );
+        t.parameter(
+            format!("wheel_radius_{w}_m"),
+            "Length",
+            dw.wheel_radius_m,
+            (0.1, 1.5),
+            "wheel radius (for the flats the track applies)",
+            i,
+            |m, i| m.wheels[i].wheel_radius_m,
+            |m, i, v| {
+                m.wheels[i].wheel_radius_m = v;
+                m.stale = true;
+            },
+        );
+        t.input(
+            format!("x_{w}_m"),
+            "Length",
+            dw.x_m,
+            "wheel position on the rail; accepted until the first doStep (the initial state follows it)",
+            i,
+            |m, i| m.wheels[i].x_m,
+            |m, i, v| {
+                m.wheels[i].x_m = v;
+                m.stale = true;
+            },
+        );
+        t.input(
+            format!("z_{w}_m"),
+            "Length",
+            d.rest_z(i),
+            "contact-point displacement, down positive, from the point where wheel and undeformed rail just touch (wheel minus its flat profile); at rest: rest_z",
+            i,
+            |m, i| m.wheels[i].z_m,
+            |m, i, v| m.wheels[i].z_m = v,
+        );
+        t.input(
+            format!("zdot_{w}_m_s"),
+            "Velocity",
+            d.rest_zdot(i),
+            "its rate",
+            i,
+            |m, i| m.wheels[i].zdot_m_s,
+            |m, i, v| m.wheels[i].zdot_m_s = v,
+        );
+        t.input(
+            format!("a_free_{w}_m_s2"),
+            "Acceleration",
+            0.0,
+            "free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given",
+            i,
+            |m, i| m.wheels[i].a_free_m_s2,
+            |m, i, v| m.wheels[i].a_free_m_s2 = v,
+        );
+        t.input(
+            format!("mobility_{w}_1_kg"),
+            "",
+            0.0,
+            "interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given",
+            i,
+            |m, i| m.wheels[i].mobility_1_kg,
+            |m, i, v| m.wheels[i].mobility_1_kg = v,
+        );
+    }
+    for a in 0..4 {
+        t.input(
+            format!("mobility_cross_{}_1_kg", a + 1),
+            "",
+            0.0,
+            "interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)",
+            a,
+            |m, a| m.mobility_cross_1_kg[a],
+            |m, a, v| m.mobility_cross_1_kg[a] = v,
+        );
+    }
+    for (i, w) in WHEEL_NAMES.iter().enumerate() {
+        t.output(
+            format!("contact_force_{w}_n"),
+            "Force",
+            "contact force averaged over the last step (impulse / h); in Initialization Mode the force the current inputs give",
+            i,
+            |m, i| m.force_n[i],
+        );
+        t.output(
+            format!("peak_contact_force_{w}_n"),
+            "Force",
+            "largest contact force at the internal steps of the last step",
+            i,
+            |m, i| m.peak_n[i],
+        );
+        t.output(
+            format!("rail_deflection_{w}_m"),
+            "Length",
+            "rail deflection under the wheel, down positive",
+            i,
+            |m, i| m.rail_m[i],
+        );
+        t.output(
+            format!("rest_z_{w}_m"),
+            "Length",
+            "the z this wheel must send at rest: rail deflection under its static load plus the Hertz overlap (static_load / C_H)^(2/3); valid in Initialization Mode",
+            i,
+            |m, i| m.rest_z(i),
+        );
+        t.output(
+            format!("rest_zdot_{w}_m_s"),
+            "Velocity",
+            "the zdot of the quasi-static rolling state (the rate of the rail deflection under the moving wheel)",
+            i,
+            |m, i| m.rest_zdot(i),
+        );
+    }
+    for (k, (name, ty, doc)) in [
+        (
+            "rail_accel_obs_L_m_s2",
+            "Acceleration",
+            "left rail acceleration at observe_x_m",
+        ),
+        (
+            "rail_accel_obs_R_m_s2",
+            "Acceleration",
+            "right rail acceleration at observe_x_m",
+        ),
+        (
+            "pad_force_obs_L_n",
+            "Force",
+            "left railpad force at observe_sleeper",
+        ),
+        (
+            "ballast_force_obs_L_n",
+            "Force",
+            "left ballast force at observe_sleeper",
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        t.output(name, ty, doc, k, |m, k| m.obs[k]);
+    }
+    t
+}
