@@ -97,34 +97,54 @@
     <Float64 name="z_1L_m" valueReference="210" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_1L_m_s" valueReference="220" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_1L_m_s2" valueReference="230" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_1L_m_s2" valueReference="250" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_1L_1_kg" valueReference="260" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_1R_m" valueReference="201" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_1R_m" valueReference="211" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_1R_m_s" valueReference="221" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_1R_m_s2" valueReference="231" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_1R_m_s2" valueReference="251" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_1R_1_kg" valueReference="261" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_2L_m" valueReference="202" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_2L_m" valueReference="212" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_2L_m_s" valueReference="222" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_2L_m_s2" valueReference="232" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_2L_m_s2" valueReference="252" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_2L_1_kg" valueReference="262" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_2R_m" valueReference="203" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_2R_m" valueReference="213" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_2R_m_s" valueReference="223" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_2R_m_s2" valueReference="233" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_2R_m_s2" valueReference="253" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_2R_1_kg" valueReference="263" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_3L_m" valueReference="204" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_3L_m" valueReference="214" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_3L_m_s" valueReference="224" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_3L_m_s2" valueReference="234" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_3L_m_s2" valueReference="254" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_3L_1_kg" valueReference="264" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_3R_m" valueReference="205" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_3R_m" valueReference="215" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_3R_m_s" valueReference="225" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_3R_m_s2" valueReference="235" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_3R_m_s2" valueReference="255" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_3R_1_kg" valueReference="265" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_4L_m" valueReference="206" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_4L_m" valueReference="216" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_4L_m_s" valueReference="226" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_4L_m_s2" valueReference="236" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_4L_m_s2" valueReference="256" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_4L_1_kg" valueReference="266" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
     <Float64 name="x_4R_m" valueReference="207" causality="output" variability="continuous" description="longitudinal position on the rail" declaredType="Length"/>
     <Float64 name="z_4R_m" valueReference="217" causality="output" variability="continuous" description="contact-point vertical displacement (wheel minus flat profile), down positive" declaredType="Length"/>
     <Float64 name="zdot_4R_m_s" valueReference="227" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_4R_m_s2" valueReference="237" causality="output" variability="continuous" description="axle-box vertical acceleration under the applied force" declaredType="Acceleration"/>
+    <Float64 name="a_free_4R_m_s2" valueReference="257" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)" declaredType="Acceleration"/>
+    <Float64 name="mobility_4R_1_kg" valueReference="267" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"/>
+    <Float64 name="mobility_cross_1_1_kg" valueReference="270" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_2_1_kg" valueReference="271" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_3_1_kg" valueReference="272" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_4_1_kg" valueReference="273" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
     <Float64 name="car_bounce_m" valueReference="240" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
     <Float64 name="car_pitch_rad" valueReference="241" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
     <Float64 name="car_roll_rad" valueReference="242" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
@@ -157,34 +177,54 @@
     <Output valueReference="210"/>
     <Output valueReference="220"/>
     <Output valueReference="230"/>
+    <Output valueReference="250"/>
+    <Output valueReference="260"/>
     <Output valueReference="201"/>
     <Output valueReference="211"/>
     <Output valueReference="221"/>
     <Output valueReference="231"/>
+    <Output valueReference="251"/>
+    <Output valueReference="261"/>
     <Output valueReference="202"/>
     <Output valueReference="212"/>
     <Output valueReference="222"/>
     <Output valueReference="232"/>
+    <Output valueReference="252"/>
+    <Output valueReference="262"/>
     <Output valueReference="203"/>
     <Output valueReference="213"/>
     <Output valueReference="223"/>
     <Output valueReference="233"/>
+    <Output valueReference="253"/>
+    <Output valueReference="263"/>
     <Output valueReference="204"/>
     <Output valueReference="214"/>
     <Output valueReference="224"/>
     <Output valueReference="234"/>
+    <Output valueReference="254"/>
+    <Output valueReference="264"/>
     <Output valueReference="205"/>
     <Output valueReference="215"/>
     <Output valueReference="225"/>
     <Output valueReference="235"/>
+    <Output valueReference="255"/>
+    <Output valueReference="265"/>
     <Output valueReference="206"/>
     <Output valueReference="216"/>
     <Output valueReference="226"/>
     <Output valueReference="236"/>
+    <Output valueReference="256"/>
+    <Output valueReference="266"/>
     <Output valueReference="207"/>
     <Output valueReference="217"/>
     <Output valueReference="227"/>
     <Output valueReference="237"/>
+    <Output valueReference="257"/>
+    <Output valueReference="267"/>
+    <Output valueReference="270"/>
+    <Output valueReference="271"/>
+    <Output valueReference="272"/>
+    <Output valueReference="273"/>
     <Output valueReference="240"/>
     <Output valueReference="241"/>
     <Output valueReference="242"/>
@@ -198,34 +238,54 @@
     <InitialUnknown valueReference="210"/>
     <InitialUnknown valueReference="220"/>
     <InitialUnknown valueReference="230"/>
+    <InitialUnknown valueReference="250"/>
+    <InitialUnknown valueReference="260"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="211"/>
     <InitialUnknown valueReference="221"/>
     <InitialUnknown valueReference="231"/>
+    <InitialUnknown valueReference="251"/>
+    <InitialUnknown valueReference="261"/>
     <InitialUnknown valueReference="202"/>
     <InitialUnknown valueReference="212"/>
     <InitialUnknown valueReference="222"/>
     <InitialUnknown valueReference="232"/>
+    <InitialUnknown valueReference="252"/>
+    <InitialUnknown valueReference="262"/>
     <InitialUnknown valueReference="203"/>
     <InitialUnknown valueReference="213"/>
     <InitialUnknown valueReference="223"/>
     <InitialUnknown valueReference="233"/>
+    <InitialUnknown valueReference="253"/>
+    <InitialUnknown valueReference="263"/>
     <InitialUnknown valueReference="204"/>
     <InitialUnknown valueReference="214"/>
     <InitialUnknown valueReference="224"/>
     <InitialUnknown valueReference="234"/>
+    <InitialUnknown valueReference="254"/>
+    <InitialUnknown valueReference="264"/>
     <InitialUnknown valueReference="205"/>
     <InitialUnknown valueReference="215"/>
     <InitialUnknown valueReference="225"/>
     <InitialUnknown valueReference="235"/>
+    <InitialUnknown valueReference="255"/>
+    <InitialUnknown valueReference="265"/>
     <InitialUnknown valueReference="206"/>
     <InitialUnknown valueReference="216"/>
     <InitialUnknown valueReference="226"/>
     <InitialUnknown valueReference="236"/>
+    <InitialUnknown valueReference="256"/>
+    <InitialUnknown valueReference="266"/>
     <InitialUnknown valueReference="207"/>
     <InitialUnknown valueReference="217"/>
     <InitialUnknown valueReference="227"/>
     <InitialUnknown valueReference="237"/>
+    <InitialUnknown valueReference="257"/>
+    <InitialUnknown valueReference="267"/>
+    <InitialUnknown valueReference="270"/>
+    <InitialUnknown valueReference="271"/>
+    <InitialUnknown valueReference="272"/>
+    <InitialUnknown valueReference="273"/>
     <InitialUnknown valueReference="240"/>
     <InitialUnknown valueReference="241"/>
     <InitialUnknown valueReference="242"/>

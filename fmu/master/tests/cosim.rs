@@ -42,8 +42,9 @@ struct Outcome {
     wall_s: f64,
 }
 
-/// Co-simulates `p` for `stop_s` at communication step `h`.
-fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
+/// Co-simulates `p` for `stop_s` at communication step `h`; with `mobility` the vehicle's free
+/// contact-point accelerations and mobilities go to the track too (the interface-mobility scheme).
+fn cosimulate(p: &UnitParams, h: f64, stop_s: f64, mobility: bool) -> Outcome {
     let (vi, ti) = (fmu("RailVehicle"), fmu("RailTrack"));
     let mut veh = vi
         .instantiate_cs("vehicle", false, true, false, false, &[])
@@ -108,6 +109,22 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
         vrs::<Track>(|w| format!("contact_force_{w}_n")),
         vr::<Track>("peak_contact_force_1L_n"),
     );
+    let mut links = vec![(vx.clone(), tx.clone()), (vz, tz), (vzd, tzd)];
+    if mobility {
+        links.push((
+            vrs::<Vehicle>(|w| format!("a_free_{w}_m_s2")),
+            vrs::<Track>(|w| format!("a_free_{w}_m_s2")),
+        ));
+        links.push((
+            vrs::<Vehicle>(|w| format!("mobility_{w}_1_kg")),
+            vrs::<Track>(|w| format!("mobility_{w}_1_kg")),
+        ));
+        let cross = |k: usize| format!("mobility_cross_{k}_1_kg");
+        let (a, b): (Vec<u32>, Vec<u32>) = (1..=4)
+            .map(|k| (vr::<Vehicle>(&cross(k)), vr::<Track>(&cross(k))))
+            .unzip();
+        links.push((a, b));
+    }
     let mut buf = [0.0; 8];
     veh.get_float64(&vx, &mut buf).unwrap();
     trk.set_float64(&tx, &buf).unwrap();
@@ -120,9 +137,10 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64) -> Outcome {
     let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
     for s in 0..steps {
         let t = s as f64 * h;
-        for (from, to) in [(&vx, &tx), (&vz, &tz), (&vzd, &tzd)] {
-            veh.get_float64(from, &mut buf).unwrap();
-            trk.set_float64(to, &buf).unwrap();
+        for (from, to) in &links {
+            let n = from.len();
+            veh.get_float64(from, &mut buf[..n]).unwrap();
+            trk.set_float64(to, &buf[..n]).unwrap();
         }
         trk.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last)
             .unwrap();
@@ -174,13 +192,13 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
         flat_depth_m: [2.15e-3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         ..UnitParams::default()
     };
-    let c = cosimulate(&sd, h, 0.06);
+    let c = cosimulate(&sd, h, 0.06, false);
     let (m_if, _, m_wall) = monolithic(&sd, h, 0.06);
     let err = c.impact_factor / m_if - 1.0;
     eprintln!("Sun-Dhanasekar: impact factor {:.4} vs monolithic {m_if:.4} ({:+.2} %); wall {:.2} s vs {m_wall:.2} s ({:.2}x)", c.impact_factor, 100.0 * err, c.wall_s, c.wall_s / m_wall);
     assert!(err.abs() < 0.02);
     let s43 = UnitParams::default();
-    let c = cosimulate(&s43, h, 0.09);
+    let c = cosimulate(&s43, h, 0.09, false);
     let (_, m_acc, _) = monolithic(&s43, h, 0.09);
     let err = c.peak_accel_1l_g / m_acc - 1.0;
     eprintln!(
@@ -189,4 +207,36 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
         100.0 * err
     );
     assert!(err.abs() < 0.05);
+}
+
+/// Issue 13 item 8 through the packaged FMUs: at h = 1e-4 s the interface-mobility scheme keeps the
+/// impact factor within 0.5 % of the monolithic run at the same internal step, on both cases, at a
+/// wall time (both FMUs' initialisation included) that is printed against the monolithic run's.
+#[test]
+fn interface_mobility_through_the_fmus_at_1e_4() {
+    let h = 1e-4;
+    let sd = UnitParams {
+        sun_dhanasekar_vehicle: true,
+        track_4_1: true,
+        speed_m_s: 117.0 / 3.6,
+        static_wheel_load_n: 82e3,
+        flat_length_m: [0.150, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        flat_depth_m: [2.15e-3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        ..UnitParams::default()
+    };
+    for (name, p, stop) in [
+        ("Sun-Dhanasekar", sd, 0.06),
+        ("sec. 4.3", UnitParams::default(), 0.09),
+    ] {
+        let dt = h / (h / p.internal_step_s - 1e-9).ceil();
+        let (m_if, _, m_wall) = monolithic(&p, dt, stop);
+        for mobility in [false, true] {
+            let c = cosimulate(&p, h, stop, mobility);
+            let err = c.impact_factor / m_if - 1.0;
+            eprintln!("{name}, h = 1e-4 s, {}: impact factor {:+.2} %, wall {:.2} s vs monolithic {m_wall:.2} s ({:.2}x)", if mobility { "interface mobility" } else { "extrapolated average" }, 100.0 * err, c.wall_s, c.wall_s / m_wall);
+            if mobility {
+                assert!(err.abs() < 0.005, "{name}: {err:+e}");
+            }
+        }
+    }
 }

@@ -1,7 +1,9 @@
 //! `RailVehicle` (the 17-DOF car with its flats, the vehicle half of the core model coupled across the
 //! Hertz contact) and `MemsAccelerometer`. The track half is `fmu/RailTrack`; the contact interface is
 //! `fmu/INTERFACE.md`.
-use railfmu::coupled::cosim::{advance_vehicle, contact_point, UnitParams};
+use railfmu::coupled::cosim::{
+    advance_vehicle, contact_point, free_acceleration, mobility, UnitParams,
+};
 use railfmu::coupled::model::{Drive, Model};
 use railfmu::coupled::statics::initial_state;
 use railfmu::numerics::integrate::Rk4;
@@ -325,6 +327,9 @@ pub struct Vehicle {
     z: [f64; NWHEELS],
     zd: [f64; NWHEELS],
     acc: [f64; NWHEELS],
+    /// Free contact-point acceleration and the interface mobility (fmu/INTERFACE.md).
+    a_free: [f64; NWHEELS],
+    mob: [[f64; NWHEELS]; NWHEELS],
 }
 
 impl Vehicle {
@@ -342,6 +347,8 @@ impl Vehicle {
         self.acc = std::array::from_fn(|i| {
             dy[np + dof::zw(i / 2)] + side_sign(i) * lp * dy[np + dof::phi_w(i / 2)]
         });
+        self.a_free = free_acceleration(m, &self.y, t, &mut dy);
+        self.mob = mobility(m);
     }
 }
 
@@ -374,6 +381,11 @@ impl Slave for Vehicle {
                 v.push(f64var(leak(format!("z_{w}_m")), 210 + i32_, Output, Continuous, "Length", None, None, "contact-point vertical displacement (wheel minus flat profile), down positive"));
                 v.push(f64var(leak(format!("zdot_{w}_m_s")), 220 + i32_, Output, Continuous, "Velocity", None, None, "its rate"));
                 v.push(f64var(leak(format!("axlebox_accel_{w}_m_s2")), 230 + i32_, Output, Continuous, "Acceleration", None, None, "axle-box vertical acceleration under the applied force"));
+                v.push(f64var(leak(format!("a_free_{w}_m_s2")), 250 + i32_, Output, Continuous, "Acceleration", None, None, "free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free input)"));
+                v.push(f64var(leak(format!("mobility_{w}_1_kg")), 260 + i32_, Output, Continuous, "", None, None, "interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility input)"));
+            }
+            for k in 0..4u32 {
+                v.push(f64var(leak(format!("mobility_cross_{}_1_kg", k + 1)), 270 + k, Output, Continuous, "", None, None, "interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"));
             }
             for (k, (name, _, ty)) in BODY.iter().enumerate() {
                 v.push(f64var(name, 240 + k as u32, Output, Continuous, ty, None, None, "body motion"));
@@ -397,6 +409,8 @@ impl Slave for Vehicle {
             z: [0.0; 8],
             zd: [0.0; 8],
             acc: [0.0; 8],
+            a_free: [0.0; 8],
+            mob: [[0.0; 8]; 8],
         }
     }
 
@@ -414,6 +428,9 @@ impl Slave for Vehicle {
             210..=217 => self.z[i],
             220..=227 => self.zd[i],
             230..=237 => self.acc[i],
+            250..=257 => self.a_free[i],
+            260..=267 => self.mob[i][i],
+            270..=273 => self.mob[2 * i][2 * i + 1],
             240..=248 => self
                 .y
                 .get(BODY[(vr - 240) as usize].1)
@@ -518,7 +535,11 @@ impl Slave for Vehicle {
             .f64s(&self.x)
             .f64s(&self.z)
             .f64s(&self.zd)
-            .f64s(&self.acc);
+            .f64s(&self.acc)
+            .f64s(&self.a_free);
+        for row in &self.mob {
+            w.f64s(row);
+        }
     }
 
     /// Rebuilds the core model from the parameters and takes the saved state vector.
@@ -532,6 +553,10 @@ impl Slave for Vehicle {
         self.z = r.f64_array()?;
         self.zd = r.f64_array()?;
         self.acc = r.f64_array()?;
+        self.a_free = r.f64_array()?;
+        for row in self.mob.iter_mut() {
+            *row = r.f64_array()?;
+        }
         r.finish()?;
         if built {
             let m = Model::new(self.p.build().map_err(Error::model)?.0);
