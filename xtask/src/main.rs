@@ -25,7 +25,7 @@ const FMUS: [Fmu; 3] = [
         id: "RailTrack",
         package: "rail-track-fmu",
         xml: railfmu_fmi3::xml::model_description::<RailTrack::RailTrack>,
-        doc: "Two Timoshenko rails on discrete pads, sleepers and ballast, with the nonlinear Hertz contact inside (thesis 3.3-3.5). Inputs per wheel: position, contact-point displacement and velocity; the FMU extrapolates the displacement with the velocity across each step and outputs the step-averaged contact force (second order; see validation/cosim.md). Unused wheels: wheel_active_* = false.",
+        doc: "Two Timoshenko rails on discrete pads, sleepers and ballast with the Hertz contact of up to eight wheels; see documentation/INTERFACE.md.",
     },
     Fmu {
     id: "MemsAccelerometer",
