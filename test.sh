@@ -14,3 +14,4 @@ if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rus
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
 python3 fmu/tests/fmpy_check.py
+python3 examples/quarter_cars_fmpy.py   # a third-party vehicle (pythonfmu3) on RailTrack
