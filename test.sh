@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
 # bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
-# workspace (release-mode test profile) and checks the FMUs with fmpy.
+# workspace (release-mode test profile), checks the FMUs with fmpy and fuzzes them (random FMI call sequences).
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
@@ -11,7 +11,9 @@ fi
 python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip install -q --break-system-packages -r requirements.txt
 export INSTA_UPDATE=no
 if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rustfmt defaults
+if cargo clippy --version >/dev/null 2>&1; then cargo clippy --release --workspace --all-targets -q -- -D warnings; fi
 cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release --workspace --all-targets
 python3 fmu/tests/fmpy_check.py
 python3 examples/quarter_cars_fmpy.py   # a third-party vehicle (pythonfmu3) on RailTrack
+python3 fmu/tests/fuzz_fmi3.py 200       # >= 200 trials per FMU, each in its own process

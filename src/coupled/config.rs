@@ -13,8 +13,8 @@ pub const MAX_MODE_SLEEPER_PRODUCT: usize = 4_000_000;
 pub const MAX_SPEED_M_S: f64 = 150.0;
 /// Largest static wheel load accepted (N).
 pub const MAX_WHEEL_LOAD_N: f64 = 1e6;
-/// Largest number of integration steps of one run.
-pub const MAX_STEPS: f64 = 1e9;
+/// Most integration steps a run may take (about two days at 19 µs per step): a bound on every loop.
+pub const MAX_STEPS: f64 = 1e10;
 
 impl ModelConfig {
     /// Checks that the configuration describes a physical model of a size this machine can hold.

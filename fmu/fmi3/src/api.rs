@@ -164,9 +164,11 @@ fn log_without_instance(env: fmi3InstanceEnvironment, log: fmi3LogMessageCallbac
 }
 
 /// `fmi3InstantiateCoSimulation`; Booleans by value arrive as bytes (any non-zero is true).
+/// `logging_on` enables the debug messages of every category.
 pub unsafe fn instantiate<M: Slave>(
     name: fmi3String,
     token: fmi3String,
+    logging_on: u8,
     event_mode_used: u8,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
@@ -202,7 +204,7 @@ pub unsafe fn instantiate<M: Slave>(
             name: CString::new(c_str(name)).unwrap_or_default(),
             env,
             log,
-            logging_on: false,
+            logging_on: logging_on != 0,
             categories: [true; LOG_CATEGORIES.len()],
         };
         Box::into_raw(Box::new(inst)) as fmi3Instance
@@ -749,17 +751,21 @@ pub unsafe fn set_boolean<M: Slave>(
     })
 }
 
-/// Identifies an [`Saved`] of this model type (a pointer from another FMU is refused).
-fn tag<M: Slave>() -> u64 {
-    M::INFO
-        .instantiation_token
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
-            (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
-        })
+/// FNV-1a 64 of `bytes`.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ *b as u64).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
-/// A saved instance: the model, the time and the state-machine state.
+/// Identifies an [`Saved`] of this model type (a pointer from another FMU is refused).
+fn tag<M: Slave>() -> u64 {
+    fnv1a(M::INFO.instantiation_token.as_bytes())
+}
+
+/// A saved instance: the model, the time and the state-machine state. `repr(C)` with the tag
+/// first, so that a state of another model type is recognised by its first 8 bytes.
+#[repr(C)]
 struct Saved<M> {
     tag: u64,
     model: M,
@@ -785,11 +791,23 @@ impl<M: Slave> Saved<M> {
         self.model.save(&mut model);
         Writer(&mut out).u64(model.len() as u64);
         out.extend_from_slice(&model);
+        let sum = fnv1a(&out);
+        Writer(&mut out).u64(sum);
         out
     }
 
+    /// Reads a state from [`Saved::serialize`]: magic, token, checksum (FNV-1a 64 of all before it)
+    /// and lengths are checked before the model sees its bytes.
     fn deserialize(b: &[u8]) -> Result<Self, Error> {
-        let body = b
+        let (content, sum) = b
+            .split_last_chunk::<8>()
+            .ok_or_else(|| Error::State("too short".into()))?;
+        if fnv1a(content) != u64::from_le_bytes(*sum) {
+            return Err(Error::State(
+                "checksum mismatch (corrupted or truncated)".into(),
+            ));
+        }
+        let body = content
             .strip_prefix(MAGIC)
             .ok_or_else(|| Error::State("not a railfmu FMU state".into()))?;
         let mut r = Reader(body);
@@ -1163,6 +1181,7 @@ mod tests {
             let i = instantiate::<Boom>(
                 name.as_ptr(),
                 tok.as_ptr(),
+                0,
                 0,
                 std::ptr::null_mut(),
                 Some(record),
