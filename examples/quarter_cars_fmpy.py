@@ -27,8 +27,11 @@ def load(path, name):
 
 
 def build_vehicle():
-    subprocess.run([sys.executable, "-m", "pythonfmu3", "build", "-f", str(ROOT / "examples" / "quarter_cars" / "QuarterCars.py"), "-d", str(OUT)], check=True, capture_output=True)
-    return OUT / "QuarterCars.fmu"
+    """Builds QuarterCars.fmu into target/examples (not target/fmu: those are railfmu's own FMUs)."""
+    out = ROOT / "target" / "examples"
+    out.mkdir(parents=True, exist_ok=True)
+    subprocess.run([sys.executable, "-m", "pythonfmu3", "build", "-f", str(ROOT / "examples" / "quarter_cars" / "QuarterCars.py"), "-d", str(out)], check=True, capture_output=True)
+    return out / "QuarterCars.fmu"
 
 
 def run(h=1e-4, stop=0.08, speed=100 / 3.6):
