@@ -26,6 +26,13 @@ x = r["displacement_m"][-1]
 print(f"MemsAccelerometer: displacement after a 50 g step {x:.4e} m (design 1.2446e-07 m)")
 failed |= abs(x / 1.2446e-7 - 1) > 1e-3
 
+# RailTrack alone with its defaults: its z inputs start at the rest state, so it carries rolling wheels.
+track = root / "target" / "fmu" / "RailTrack.fmu"
+r = fmpy.simulate_fmu(str(track), output=["contact_force_1L_n", "rail_deflection_1L_m"])
+p = r["contact_force_1L_n"]
+print(f"RailTrack alone (defaults, {r['time'][-1]:.3f} s): contact force 1L {p.min():.0f}..{p.max():.0f} N (static 103000 N), rail deflection {r['rail_deflection_1L_m'][-1]:.3e} m")
+failed |= not (abs(p / 103e3 - 1).max() < 0.05)
+
 # RailVehicle + RailTrack coupled by fmpy against the monolithic run of the same case.
 import json, subprocess
 sys.path.insert(0, str(root / "examples"))
