@@ -34,12 +34,12 @@ def run(h=2e-5, stop=0.06, case=SUN_DHANASEKAR):
     trk, tv = load("RailTrack")
     for fmu in (veh, trk):
         fmu.instantiate()
-    veh.setBoolean([vv["sun_dhanasekar_vehicle"], vv["track_4_1"]], [case["sun_dhanasekar"]] * 2)
-    veh.setFloat64([vv["speed_m_s"], vv["static_wheel_load_n"]], [case["speed_m_s"], case["load_n"]])
-    # The track (fmu/INTERFACE.md): same track and numerics, speed, and the wheels' static loads.
-    trk.setInt64([tv["track_preset"], tv["settings"]], [2 if case["sun_dhanasekar"] else 1, 1])
+    preset = 2 if case["sun_dhanasekar"] else 1
+    # Thesis settings on both; the same track, speed and wheel loads (fmu/INTERFACE.md).
+    veh.setInt64([vv["vehicle_preset"], vv["track_preset"], vv["settings"]], [preset, preset, 1])
+    veh.setFloat64([vv["speed_m_s"], vv["static_wheel_load_n"], vv["flat1_length_m"], vv["flat1_depth_m"]], [case["speed_m_s"], case["load_n"], *case["flat_m"]])
+    trk.setInt64([tv["track_preset"], tv["settings"]], [preset, 1])
     trk.setFloat64([tv["speed_m_s"]] + [tv[f"static_load_{w}_n"] for w in WHEELS], [case["speed_m_s"]] + [case["load_n"]] * 8)
-    veh.setFloat64([vv["flat_length_1L_m"], vv["flat_depth_1L_m"]], list(case["flat_m"]))
     veh.enterInitializationMode(startTime=0.0)
     veh.exitInitializationMode()
     x = veh.getFloat64([vv[f"x_{w}_m"] for w in WHEELS])

@@ -33,6 +33,15 @@ p = r["contact_force_1L_n"]
 print(f"RailTrack alone (defaults, {r['time'][-1]:.3f} s): contact force 1L {p.min():.0f}..{p.max():.0f} N (static 103000 N), rail deflection {r['rail_deflection_1L_m'][-1]:.3e} m")
 failed |= not (abs(p / 103e3 - 1).max() < 0.05)
 
+# RailVehicle alone with its defaults: the car under its rest wheel loads (contact_force inputs at their
+# start values), rolling at 100 km/h; the body keeps its initial quasi-static rate (no track), so it drifts
+# by that rate times the time only.
+veh = root / "target" / "fmu" / "RailVehicle.fmu"
+r = fmpy.simulate_fmu(str(veh), output=["x_1L_m", "z_1L_m", "car_bounce_m"])
+drift = abs(r["car_bounce_m"][-1] - r["car_bounce_m"][0])
+print(f"RailVehicle alone (defaults, {r['time'][-1]:.3f} s): x_1L {r['x_1L_m'][0]:.3f} -> {r['x_1L_m'][-1]:.3f} m, car bounce drift {drift:.2e} m")
+failed |= not (drift < 1e-4 and abs(r["x_1L_m"][-1] - r["x_1L_m"][0] - 100 / 3.6 * r["time"][-1]) < 1e-9)
+
 # RailVehicle + RailTrack coupled by fmpy against the monolithic run of the same case.
 import json, subprocess
 sys.path.insert(0, str(root / "examples"))

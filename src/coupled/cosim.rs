@@ -20,7 +20,7 @@ use crate::coupled::simulate::RunOptions;
 use crate::coupled::statics::initial_state;
 use crate::error::{positive, Error, InputError, Result};
 use crate::numerics::integrate::{Rk4, System};
-use crate::vehicle::{self, NWHEELS};
+use crate::vehicle::NWHEELS;
 use serde::Serialize;
 
 /// Coupling scheme.
@@ -397,108 +397,6 @@ pub fn run_partitioned_with(
         peak_wheel_accel_g: peak_acc.map(|a| a / crate::input::units::STANDARD_GRAVITY_M_S2),
         steps,
     })
-}
-
-/// The scenario parameters both rail FMUs (`RailVehicle`, `RailTrack`) expose, so that a pair built
-/// from the same values starts from the same coupled static equilibrium.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UnitParams {
-    /// Sun–Dhanasekar vehicle (Table 4.1) instead of the freight car (Tables 3.1/4.2).
-    pub sun_dhanasekar_vehicle: bool,
-    /// Track of Table 4.1 instead of Table 4.3.
-    pub track_4_1: bool,
-    pub nonlinear_pad: bool,
-    pub nonlinear_ballast: bool,
-    pub speed_m_s: f64,
-    pub static_wheel_load_n: f64,
-    /// Deflection modes per rail.
-    pub modes: f64,
-    /// Internal RK4 step (s); each communication step is cut into ⌈h/dt⌉ equal sub-steps.
-    pub internal_step_s: f64,
-    /// Per wheel 1L…4R: flat length (m, 0 = none), depth (m, 0 = L²/16R), phase (rad).
-    pub flat_length_m: [f64; NWHEELS],
-    pub flat_depth_m: [f64; NWHEELS],
-    pub flat_phase_rad: [f64; NWHEELS],
-    /// Vehicle-table fields set explicitly (name as in [`crate::vehicle::VehicleParams`], value SI);
-    /// the others come from the preset.
-    pub vehicle_overrides: Vec<(String, f64)>,
-}
-
-impl Default for UnitParams {
-    /// Sec. 4.3: freight car at 100 km/h, 103 kN, 50 mm × 0.35 mm flat on 1L.
-    fn default() -> Self {
-        let mut flat_length_m = [0.0; NWHEELS];
-        let mut flat_depth_m = [0.0; NWHEELS];
-        flat_length_m[0] = 0.05;
-        flat_depth_m[0] = 0.35e-3;
-        Self {
-            sun_dhanasekar_vehicle: false,
-            track_4_1: false,
-            nonlinear_pad: true,
-            nonlinear_ballast: true,
-            speed_m_s: 100.0 / 3.6,
-            static_wheel_load_n: 103e3,
-            modes: 100.0,
-            internal_step_s: 4.615e-5,
-            flat_length_m,
-            flat_depth_m,
-            flat_phase_rad: [0.0; NWHEELS],
-            vehicle_overrides: Vec::new(),
-        }
-    }
-}
-
-impl UnitParams {
-    /// The model configuration, through the scenario validation (errors name the field).
-    pub fn build(&self) -> Result<(ModelConfig, RunOptions)> {
-        use std::fmt::Write;
-        let law = |n: bool| if n { "nonlinear" } else { "linear" };
-        let mut t = format!(
-            "{}track = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
-            if !self.vehicle_overrides.is_empty() {
-                String::new()
-            } else if self.sun_dhanasekar_vehicle {
-                "vehicle = \"sun-dhanasekar\"\n".into()
-            } else {
-                "vehicle = \"freight\"\n".into()
-            },
-            if self.track_4_1 { "thesis-4.1" } else { "thesis-4.3" },
-            law(self.nonlinear_pad),
-            law(self.nonlinear_ballast),
-            self.speed_m_s * 3.6,
-            self.static_wheel_load_n * 1e-3,
-            self.modes.round().max(1.0) as usize,
-            self.internal_step_s,
-        );
-        if !self.vehicle_overrides.is_empty() {
-            let _ = writeln!(
-                t,
-                "[vehicle]\npreset = \"{}\"",
-                if self.sun_dhanasekar_vehicle {
-                    "sun-dhanasekar"
-                } else {
-                    "freight"
-                }
-            );
-            for (k, v) in &self.vehicle_overrides {
-                let _ = writeln!(t, "{k} = {v:?}");
-            }
-        }
-        for (i, name) in vehicle::WHEEL_NAMES.iter().enumerate() {
-            if self.flat_length_m[i] > 0.0 {
-                let _ = write!(
-                    t,
-                    "[[flat]]\nwheel = \"{name}\"\nlength_mm = {:?}\nphase_deg = {:?}\n",
-                    self.flat_length_m[i] * 1e3,
-                    self.flat_phase_rad[i].to_degrees()
-                );
-                if self.flat_depth_m[i] > 0.0 {
-                    let _ = writeln!(t, "depth_mm = {:?}", self.flat_depth_m[i] * 1e3);
-                }
-            }
-        }
-        Ok(crate::input::scenario::Scenario::from_toml(&t, "FMU parameters")?.build()?)
-    }
 }
 
 #[cfg(test)]

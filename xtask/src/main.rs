@@ -1,4 +1,5 @@
-//! `cargo xtask fmu [--update-xml]`: builds the FMU libraries in release mode and packages
+//! `cargo xtask fmu [--update-xml]`: builds the FMU libraries in release mode, checks each committed
+//! model description with its FMU's test, and packages
 //! `target/fmu/<id>.fmu`: modelDescription.xml generated from the variable table, a stripped copy
 //! of the library as binaries/x86_64-linux/<id>.so (the release build itself keeps its debug info),
 //! and `fmu/<id>/documentation/` (or `fmu/docs/<id>/`) plus the interface contract `fmu/INTERFACE.md`
@@ -14,24 +15,20 @@ use std::process::{Command, ExitCode};
 struct Fmu {
     id: &'static str,
     package: &'static str,
-    xml: fn() -> String,
 }
 
 const FMUS: [Fmu; 3] = [
     Fmu {
         id: "RailVehicle",
         package: "rail-vehicle-fmu",
-        xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::Vehicle>,
     },
     Fmu {
         id: "RailTrack",
         package: "rail-track-fmu",
-        xml: railfmu_fmi3::xml::model_description::<RailTrack::RailTrack>,
     },
     Fmu {
         id: "MemsAccelerometer",
         package: "mems-accelerometer-fmu",
-        xml: railfmu_fmi3::xml::model_description::<railfmu_rail_fmus::mems::Mems>,
     },
 ];
 
@@ -131,16 +128,14 @@ fn stripped(so: &Path, out: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(out).map_err(|e| format!("{}: {e}", out.display()))
 }
 
-fn package(f: &Fmu, target: &Path, update_xml: bool) -> Result<PathBuf, String> {
-    let xml = (f.xml)();
+fn package(f: &Fmu, target: &Path) -> Result<PathBuf, String> {
+    // The committed description, which the FMU's own test has just checked against (or, with
+    // --update-xml, rewritten from) its variable table.
     let committed = root()
         .join("modelDescription")
         .join(format!("{}.xml", f.id));
-    if update_xml {
-        std::fs::write(&committed, &xml).map_err(|e| e.to_string())?;
-    } else {
-        railfmu_fmi3::xml::check_committed(&committed, &xml)?;
-    }
+    let xml =
+        std::fs::read_to_string(&committed).map_err(|e| format!("{}: {e}", committed.display()))?;
     let dir = target.join("fmu");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let so = target.join("release").join(format!("lib{}.so", f.id));
@@ -211,8 +206,29 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     }
+    // Each FMU's test checks its committed model description against its variable table (with
+    // UPDATE_XML set, rewrites it): the FMU crates cannot all be linked into this program, as each
+    // exports the same fmi3* symbols.
+    let mut check = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    check
+        .current_dir(root())
+        .args(["test", "--release", "--lib"]);
     for f in &FMUS {
-        match package(f, &target, update_xml) {
+        check.args(["-p", f.package]);
+    }
+    check.args(["--", "committed_model_description_is_current"]);
+    if update_xml {
+        check.env("UPDATE_XML", "1");
+    }
+    match check.status() {
+        Ok(s) if s.success() => {}
+        _ => {
+            eprintln!("a committed model description differs from its variable table (cargo xtask fmu --update-xml after a change of the table)");
+            return ExitCode::FAILURE;
+        }
+    }
+    for f in &FMUS {
+        match package(f, &target) {
             Ok(p) => eprintln!("wrote {}", p.display()),
             Err(e) => {
                 eprintln!("{}: {e}", f.id);

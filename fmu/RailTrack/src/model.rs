@@ -5,7 +5,6 @@ use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
 use railfmu::coupled::cosim::{advance_track, substeps, TrackFlats, WheelInput, PROXY_STATES};
 use railfmu::coupled::flat::{ContactInput, Flat, FlatShape, WheelProfile};
 use railfmu::coupled::model::{Drive, Model, ModelConfig};
-use railfmu::coupled::simulate::{highest_omega, STABILITY_LIMIT};
 use railfmu::coupled::statics::{track_initial_state, TrackStatic};
 use railfmu::input::scenario::Settings;
 use railfmu::input::table::Table;
@@ -396,19 +395,7 @@ impl Track {
     pub fn initialize(&mut self) -> Result<()> {
         self.outputs_in_initialization()?;
         let m = self.model.as_mut().expect("built");
-        let y = &self.y[..self.scratch.len()];
-        let omega = highest_omega(m, 0.0, y);
-        if omega * self.dt_s > STABILITY_LIMIT {
-            return Err(Error::invalid(
-                "internal_step_s",
-                format!(
-                    "{:.4e} s is unstable for this track (highest frequency {:.0} Hz); the largest stable step is {:.4e} s",
-                    self.dt_s,
-                    omega / (2.0 * std::f64::consts::PI),
-                    STABILITY_LIMIT / omega
-                ),
-            ));
-        }
+        railfmu_fmu_table::check_stable(m, &self.y[..self.scratch.len()], self.dt_s)?;
         self.started = false;
         Ok(())
     }

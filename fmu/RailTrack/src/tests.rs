@@ -68,10 +68,7 @@ fn enter(i: fmi3Instance) {
 /// The committed XML is what the variable table generates.
 #[test]
 fn committed_model_description_is_current() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/RailTrack.xml");
-    railfmu_fmi3::xml::check_committed(&path, &railfmu_fmi3::xml::model_description::<RailTrack>())
-        .unwrap();
+    railfmu_fmu_table::check_committed_xml::<RailTrack>(env!("CARGO_MANIFEST_DIR")).unwrap();
 }
 
 #[test]

@@ -3,14 +3,13 @@
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::import;
-use railfmu::coupled::cosim::UnitParams;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunOptions};
-use railfmu_fmi3::Slave;
-use railfmu_rail_fmus::Vehicle;
+use railfmu::input::reference;
+use railfmu::input::scenario::{Scenario, Settings};
+use railfmu::track::Law;
 use std::path::PathBuf;
 use std::time::Instant;
-use RailTrack::RailTrack as Track;
 
 const WHEELS: [&str; 8] = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"];
 
@@ -24,16 +23,21 @@ fn fmu(id: &str) -> Fmi3Import {
     import::from_path(&p).expect("FMU imports")
 }
 
-fn vr<M: Slave>(name: &str) -> u32 {
-    M::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
+/// The value reference of `name` in FMU `id`, from its model description (as any master finds it).
+fn vr(id: &str, name: &str) -> u32 {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../modelDescription/{id}.xml"));
+    let xml = std::fs::read_to_string(&path).expect("model description");
+    let key = format!("name=\"{name}\" valueReference=\"");
+    let at = xml
+        .find(&key)
+        .unwrap_or_else(|| panic!("{id} has no variable {name}"))
+        + key.len();
+    xml[at..].split('"').next().unwrap().parse().unwrap()
 }
 
-fn vrs<M: Slave>(f: impl Fn(&str) -> String) -> Vec<u32> {
-    WHEELS.iter().map(|w| vr::<M>(&f(w))).collect()
+fn vrs(id: &str, f: impl Fn(&str) -> String) -> Vec<u32> {
+    WHEELS.iter().map(|w| vr(id, &f(w))).collect()
 }
 
 struct Outcome {
@@ -42,9 +46,43 @@ struct Outcome {
     wall_s: f64,
 }
 
+/// One of the two reference cases, as FMU parameters.
+struct Case {
+    sun_dhanasekar: bool,
+    speed_m_s: f64,
+    static_wheel_load_n: f64,
+    flat_m: (f64, f64),
+}
+
+const SD: Case = Case {
+    sun_dhanasekar: true,
+    speed_m_s: 117.0 / 3.6,
+    static_wheel_load_n: 82e3,
+    flat_m: (0.150, 2.15e-3),
+};
+const SEC_4_3: Case = Case {
+    sun_dhanasekar: false,
+    speed_m_s: 100.0 / 3.6,
+    static_wheel_load_n: 103e3,
+    flat_m: (0.050, 0.35e-3),
+};
+
+impl Case {
+    /// The same case as a core scenario (thesis settings).
+    fn scenario(&self) -> Scenario {
+        let mut s = if self.sun_dhanasekar {
+            reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear)
+        } else {
+            reference::section_4_3()
+        };
+        s.settings = Settings::Thesis;
+        s
+    }
+}
+
 /// Co-simulates `p` for `stop_s` at communication step `h`; with `mobility` the vehicle's free
 /// contact-point accelerations and mobilities go to the track too (the interface-mobility scheme).
-fn cosimulate(p: &UnitParams, h: f64, stop_s: f64, mobility: bool) -> Outcome {
+fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
     let (vi, ti) = (fmu("RailVehicle"), fmu("RailTrack"));
     let mut veh = vi
         .instantiate_cs("vehicle", false, true, false, false, &[])
@@ -53,75 +91,68 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64, mobility: bool) -> Outcome {
         .instantiate_cs("track", false, true, false, false, &[])
         .expect("track instance");
     let start = Instant::now();
-    for (b, val) in [
-        ("sun_dhanasekar_vehicle", p.sun_dhanasekar_vehicle),
-        ("track_4_1", p.track_4_1),
-    ] {
-        veh.set_boolean(&[vr::<Vehicle>(b)], &[val]).unwrap();
-    }
-    for (n, val) in [
-        ("speed_m_s", p.speed_m_s),
-        ("static_wheel_load_n", p.static_wheel_load_n),
-        ("internal_step_s", p.internal_step_s),
-    ] {
-        veh.set_float64(&[vr::<Vehicle>(n)], &[val]).unwrap();
-    }
-    // The track: the same track, numerics, speed and wheel loads (fmu/INTERFACE.md).
-    let preset = if p.track_4_1 { 2 } else { 1 };
-    trk.set_int64(
-        &[vr::<Track>("track_preset"), vr::<Track>("settings")],
-        &[preset, 1],
-    )
-    .unwrap();
-    trk.set_int32(&[vr::<Track>("modes")], &[p.modes as i32])
-        .unwrap();
-    trk.set_float64(
-        &[vr::<Track>("speed_m_s"), vr::<Track>("internal_step_s")],
-        &[p.speed_m_s, p.internal_step_s],
-    )
-    .unwrap();
-    trk.set_float64(
-        &vrs::<Track>(|w| format!("static_load_{w}_n")),
-        &[p.static_wheel_load_n; 8],
+    // Thesis settings on both; the same track, speed and wheel loads (fmu/INTERFACE.md).
+    let preset = if p.sun_dhanasekar { 2 } else { 1 };
+    veh.set_int64(
+        &[
+            vr("RailVehicle", "vehicle_preset"),
+            vr("RailVehicle", "track_preset"),
+            vr("RailVehicle", "settings"),
+        ],
+        &[preset, preset, 1],
     )
     .unwrap();
     veh.set_float64(
         &[
-            vr::<Vehicle>("flat_length_1L_m"),
-            vr::<Vehicle>("flat_depth_1L_m"),
+            vr("RailVehicle", "speed_m_s"),
+            vr("RailVehicle", "static_wheel_load_n"),
+            vr("RailVehicle", "flat1_length_m"),
+            vr("RailVehicle", "flat1_depth_m"),
         ],
-        &[p.flat_length_m[0], p.flat_depth_m[0]],
+        &[p.speed_m_s, p.static_wheel_load_n, p.flat_m.0, p.flat_m.1],
+    )
+    .unwrap();
+    trk.set_int64(
+        &[vr("RailTrack", "track_preset"), vr("RailTrack", "settings")],
+        &[preset, 1],
+    )
+    .unwrap();
+    trk.set_float64(&[vr("RailTrack", "speed_m_s")], &[p.speed_m_s])
+        .unwrap();
+    trk.set_float64(
+        &vrs("RailTrack", |w| format!("static_load_{w}_n")),
+        &[p.static_wheel_load_n; 8],
     )
     .unwrap();
     veh.enter_initialization_mode(None, 0.0, None).unwrap();
     veh.exit_initialization_mode().unwrap();
     let (vx, vz, vzd, vp, va) = (
-        vrs::<Vehicle>(|w| format!("x_{w}_m")),
-        vrs::<Vehicle>(|w| format!("z_{w}_m")),
-        vrs::<Vehicle>(|w| format!("zdot_{w}_m_s")),
-        vrs::<Vehicle>(|w| format!("contact_force_{w}_n")),
-        vr::<Vehicle>("axlebox_accel_1L_m_s2"),
+        vrs("RailVehicle", |w| format!("x_{w}_m")),
+        vrs("RailVehicle", |w| format!("z_{w}_m")),
+        vrs("RailVehicle", |w| format!("zdot_{w}_m_s")),
+        vrs("RailVehicle", |w| format!("contact_force_{w}_n")),
+        vr("RailVehicle", "axlebox_accel_1L_m_s2"),
     );
     let (tx, tz, tzd, tp, tpk) = (
-        vrs::<Track>(|w| format!("x_{w}_m")),
-        vrs::<Track>(|w| format!("z_{w}_m")),
-        vrs::<Track>(|w| format!("zdot_{w}_m_s")),
-        vrs::<Track>(|w| format!("contact_force_{w}_n")),
-        vr::<Track>("peak_contact_force_1L_n"),
+        vrs("RailTrack", |w| format!("x_{w}_m")),
+        vrs("RailTrack", |w| format!("z_{w}_m")),
+        vrs("RailTrack", |w| format!("zdot_{w}_m_s")),
+        vrs("RailTrack", |w| format!("contact_force_{w}_n")),
+        vr("RailTrack", "peak_contact_force_1L_n"),
     );
     let mut links = vec![(vx.clone(), tx.clone()), (vz, tz), (vzd, tzd)];
     if mobility {
         links.push((
-            vrs::<Vehicle>(|w| format!("a_free_{w}_m_s2")),
-            vrs::<Track>(|w| format!("a_free_{w}_m_s2")),
+            vrs("RailVehicle", |w| format!("a_free_{w}_m_s2")),
+            vrs("RailTrack", |w| format!("a_free_{w}_m_s2")),
         ));
         links.push((
-            vrs::<Vehicle>(|w| format!("mobility_{w}_1_kg")),
-            vrs::<Track>(|w| format!("mobility_{w}_1_kg")),
+            vrs("RailVehicle", |w| format!("mobility_{w}_1_kg")),
+            vrs("RailTrack", |w| format!("mobility_{w}_1_kg")),
         ));
         let cross = |k: usize| format!("mobility_cross_{k}_1_kg");
         let (a, b): (Vec<u32>, Vec<u32>) = (1..=4)
-            .map(|k| (vr::<Vehicle>(&cross(k)), vr::<Track>(&cross(k))))
+            .map(|k| (vr("RailVehicle", &cross(k)), vr("RailTrack", &cross(k))))
             .unzip();
         links.push((a, b));
     }
@@ -162,9 +193,9 @@ fn cosimulate(p: &UnitParams, h: f64, stop_s: f64, mobility: bool) -> Outcome {
     }
 }
 
-/// The monolithic core run of the same parameters at internal step `dt`.
-fn monolithic(p: &UnitParams, dt: f64, stop_s: f64) -> (f64, f64, f64) {
-    let (cfg, opts) = p.build().unwrap();
+/// The monolithic core run of the same case at internal step `dt`.
+fn monolithic(p: &Case, dt: f64, stop_s: f64) -> (f64, f64, f64) {
+    let (cfg, opts) = p.scenario().build().unwrap();
     let o = RunOptions {
         dt_s: dt,
         duration_s: stop_s,
@@ -183,23 +214,13 @@ fn monolithic(p: &UnitParams, dt: f64, stop_s: f64) -> (f64, f64, f64) {
 #[test]
 fn coupled_fmus_reproduce_the_monolithic_runs() {
     let h = 2e-5;
-    let sd = UnitParams {
-        sun_dhanasekar_vehicle: true,
-        track_4_1: true,
-        speed_m_s: 117.0 / 3.6,
-        static_wheel_load_n: 82e3,
-        flat_length_m: [0.150, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        flat_depth_m: [2.15e-3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        ..UnitParams::default()
-    };
-    let c = cosimulate(&sd, h, 0.06, false);
-    let (m_if, _, m_wall) = monolithic(&sd, h, 0.06);
+    let c = cosimulate(&SD, h, 0.06, false);
+    let (m_if, _, m_wall) = monolithic(&SD, h, 0.06);
     let err = c.impact_factor / m_if - 1.0;
     eprintln!("Sun-Dhanasekar: impact factor {:.4} vs monolithic {m_if:.4} ({:+.2} %); wall {:.2} s vs {m_wall:.2} s ({:.2}x)", c.impact_factor, 100.0 * err, c.wall_s, c.wall_s / m_wall);
     assert!(err.abs() < 0.02);
-    let s43 = UnitParams::default();
-    let c = cosimulate(&s43, h, 0.09, false);
-    let (_, m_acc, _) = monolithic(&s43, h, 0.09);
+    let c = cosimulate(&SEC_4_3, h, 0.09, false);
+    let (_, m_acc, _) = monolithic(&SEC_4_3, h, 0.09);
     let err = c.peak_accel_1l_g / m_acc - 1.0;
     eprintln!(
         "sec. 4.3: peak 1L acceleration {:.2} g vs monolithic {m_acc:.2} g ({:+.2} %)",
@@ -215,23 +236,12 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
 #[test]
 fn interface_mobility_through_the_fmus_at_1e_4() {
     let h = 1e-4;
-    let sd = UnitParams {
-        sun_dhanasekar_vehicle: true,
-        track_4_1: true,
-        speed_m_s: 117.0 / 3.6,
-        static_wheel_load_n: 82e3,
-        flat_length_m: [0.150, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        flat_depth_m: [2.15e-3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        ..UnitParams::default()
-    };
-    for (name, p, stop) in [
-        ("Sun-Dhanasekar", sd, 0.06),
-        ("sec. 4.3", UnitParams::default(), 0.09),
-    ] {
-        let dt = h / (h / p.internal_step_s - 1e-9).ceil();
-        let (m_if, _, m_wall) = monolithic(&p, dt, stop);
+    let thesis_dt = Settings::Thesis.numerics().1;
+    for (name, p, stop) in [("Sun-Dhanasekar", &SD, 0.06), ("sec. 4.3", &SEC_4_3, 0.09)] {
+        let dt = h / (h / thesis_dt - 1e-9).ceil();
+        let (m_if, _, m_wall) = monolithic(p, dt, stop);
         for mobility in [false, true] {
-            let c = cosimulate(&p, h, stop, mobility);
+            let c = cosimulate(p, h, stop, mobility);
             let err = c.impact_factor / m_if - 1.0;
             eprintln!("{name}, h = 1e-4 s, {}: impact factor {:+.2} %, wall {:.2} s vs monolithic {m_wall:.2} s ({:.2}x)", if mobility { "interface mobility" } else { "extrapolated average" }, 100.0 * err, c.wall_s, c.wall_s / m_wall);
             if mobility {

@@ -7,6 +7,8 @@
 use railfmu::input::table::{Param, Table as ParamTable};
 use railfmu_fmi3::{Causality, EnumType, Error, Kind, Result, Var, Variability};
 
+pub mod enums;
+
 /// How a row reads and writes the model `T`; `usize` is the row's index argument (a wheel, a table
 /// row).
 pub enum Access<T> {
@@ -449,4 +451,37 @@ impl<T: 'static> Default for Rows<T> {
 /// The row of a core table parameter (for accessors).
 pub fn param<P: ParamTable>(k: usize) -> &'static Param<P> {
     &P::TABLE[k]
+}
+
+/// Refuses an internal step the model is unstable for (the CLI's check: RK4 at ω_max·dt below
+/// [`railfmu::coupled::simulate::STABILITY_LIMIT`]), naming the largest stable step.
+pub fn check_stable(m: &mut railfmu::coupled::model::Model, y: &[f64], dt: f64) -> Result<()> {
+    use railfmu::coupled::simulate::{highest_omega, STABILITY_LIMIT};
+    let omega = highest_omega(m, 0.0, y);
+    if omega * dt > STABILITY_LIMIT || !omega.is_finite() {
+        return Err(Error::invalid(
+            "internal_step_s",
+            format!(
+                "{dt:e} s is unstable for this configuration (highest frequency {:.0} Hz): the largest stable step is {:.3e} s",
+                omega / (2.0 * std::f64::consts::PI),
+                STABILITY_LIMIT / omega
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The FMU's committed `modelDescription/<id>.xml` must be what its variable table generates;
+/// `UPDATE_XML=1` rewrites it (`cargo xtask fmu --update-xml` sets it).
+pub fn check_committed_xml<M: railfmu_fmi3::Slave>(
+    manifest_dir: &str,
+) -> std::result::Result<(), String> {
+    let path = std::path::Path::new(manifest_dir)
+        .join("../../modelDescription")
+        .join(format!("{}.xml", M::INFO.model_identifier));
+    let xml = railfmu_fmi3::xml::model_description::<M>();
+    if std::env::var_os("UPDATE_XML").is_some() {
+        std::fs::write(&path, &xml).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    railfmu_fmi3::xml::check_committed(&path, &xml)
 }

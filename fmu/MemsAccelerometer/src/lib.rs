@@ -1,6 +1,7 @@
 //! `MemsAccelerometer`: the dynamic MEMS sensor of `railfmu::mems` as an FMI 3.0 Co-Simulation FMU.
 #![allow(non_snake_case)]
-pub use railfmu_rail_fmus::mems::Mems;
+pub mod model;
+pub use model::Mems;
 railfmu_fmi3::export_fmi3!(Mems);
 
 #[cfg(test)]
@@ -8,13 +9,7 @@ mod tests {
     /// The committed XML is what the variable table generates.
     #[test]
     fn committed_model_description_is_current() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../modelDescription/MemsAccelerometer.xml");
-        railfmu_fmi3::xml::check_committed(
-            &path,
-            &railfmu_fmi3::xml::model_description::<super::Mems>(),
-        )
-        .unwrap();
+        railfmu_fmu_table::check_committed_xml::<super::Mems>(env!("CARGO_MANIFEST_DIR")).unwrap();
     }
 }
 
