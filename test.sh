@@ -22,4 +22,5 @@ cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release -p railfmu-cli --all-targets
 cargo test --release --workspace --exclude railfmu-cli --all-targets
 python3 fmu/tests/fmpy_check.py
+python3 examples/quarter_cars_fmpy.py   # a third-party vehicle (pythonfmu3) on RailTrack
 python3 fmu/tests/fuzz_fmi3.py 200       # >= 200 trials per FMU, each in its own process

@@ -43,10 +43,13 @@ struct Problem<'a> {
     wheel_x: [f64; 4],
     kh: f64,
     d0: f64,
+    /// Prescribed contact forces (N): the track alone under given wheel loads, the vehicle coordinates
+    /// held at zero.
+    loads: Option<[f64; NWHEELS]>,
 }
 
 impl<'a> Problem<'a> {
-    fn new(model: &'a Model, t_s: f64) -> Self {
+    fn new(model: &'a Model, t_s: f64, loads: Option<[f64; NWHEELS]>) -> Self {
         let tp = &model.cfg.track;
         let n = tp.sleepers;
         let k = model.layout.modes;
@@ -97,6 +100,7 @@ impl<'a> Problem<'a> {
             wheel_x: std::array::from_fn(|w| model.wheelset_x(w, t_s)),
             kh: linearised_stiffness(c_h, p0),
             d0: hertz_overlap(c_h, p0),
+            loads,
         }
     }
 
@@ -149,12 +153,15 @@ impl<'a> Problem<'a> {
             &u[NDOF + 3 * n..NDOF + 4 * n],
         ];
         let pc = &u[NDOF + 4 * n..];
-        // Vehicle.
+        // Vehicle (held at zero under prescribed loads).
         let kv = m.vehicle_stiffness();
         for row in 0..NDOF {
-            r[row] = m.gravity()[row] - (0..NDOF).map(|c| kv[row][c] * xv[c]).sum::<f64>();
+            r[row] = match self.loads {
+                Some(_) => p0 * xv[row],
+                None => m.gravity()[row] - (0..NDOF).map(|c| kv[row][c] * xv[c]).sum::<f64>(),
+            };
         }
-        for i in 0..NWHEELS {
+        for i in (0..NWHEELS).filter(|_| self.loads.is_none()) {
             r[dof::zw(i / 2)] -= pc[i];
             r[dof::phi_w(i / 2)] -= vehicle::side_sign(i) * lp * pc[i];
         }
@@ -170,6 +177,12 @@ impl<'a> Problem<'a> {
             for rail in 0..2 {
                 r[NDOF + 2 * n + rail * n + i] = fpad[rail][i] - pad_f(zrail[rail][i] - seat[rail]);
             }
+        }
+        if let Some(loads) = self.loads {
+            for i in 0..NWHEELS {
+                r[NDOF + 4 * n + i] = pc[i] - loads[i];
+            }
+            return;
         }
         for i in 0..NWHEELS {
             let zw = xv[dof::zw(i / 2)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(i / 2)];
@@ -219,11 +232,15 @@ impl<'a> Problem<'a> {
         // Vehicle.
         let kv = m.vehicle_stiffness();
         for row in 0..NDOF {
+            if self.loads.is_some() {
+                jac[(row, row)] = m.cfg.static_wheel_load_n;
+                continue;
+            }
             for c in 0..NDOF {
                 jac[(row, c)] = -kv[row][c];
             }
         }
-        for i in 0..NWHEELS {
+        for i in (0..NWHEELS).filter(|_| self.loads.is_none()) {
             jac[(dof::zw(i / 2), ipc(i))] -= 1.0;
             jac[(dof::phi_w(i / 2), ipc(i))] -= vehicle::side_sign(i) * lp;
         }
@@ -259,7 +276,13 @@ impl<'a> Problem<'a> {
                 jac[(row, iph(i))] = if rail == 0 { -k } else { k } * ls;
             }
         }
-        // Contact: r = P − H(z_wheel − z_rail − irregularity).
+        // Contact: r = P − H(z_wheel − z_rail − irregularity), or P − P_prescribed.
+        if self.loads.is_some() {
+            for i in 0..NWHEELS {
+                jac[(ipc(i), ipc(i))] = 1.0;
+            }
+            return jac;
+        }
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);
             let row = ipc(i);
@@ -359,7 +382,7 @@ impl<'a> Problem<'a> {
                 let dz: f64 = (0..4).map(|w| self.dg[(i, w)] * load(w)).sum::<f64>() * v;
                 drdt[NDOF + 2 * n + rail * n + i] = -slope(z[i] - seat) * dz;
             }
-            for w in 0..4 {
+            for w in (0..4).filter(|_| self.loads.is_none()) {
                 let i = 2 * w + rail;
                 let xv = &u[..NDOF];
                 let zw = xv[dof::zw(w)] + vehicle::side_sign(i) * lp * xv[dof::phi_w(w)];
@@ -570,7 +593,7 @@ pub fn dynamic_residual(model: &mut Model, t_s: f64, x: &[f64]) -> f64 {
 /// Static equilibrium at time `t_s` (wheel positions and flats at that instant). Newton starts from the
 /// solution with every law linearised (a linear solve), which keeps all wheels in contact on the way.
 pub fn solve_static(model: &mut Model, t_s: f64) -> Result<StaticState> {
-    let prob = Problem::new(model, t_s);
+    let prob = Problem::new(model, t_s, None);
     let (u, iterations) = equilibrium(&prob)?;
     let positions = prob.positions(&u, None);
     let residual_n = dynamic_residual(model, t_s, &positions);
@@ -591,7 +614,7 @@ fn equilibrium(prob: &Problem) -> Result<(Vec<f64>, usize)> {
 /// solution moving with the vehicle (the tangent of the static solution, so one extra linear solve).
 pub fn initial_state(model: &mut Model) -> Result<InitialState> {
     let (positions, velocities, newton_iterations) = {
-        let prob = Problem::new(model, 0.0);
+        let prob = Problem::new(model, 0.0, None);
         let (u, iterations) = equilibrium(&prob)?;
         let du = prob.rate(&u)?;
         (
@@ -607,6 +630,66 @@ pub fn initial_state(model: &mut Model) -> Result<InitialState> {
         y,
         static_residual_n,
         newton_iterations,
+    })
+}
+
+/// The track alone at t = 0 under prescribed static wheel loads (N, 0 for a wheel that is not there)
+/// at the model's wheelset positions, moving at the model's speed.
+#[derive(Debug, Clone)]
+pub struct TrackStatic {
+    /// Full state (the vehicle block zero): track positions and quasi-static velocities.
+    pub initial: InitialState,
+    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it plus the
+    /// Hertz overlap of its load (eq. 3.47 inverted).
+    pub z_m: [f64; NWHEELS],
+    /// Its quasi-static rate while rolling (m/s): the rate of the rail deflection under the moving
+    /// wheel.
+    pub zdot_m_s: [f64; NWHEELS],
+}
+
+/// Static state of the track alone under the wheel loads `loads_n` (N): the track unit's initial
+/// state, and the contact-point displacement each wheel must send to start without a transient.
+pub fn track_initial_state(model: &mut Model, loads_n: [f64; NWHEELS]) -> Result<TrackStatic> {
+    let (x, v, newton_iterations) = {
+        let prob = Problem::new(model, 0.0, Some(loads_n));
+        let (u, iterations) = equilibrium(&prob)?;
+        let du = prob.rate(&u)?;
+        (
+            prob.positions(&u, None),
+            prob.positions(&u, Some(&du)),
+            iterations,
+        )
+    };
+    let k = model.layout.modes;
+    let d = 1e-6; // m, for the slope of the deflection line under the wheel
+    let mut shape = [vec![0.0; k], vec![0.0; k], vec![0.0; k]];
+    let mut z_m = [0.0; NWHEELS];
+    let mut zdot_m_s = [0.0; NWHEELS];
+    for i in 0..NWHEELS {
+        let xw = model.wheelset_x(i / 2, 0.0);
+        for (s, dx) in shape.iter_mut().zip([0.0, d, -d]) {
+            model.fill_shape(xw + dx, s);
+        }
+        let dot = |s: &[f64], y: &[f64]| -> f64 {
+            s.iter()
+                .zip(model.rail_q(y, i % 2))
+                .map(|(a, b)| a * b)
+                .sum()
+        };
+        z_m[i] = dot(&shape[0], &x) + hertz_overlap(model.cfg.hertz_n_m15, loads_n[i]);
+        let slope = (dot(&shape[1], &x) - dot(&shape[2], &x)) / (2.0 * d);
+        zdot_m_s[i] = dot(&shape[0], &v) + model.cfg.speed_m_s * slope;
+    }
+    let mut y = x;
+    y.extend(v);
+    Ok(TrackStatic {
+        initial: InitialState {
+            y,
+            static_residual_n: 0.0,
+            newton_iterations,
+        },
+        z_m,
+        zdot_m_s,
     })
 }
 
@@ -676,7 +759,7 @@ mod jacobian_tests {
     #[test]
     fn tangent_and_condensed_solve_match_the_dense_forms() {
         let m = small_model(60);
-        let prob = Problem::new(&m, 0.0);
+        let prob = Problem::new(&m, 0.0, None);
         let (u, _) = equilibrium(&prob).unwrap();
         let len = prob.len();
         for linear in [true, false] {
@@ -717,6 +800,46 @@ mod jacobian_tests {
                     dense[i]
                 );
             }
+        }
+    }
+
+    /// The track alone under the coupled state's contact forces is the coupled state's track, and the
+    /// contact-point displacement and rate it asks for are the vehicle's.
+    #[test]
+    fn track_alone_under_the_static_loads_reproduces_the_coupled_state() {
+        let mut m = small_model(24);
+        let full = initial_state(&mut m).unwrap();
+        let mut dy = vec![0.0; full.y.len()];
+        m.rhs(0.0, &full.y, &mut dy);
+        let loads = m.iface.contact_force_n;
+        let (z, zd) = crate::coupled::cosim::contact_point(&m, &full.y, 0.0);
+        let trk = track_initial_state(&mut m, loads).unwrap();
+        let np = m.layout.npos();
+        for (lo, hi) in [(NDOF, np), (np + NDOF, 2 * np)] {
+            let scale = full.y[lo..hi].iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+            for i in lo..hi {
+                assert!(
+                    (trk.initial.y[i] - full.y[i]).abs() < 1e-7 * scale,
+                    "coordinate {i}: {} vs {}",
+                    trk.initial.y[i],
+                    full.y[i]
+                );
+            }
+        }
+        let zd_scale = zd.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+        for i in 0..NWHEELS {
+            assert!(
+                (trk.z_m[i] - z[i]).abs() < 1e-9 * z[i].abs(),
+                "wheel {i}: {} vs {}",
+                trk.z_m[i],
+                z[i]
+            );
+            assert!(
+                (trk.zdot_m_s[i] - zd[i]).abs() < 1e-3 * zd_scale,
+                "wheel {i}: {} vs {} m/s",
+                trk.zdot_m_s[i],
+                zd[i]
+            );
         }
     }
 }

@@ -52,6 +52,17 @@ pub struct Numerics {
     pub rail_shear_modulus_pa: Option<f64>,
 }
 
+impl Numerics {
+    /// The track these numerics run on: `track` with the settings' rail shear modulus, unless the user
+    /// set one explicitly (`explicit_g`).
+    pub fn track(&self, mut track: TrackParams, explicit_g: bool) -> TrackParams {
+        if let (Some(g), false) = (self.rail_shear_modulus_pa, explicit_g) {
+            track.rail_shear_modulus_pa = g;
+        }
+        track
+    }
+}
+
 /// Shear modulus of rail steel (Pa): the value the thesis' 8.1e9 was meant to be (erratum T11).
 pub const STEEL_SHEAR_MODULUS_PA: f64 = 8.1e10;
 
@@ -283,12 +294,12 @@ impl Scenario {
     pub fn build(&self) -> Result<(ModelConfig, RunOptions), InputError> {
         let vehicle = with_overrides(&self.vehicle, "vehicle", VehicleParams::preset, "freight")?;
         let numerics = self.settings.numerics();
-        let mut track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
         let explicit_g =
             matches!(&self.track, PresetOr::Table(t) if t.contains_key("rail_shear_modulus_pa"));
-        if let (Some(g), false) = (numerics.rail_shear_modulus_pa, explicit_g) {
-            track.rail_shear_modulus_pa = g;
-        }
+        let track = numerics.track(
+            with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?,
+            explicit_g,
+        );
         let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
         let static_wheel_load_n =
             kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
