@@ -75,22 +75,29 @@ enum Command {
     /// Natural frequencies of the vehicle or the track (thesis 3.6).
     #[command(subcommand)]
     Modes(commands::modes::Modes),
-    /// Convergence study of one built-in case: impact factor and peaks vs modes, dt and rail shear modulus.
+    /// Convergence study: `--write DIR` regenerates the committed tables (brute force to 3200 modes,
+    /// the lead-in table; minutes); without it, an ad-hoc grid of one case printed as a table.
     Convergence {
+        /// Write validation/convergence-*.md into DIR (`--part` selects a part).
+        #[arg(long)]
+        write: Option<PathBuf>,
+        /// With --write: `all`, `modes` (the brute-force studies) or `lead-in`.
+        #[arg(long, default_value = "all")]
+        part: String,
         #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
         case: String,
         /// Deflection modes per rail to try.
         #[arg(long, value_delimiter = ',', default_value = "100,200,400,800,1600")]
         modes: Vec<usize>,
         /// Time steps to try (s).
-        #[arg(long, value_delimiter = ',', default_value = "2e-5")]
+        #[arg(long, value_delimiter = ',', default_value = "1.5e-5")]
         dt: Vec<f64>,
         /// Rail shear moduli to try (Pa): printed 8.1e9 and steel's 8.1e10.
-        #[arg(long, value_delimiter = ',', default_value = "8.1e9,8.1e10")]
+        #[arg(long, value_delimiter = ',', default_value = "8.1e10")]
         shear_modulus: Vec<f64>,
-        /// Rotation modes above this frequency are condensed (Hz); 0 keeps them all.
-        #[arg(long, default_value_t = 5000.0)]
-        rotary_cutoff_hz: f64,
+        /// Lead-ins to try (m); default: the recommended model's (0.1 s of travel).
+        #[arg(long, value_delimiter = ',')]
+        lead_in: Vec<f64>,
     },
 }
 
@@ -248,7 +255,7 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
     let results: Vec<Result<Vec<Row>>> = selected
         .par_iter()
         .map(|c| {
-            let r = cases::evaluate(c, !thesis_only).map(|e| e.rows);
+            let r = cases::evaluate(c, thesis_only).map(|e| e.rows);
             pb.inc(1);
             r
         })
@@ -265,49 +272,107 @@ fn validate(case: Option<&str>, json: bool, thesis_only: bool) -> Result<()> {
         );
         return Ok(());
     }
-    println!("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |");
-    println!("|---|---|---|---|---|---|---|---|---|");
+    let (head, rule) = validation::report::TABLE_HEADER
+        .split_once('\n')
+        .expect("header and rule");
+    println!("| case {head}\n|---{rule}");
     for r in rows {
         println!("| {} {}", r.case, validation::report::row_line(&r));
     }
     Ok(())
 }
 
-fn convergence(case: &str, modes: &[usize], dts: &[f64], gs: &[f64], cutoff: f64) -> Result<()> {
-    let base = cases::simulation_scenario(case)?;
+fn convergence_write(dir: &Path, part: &str) -> Result<()> {
+    use validation::convergence::{write_lead_in, write_study, STUDIES};
+    std::fs::create_dir_all(dir).map_err(io(format!("creating {}", dir.display())))?;
+    let (modes, lead_in) = match part {
+        "all" => (true, true),
+        "modes" => (true, false),
+        "lead-in" => (false, true),
+        _ => {
+            return Err(railfmu::InputError::Invalid {
+                field: "--part".into(),
+                reason: format!("`{part}`: use all, modes or lead-in"),
+            }
+            .into())
+        }
+    };
+    let mut ok = true;
+    if lead_in {
+        ok &= write_lead_in(dir)?;
+        eprintln!("wrote {}", dir.join(validation::convergence::LEAD_IN_FILE).display());
+    }
+    if modes {
+        for s in &STUDIES {
+            ok &= write_study(dir, s)?;
+            eprintln!("wrote {}", dir.join(s.file).display());
+        }
+    }
+    if !ok {
+        eprintln!("warning: a criterion is not met (see the tables)");
+    }
+    Ok(())
+}
+
+/// An ad-hoc grid (G × dt × lead-in × modes) of one case with the recommended face.
+fn convergence(
+    case: &str,
+    modes: &[usize],
+    dts: &[f64],
+    gs: &[f64],
+    lead_ins: &[f64],
+) -> Result<()> {
+    use validation::face::{set_shear_modulus, Face};
+    let base = Face::Recommended.apply(&cases::simulation_scenario(case)?);
+    let leads: Vec<Option<f64>> = if lead_ins.is_empty() {
+        vec![None]
+    } else {
+        lead_ins.iter().map(|&l| Some(l)).collect()
+    };
     let mut grid = Vec::new();
     for &g in gs {
         for &dt in dts {
-            for &m in modes {
-                grid.push((g, dt, m));
+            for &l in &leads {
+                for &m in modes {
+                    grid.push((g, dt, l, m));
+                }
             }
         }
     }
     let pb = progress(grid.len());
-    let rows: Vec<String> = grid.par_iter().map(|&(g, dt, m)| -> String {
-        let row = || -> Result<String> {
-        let mut sc = base.clone();
-        sc.modes = Some(m);
-        sc.dt_s = Some(dt);
-        sc.rotary_cutoff_hz = (cutoff > 0.0).then_some(cutoff);
-        let mut t = toml::Table::new();
-        t.insert("preset".into(), toml::Value::String(match &sc.track { railfmu::input::scenario::PresetOr::Name(n) => n.clone(), _ => "thesis-4.1".into() }));
-        t.insert("rail_shear_modulus_pa".into(), toml::Value::Float(g));
-        sc.track = railfmu::input::scenario::PresetOr::Table(t);
-        let (cfg, opts) = sc.build()?;
-        let mut model = Model::new(cfg);
-        let r = run(&mut model, &opts)?;
-        pb.inc(1);
-        let s = &r.summary;
-        let w = &s.defective_wheel;
-        Ok(format!("| {g:.2e} | {dt:.3e} | {m} | {} | {:.4} | {:.2} | {:.1} | {:.3} | {:.3} | {:.2} |", s.rotation_modes, s.impact_factor, s.peak_wheel_accel_g[w], s.peak_rail_accel_g["L"], s.static_wheel_deflection_mm, s.loss_of_contact_ms, s.wall_time_s))
-        };
-        row().unwrap_or_else(|e| format!("| {g:.2e} | {dt:.3e} | {m} | – | error: {e} | | | | | |"))
-    }).collect();
+    let rows: Vec<String> = grid
+        .par_iter()
+        .map(|&(g, dt, l, m)| -> String {
+            let row = || -> Result<String> {
+                let mut sc = base.clone();
+                sc.modes = Some(m);
+                sc.dt_s = Some(dt);
+                sc.lead_in_m = l.or(sc.lead_in_m);
+                set_shear_modulus(&mut sc, g);
+                let (cfg, opts) = sc.build()?;
+                let lead = cfg.lead_in_m;
+                let r = run(&mut Model::new(cfg), &opts)?;
+                pb.inc(1);
+                let s = &r.summary;
+                let w = &s.defective_wheel;
+                Ok(format!(
+                    "| {g:.2e} | {dt:.3e} | {lead} | {m} | {} | {:.4} | {:.2} | {:.1} | {:.3} | {:.3} | {:.2} |",
+                    s.rotation_modes,
+                    s.impact_factor,
+                    s.peak_wheel_accel_g[w],
+                    s.peak_rail_accel_g["L"],
+                    s.static_wheel_deflection_mm,
+                    s.loss_of_contact_ms,
+                    s.wall_time_s
+                ))
+            };
+            row().unwrap_or_else(|e| format!("| {g:.2e} | {dt:.3e} | {l:?} | {m} | – | error: {e} | | | | | |"))
+        })
+        .collect();
     pb.finish_and_clear();
-    println!("case {case}, rotary cut-off {cutoff} Hz\n");
-    println!("| G (Pa) | dt (s) | modes | rotation modes | impact factor | peak wheel accel (g) | peak rail accel L (g) | static wheel defl. (mm) | loss of contact (ms) | wall (s) |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("case {case}, recommended face\n");
+    println!("| G (Pa) | dt (s) | lead-in (m) | modes | rotation modes | impact factor | peak wheel accel (g) | peak rail accel L (g) | static wheel defl. (mm) | loss of contact (ms) | wall (s) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         println!("{r}");
     }
@@ -339,12 +404,19 @@ fn main() -> std::process::ExitCode {
         Command::Indicator(i) => commands::indicator::run(i),
         Command::Cosim(c) => commands::cosim::run(c),
         Command::Convergence {
+            write: Some(dir),
+            part,
+            ..
+        } => convergence_write(dir, part),
+        Command::Convergence {
+            write: None,
             case,
             modes,
             dt,
             shear_modulus,
-            rotary_cutoff_hz,
-        } => convergence(case, modes, dt, shear_modulus, *rotary_cutoff_hz),
+            lead_in,
+            ..
+        } => convergence(case, modes, dt, shear_modulus, lead_in),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

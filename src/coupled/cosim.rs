@@ -302,12 +302,14 @@ impl Default for UnitParams {
 }
 
 impl UnitParams {
-    /// The model configuration, through the scenario validation (errors name the field).
+    /// The model configuration, through the scenario validation (errors name the field). The FMU
+    /// parameters follow the thesis' procedure (`settings = "thesis"`: full rotary inertia, 1 m
+    /// lead-in) with the given modes and step.
     pub fn build(&self) -> Result<(ModelConfig, RunOptions)> {
         use std::fmt::Write;
         let law = |n: bool| if n { "nonlinear" } else { "linear" };
         let mut t = format!(
-            "{}track = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
+            "{}settings = \"thesis\"\ntrack = \"{}\"\npad = \"{}\"\nballast = \"{}\"\nspeed_kmh = {:?}\nstatic_wheel_load_kn = {:?}\nmodes = {}\ndt_s = {:?}\n",
             if !self.vehicle_overrides.is_empty() {
                 String::new()
             } else if self.sun_dhanasekar_vehicle {
@@ -363,6 +365,8 @@ mod tests {
 
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+        s.settings = crate::input::scenario::Settings::Thesis;
+        s.after_strike_s = None;
         s.duration_s = Some(0.03);
         s.build().unwrap()
     }

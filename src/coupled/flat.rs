@@ -130,6 +130,9 @@ pub struct WheelProfile {
     circumference_m: f64,
     /// Flat centres on the wheel's arc coordinate (m) and the flats.
     flats: Vec<(f64, Flat)>,
+    /// The smallest flat centre (m): the centre-trajectory input is flat-free before half a
+    /// revolution ahead of it (see [`WheelProfile::raw`]).
+    first_centre_m: f64,
     /// Centre-trajectory drop sampled on a uniform arc grid, when that input is chosen.
     trajectory: Option<Trajectory>,
 }
@@ -149,10 +152,12 @@ impl WheelProfile {
             .into_iter()
             .map(|f| ((radius_m * f.phase_rad).rem_euclid(circumference_m), f))
             .collect();
+        let first_centre_m = flats.iter().map(|(c, _)| *c).fold(f64::INFINITY, f64::min);
         let mut p = Self {
             radius_m,
             circumference_m,
             flats,
+            first_centre_m,
             trajectory: None,
         };
         if input == ContactInput::CentreTrajectory && !p.flats.is_empty() {
@@ -166,11 +171,16 @@ impl WheelProfile {
         !self.flats.is_empty()
     }
 
-    /// Raw radial reduction (m) at wheel arc `u_m` (any real; wrapped to one revolution).
+    /// Raw radial reduction (m) at wheel arc `u_m` (any real; wrapped to one revolution). A flat acts
+    /// from half a revolution before its first strike (arc `centre − C/2`): during a lead-in longer
+    /// than that the wheel rolls round, so the first strike of every flat is its designated one and
+    /// the run-in from the static equilibrium is flat-free (N11). The cut lies half a revolution from
+    /// the flat, where its reduction is zero, so the profile stays continuous.
     pub fn raw(&self, u_m: f64) -> f64 {
         let c = self.circumference_m;
         self.flats
             .iter()
+            .filter(|(centre, _)| u_m - centre >= -0.5 * c)
             .map(|(centre, f)| {
                 let d = (u_m - centre + 0.5 * c).rem_euclid(c) - 0.5 * c;
                 f.reduction(d, self.radius_m)
@@ -186,6 +196,7 @@ impl WheelProfile {
         }
         match &self.trajectory {
             None => self.raw(u_m),
+            Some(_) if u_m < self.first_centre_m - 0.5 * self.circumference_m => 0.0,
             Some(t) => {
                 let s = u_m.rem_euclid(self.circumference_m) / t.step_m;
                 let i = s.floor() as usize;
@@ -244,11 +255,14 @@ mod tests {
             "full depth at the centre"
         );
         assert_eq!(p.raw(0.026), 0.0);
-        for n in [-2.0, 1.0, 3.0] {
+        for n in [1.0, 3.0] {
             assert!(
                 (p.raw(n * c + 0.01) - p.raw(0.01)).abs() < 1e-15,
                 "recurs every revolution"
             );
+        }
+        for n in [-1.0, -2.0] {
+            assert_eq!(p.raw(n * c + 0.01), 0.0, "round before its first strike");
         }
         // Eq. 3.50 in its own coordinate x_f ∈ [0, L_f]:
         let xf = 0.0123;

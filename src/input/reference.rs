@@ -4,22 +4,30 @@ use crate::coupled::model::{Model, ModelConfig};
 use crate::input::scenario::{FlatSpec, Scenario, Settings};
 use crate::track::Law;
 
+/// Time simulated after the strike in the Sun–Dhanasekar case (s): 75 ms from the start at the
+/// thesis settings' 1 m lead-in (117 km/h), whatever the lead-in.
+pub const SUN_DHANASEKAR_AFTER_STRIKE_S: f64 = 0.075 - 1.0 / (117.0 / 3.6);
+
+/// Time simulated after the strike in the sec. 4.3 and chapter 5 cases (s): 90 ms from the start at
+/// the thesis settings' 1 m lead-in (100 km/h), whatever the lead-in.
+pub const FREIGHT_AFTER_STRIKE_S: f64 = 0.09 - 1.0 / (100.0 / 3.6);
+
 /// The Sun–Dhanasekar validation case (sec. 4.2, Table 4.1, Fig 4.1): the Table 4.1 vehicle at
-/// 117 km/h and 82 kN on the Table 4.1 track, a 150 mm × 2.15 mm flat on 1L, 75 ms.
+/// 117 km/h and 82 kN on the Table 4.1 track, a 150 mm × 2.15 mm flat on 1L, 44 ms after the strike.
 pub fn sun_dhanasekar(pad: Law, ballast: Law) -> Scenario {
     let mut s = Scenario::new("sun-dhanasekar", "thesis-4.1", 117.0, 82.0);
     s.pad = pad;
     s.ballast = ballast;
-    s.duration_s = Some(0.075);
+    s.after_strike_s = Some(SUN_DHANASEKAR_AFTER_STRIKE_S);
     s.flats = vec![FlatSpec::new("1L", 150.0).depth_mm(2.15)];
     s
 }
 
-/// The freight car of sec. 4.3 (Tables 4.2–4.3) at 100 km/h and 103 kN, no flat, 90 ms: the base of
-/// the single-flat case and of the chapter 5 multiple-flat cases.
+/// The freight car of sec. 4.3 (Tables 4.2–4.3) at 100 km/h and 103 kN, no flat, 54 ms after the
+/// strike: the base of the single-flat case and of the chapter 5 multiple-flat cases.
 pub fn freight_100kmh() -> Scenario {
     let mut s = Scenario::new("freight", "thesis-4.3", 100.0, 103.0);
-    s.duration_s = Some(0.09);
+    s.after_strike_s = Some(FREIGHT_AFTER_STRIKE_S);
     s
 }
 
@@ -27,6 +35,13 @@ pub fn freight_100kmh() -> Scenario {
 pub fn section_4_3() -> Scenario {
     let mut s = freight_100kmh();
     s.flats = vec![FlatSpec::new("1L", 50.0).depth_mm(0.35)];
+    s
+}
+
+/// The wheel-flat run of sec. 7.3 (Tables 7.1–7.2, Fig 7.1c): the sec. 4.3 case at 130 km/h.
+pub fn section_7_3() -> Scenario {
+    let mut s = section_4_3();
+    s.speed_kmh = 130.0;
     s
 }
 

@@ -6,7 +6,7 @@
 //! pad = "nonlinear"                   # "linear" | "nonlinear"
 //! ballast = "nonlinear"
 //! force_law = "tangent"               # "tangent" | "secant"
-//! settings = "thesis"                 # "thesis" | "converged"
+//! settings = "converged"              # default: the recommended model; "thesis" for the thesis' procedure
 //! speed_kmh = 117
 //! static_wheel_load_kn = 82
 //! [[flat]]
@@ -25,15 +25,16 @@ use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{wheel_index, VehicleParams};
 use serde::{Deserialize, Serialize};
 
-/// Numerical settings: reproduce the thesis, or the finest configuration we recommend.
+/// Numerical settings: the recommended (converged) model, or the thesis' procedure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Settings {
-    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2).
-    #[default]
+    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2): reproduces the
+    /// thesis' procedure; asked for with `settings = "thesis"`.
     Thesis,
-    /// 1600 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s: doubling the modes
-    /// again changes the impact factor by < 1 % (validation/convergence-*.md).
+    /// The recommended model (the default): converged in the mode count and the step within 1 % of
+    /// the extrapolated impact factor and peak wheel acceleration (validation/convergence-*.md).
+    #[default]
     Converged,
 }
 
@@ -45,7 +46,24 @@ impl Settings {
             Settings::Converged => (1600, 2e-5, Some(5_000.0)),
         }
     }
+
+    /// Default distance the reference wheel runs from the static equilibrium to the phase-0 strike
+    /// (m) at `speed_m_s`. Thesis settings keep the 1 m of their validation snapshots (the start
+    /// transient of the contact force is still ~1.5 % there at 117 km/h); the recommended model runs
+    /// [`CONVERGED_LEAD_IN_S`], long enough that doubling it changes the impact factor and peak wheel
+    /// acceleration of every built-in case by < 0.5 % (validation/convergence-lead-in.md).
+    pub fn lead_in_m(self, speed_m_s: f64) -> f64 {
+        match self {
+            Settings::Thesis => 1.0,
+            Settings::Converged => CONVERGED_LEAD_IN_S * speed_m_s,
+        }
+    }
 }
+
+/// Default lead-in of the recommended model in time (s): see [`Settings::lead_in_m`]. The start
+/// transient from the static equilibrium decays in time (the contact force's deviation from the
+/// steady sleeper-passing response halves about every 20 ms), so the lead-in scales with the speed.
+pub const CONVERGED_LEAD_IN_S: f64 = 0.1;
 
 /// A preset name, or a table with an optional `preset` key and field overrides.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -95,14 +113,15 @@ pub struct Scenario {
     pub rotary_cutoff_hz: Option<f64>,
     #[serde(default)]
     pub contact_input: ContactInput,
-    /// Distance the reference wheel runs before the phase-0 strike (m).
-    #[serde(default = "default_lead_in")]
-    pub lead_in_m: f64,
+    /// Distance the reference wheel runs before the phase-0 strike (m); default [`Settings::lead_in_m`].
+    pub lead_in_m: Option<f64>,
     /// Rail position of the reference wheel at the phase-0 strike (m).
     #[serde(default = "default_impact")]
     pub impact_position_m: f64,
-    /// Simulated time (s); default: lead-in plus 1.2 wheel revolutions.
+    /// Simulated time (s); default: lead-in plus `after_strike_s`, or plus 1.2 wheel revolutions.
     pub duration_s: Option<f64>,
+    /// Simulated time after the phase-0 strike (s), whatever the lead-in; exclusive with `duration_s`.
+    pub after_strike_s: Option<f64>,
     /// Sleepers (1-based) whose pad and ballast forces are recorded.
     #[serde(default = "default_obs")]
     pub observe_sleepers: Vec<usize>,
@@ -125,9 +144,6 @@ fn nonlinear() -> Law {
 }
 fn tangent() -> ForceLaw {
     ForceLaw::Tangent
-}
-fn default_lead_in() -> f64 {
-    1.0
 }
 fn default_impact() -> f64 {
     30.0
@@ -223,9 +239,10 @@ impl Scenario {
             modes: None,
             rotary_cutoff_hz: None,
             contact_input: ContactInput::default(),
-            lead_in_m: default_lead_in(),
+            lead_in_m: None,
             impact_position_m: default_impact(),
             duration_s: None,
+            after_strike_s: None,
             observe_sleepers: default_obs(),
             observe_x_m: None,
             record_every: one(),
@@ -292,11 +309,22 @@ impl Scenario {
             flats.push(flat);
         }
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);
-        let lead_in_m = positive("lead_in_m", self.lead_in_m)?;
+        let lead_in_m = positive(
+            "lead_in_m",
+            self.lead_in_m
+                .unwrap_or(self.settings.lead_in_m(speed_m_s)),
+        )?;
         let impact_position_m = positive("impact_position_m", self.impact_position_m)?;
-        let duration_s = match self.duration_s {
-            Some(d) => positive("duration_s", d)?,
-            None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
+        let duration_s = match (self.duration_s, self.after_strike_s) {
+            (Some(_), Some(_)) => {
+                return Err(InputError::Invalid {
+                    field: "after_strike_s".into(),
+                    reason: "give either duration_s or after_strike_s".into(),
+                })
+            }
+            (Some(d), None) => positive("duration_s", d)?,
+            (None, Some(a)) => lead_in_m / speed_m_s + positive("after_strike_s", a)?,
+            (None, None) => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
         };
         for &s in &self.observe_sleepers {
             if s == 0 || s > track.sleepers {
@@ -366,9 +394,23 @@ mod tests {
         )
         .unwrap();
         let (cfg, opts) = s.build().unwrap();
-        assert_eq!(cfg.modes, 100);
-        assert!((opts.dt_s - 4.615e-5).abs() < 1e-18);
+        let (modes, dt_s, _) = Settings::Converged.numerics();
+        assert_eq!(s.settings, Settings::Converged, "no settings key: the recommended model");
+        assert_eq!((cfg.modes, opts.dt_s), (modes, dt_s));
+        assert_eq!(cfg.lead_in_m, CONVERGED_LEAD_IN_S * cfg.speed_m_s);
         assert!((cfg.flats[0].depth_m - 2.15e-3).abs() < 1e-15);
+        let t = Scenario::from_toml(&format!("{BASE}settings = \"thesis\"\n"), "t").unwrap();
+        let (cfg, opts) = t.build().unwrap();
+        assert_eq!((cfg.modes, opts.dt_s, cfg.lead_in_m), (100, 4.615e-5, 1.0));
+    }
+
+    #[test]
+    fn after_strike_window_follows_the_lead_in() {
+        let s = Scenario::from_toml(&format!("{BASE}lead_in_m = 6.5\nafter_strike_s = 0.05\n"), "t")
+            .unwrap();
+        let (cfg, opts) = s.build().unwrap();
+        assert!((opts.duration_s - (6.5 / cfg.speed_m_s + 0.05)).abs() < 1e-15);
+        assert!(err("duration_s = 0.1\nafter_strike_s = 0.05\n").contains("after_strike_s"));
     }
 
     #[test]

@@ -3,7 +3,9 @@
 //! ([`evidence`]). The CLI's `validate` command and this crate's tests (`tests/snapshots.rs`: insta
 //! snapshots of every case, the staleness check of `validation/REPORT.md`) share the one registry.
 pub mod cases;
+pub mod convergence;
 pub mod evidence;
+pub mod face;
 pub mod plot;
 pub mod report;
 

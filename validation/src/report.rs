@@ -1,14 +1,13 @@
 //! The validation report (`validation/REPORT.md`): every case's table against the thesis, the
 //! Fig 4.1 / Fig 4.2 / convergence figures, and the interpretations. Deterministic: numbers are printed
 //! to 4 significant digits and no wall time appears, so a test can regenerate it and compare.
-use crate::cases::{self, Evaluation, Row, Status};
+use crate::cases::{self, Cause, Evaluation, Face, Row, Status};
 use crate::evidence::COMMITTED_SWEEPS;
 use crate::plot::lines;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunResult};
 use railfmu::error::Result;
 use railfmu::input::reference;
-use railfmu::input::scenario::Settings;
 use railfmu::track::Law;
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -73,40 +72,44 @@ fn indicator_section() -> Result<String> {
     Ok(md)
 }
 
-/// Evaluates every case (thesis and converged settings), in parallel.
+/// Evaluates every case (all three faces), in parallel.
 pub fn evaluate_all() -> Result<Vec<(&'static str, Evaluation)>> {
     let all = cases::registry();
     all.par_iter()
-        .map(|c| Ok((c.name, cases::evaluate(c, true)?)))
+        .map(|c| Ok((c.name, cases::evaluate(c, false)?)))
         .collect()
 }
 
+/// Heading of the validation table (markdown, with its rule).
+pub const TABLE_HEADER: &str = "| quantity | unit | thesis | ours (thesis settings) | Δ% | ours (recommended) | Δ% | converged, printed G | verdict | note |\n|---|---|---|---|---|---|---|---|---|---|";
+
 /// One table row in markdown.
 pub fn row_line(r: &Row) -> String {
-    let conv = r.ours_converged.map_or("–".into(), sig4);
-    let delta = if r.delta_pct.is_finite() {
-        format!("{:+.1}", r.delta_pct)
-    } else {
-        "–".into()
+    let opt = |v: Option<f64>| v.map_or("–".into(), sig4);
+    let delta = |d: Option<f64>| match d {
+        Some(d) if d.is_finite() => format!("{d:+.1}"),
+        _ => "–".into(),
     };
     format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} |",
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         r.quantity,
         r.unit,
         sig4(r.thesis),
         sig4(r.ours),
-        conv,
-        delta,
+        delta(Some(r.delta_pct)),
+        opt(r.ours_recommended),
+        delta(r.delta_recommended_pct),
+        opt(r.ours_printed_g),
         r.status.label(),
         r.note
     )
 }
 
-/// Contact force of the defective wheel over static load against time from the strike, both settings
-/// (the converged run interpolated onto the thesis run's time base).
+/// Contact force of the defective wheel over static load against time from the strike, every face
+/// (interpolated onto the thesis run's time base).
 fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
     let file = format!("{}.svg", name.replace('/', "_"));
-    let curves: Vec<(Settings, Vec<f64>, Vec<f64>)> = e
+    let curves: Vec<(Face, Vec<f64>, Vec<f64>)> = e
         .runs
         .iter()
         .map(|(s, r)| {
@@ -121,11 +124,7 @@ fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
         .iter()
         .map(|(s, tc, y)| {
             (
-                if *s == Settings::Thesis {
-                    "thesis settings"
-                } else {
-                    "converged"
-                },
+                s.heading().trim_start_matches("ours (").trim_end_matches(')'),
                 t.iter().map(|&x| interp(tc, y, x)).collect(),
             )
         })
@@ -202,8 +201,8 @@ fn fig42(dir: &Path) -> Result<String> {
         .map(|&(law, v)| {
             let mut sc = reference::sun_dhanasekar(law, law);
             sc.speed_kmh = v;
-            sc.duration_s = None;
-            let (cfg, opts) = sc.build()?;
+            sc.after_strike_s = None;
+            let (cfg, opts) = Face::Thesis.apply(&sc).build()?;
             Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
         })
         .collect::<Result<_>>()?;
@@ -232,37 +231,26 @@ fn fig42(dir: &Path) -> Result<String> {
     Ok(s)
 }
 
-/// Impact factor vs deflection modes per rail (Sun–Dhanasekar nonlinear, G as printed).
-fn convergence_plot(dir: &Path) -> Result<String> {
-    let modes = [100usize, 200, 400, 800, 1600];
-    let base = cases::simulation_scenario("sun-dhanasekar/nonlinear")?;
-    let ifs: Vec<f64> = modes
-        .par_iter()
-        .map(|&m| {
-            let mut sc = base.clone();
-            sc.settings = Settings::Converged;
-            sc.modes = Some(m);
-            let (cfg, opts) = sc.build()?;
-            Ok(run(&mut Model::new(cfg), &opts)?.summary.impact_factor)
-        })
-        .collect::<Result<_>>()?;
-    let x: Vec<f64> = modes.iter().map(|&m| m as f64).collect();
-    lines(
-        &dir.join("convergence_modes.svg"),
-        "Sun–Dhanasekar nonlinear: impact factor vs modes per rail",
-        "modes",
-        "P_max / P₀",
-        &x,
-        &[
-            ("dt 2e-5 s, rotation condensed above 5 kHz", ifs.clone()),
-            ("thesis 3.9", vec![3.9; x.len()]),
-        ],
-    )?;
-    let mut s = String::from("| modes per rail | impact factor |\n|---|---|\n");
-    for (m, f) in modes.iter().zip(&ifs) {
-        let _ = writeln!(s, "| {m} | {} |", sig4(*f));
+/// The verdict lines of the committed convergence study (`validation/convergence-*.md`).
+fn convergence_section() -> String {
+    let files = [
+        include_str!("../convergence-sun-dhanasekar.md"),
+        include_str!("../convergence-single-flat.md"),
+        include_str!("../convergence-lead-in.md"),
+    ];
+    let mut s = String::new();
+    for f in files {
+        for l in f.lines() {
+            if l.starts_with("## ") {
+                let _ = write!(s, "- {}: ", l.trim_start_matches("## "));
+            } else if l.starts_with("Recommended vs K") || l.starts_with("Recommended model: doubling") {
+                let _ = writeln!(s, "{l}");
+            } else if l.starts_with("Recommended: ") && !s.contains("Recommended: ") {
+                let _ = writeln!(s, "{l}\n");
+            }
+        }
     }
-    Ok(s)
+    s
 }
 
 /// Builds the report from fresh evaluations; SVGs go to `dir/report/` when `dir` is given.
@@ -281,7 +269,12 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
     let mut md = String::new();
     let _ = writeln!(md, "# railfmu validation report\n");
     let _ = writeln!(md, "Generated by `railfmu validate --report validation/REPORT.md`; do not edit (a test fails when it is stale).");
-    let _ = writeln!(md, "Thesis settings reproduce what the thesis did (100 modes, dt 4.615e-5 s, printed matrices and readings where they differ); converged settings are our recommended model (1600 modes, dt 2e-5 s, consistent readings). Numbers to 4 significant digits.\n");
+    let (rc, ro) = Face::Recommended
+        .apply(&reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear))
+        .build()?;
+    let (m, dt, lead) = (rc.modes, ro.dt_s, rc.lead_in_m);
+    let _ = writeln!(md, "Three faces of the model: **thesis settings** reproduce the thesis' procedure (100 modes, dt 4.615e-5 s, the printed G = 8.1e9 Pa, printed matrices and readings where they differ); **recommended** is the default model (`Settings::Converged`: {m} modes per rail, dt {dt:.1e} s, lead-in {lead} m, consistent readings) with steel's rail shear modulus G = 8.1e10 Pa (**erratum T11**: the printed 8.1e9 Pa is ten times too soft; with it the converged flat-free wheel rides hard over the sleepers and the impact depends on the lead-in); **converged, printed G** is the recommended numerics with the printed G, the evidence for T11. Numbers to 4 significant digits.\n");
+    let _ = writeln!(md, "Verdicts compare the thesis-settings and the recommended values with the thesis within the case's tolerance: *reproduced* (both), *thesis settings only* with its cause (*steel's G moves it*: the printed-G converged value is still within tolerance, so erratum T11 alone moves it; *converged numerics move it*: already the printed-G converged value is out, so the thesis' 100-mode truncation made the number, N8; *printed reading*: not a rail quantity, the thesis face uses the printed reading the note names), *recommended only*, *not reproduced* (the note and the interpretations say why) and *no thesis value* (regression rows).\n");
     let total = evals.iter().map(|(_, e)| e.rows.len()).sum::<usize>();
     let count = |s: Status| {
         evals
@@ -290,11 +283,17 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
             .filter(|r| r.status == s)
             .count()
     };
+    let thesis_only = |c| count(Status::ThesisSettingsOnly(c));
     let _ = writeln!(
         md,
-        "**{total} thesis values:** {} reproduced at thesis settings, {} only at converged settings, {} not reproduced (each with its reason).\n",
+        "**{total} rows, {} thesis values:** {} reproduced by both faces; {} by the thesis settings only ({} moved by steel's G, {} by the converged numerics, {} by the printed reading); {} by the recommended model only; {} not reproduced (each with its reason).\n",
+        total - count(Status::NoThesisValue),
         count(Status::Reproduced),
-        count(Status::ReproducedConverged),
+        thesis_only(Cause::ShearModulus) + thesis_only(Cause::Numerics) + thesis_only(Cause::Reading),
+        thesis_only(Cause::ShearModulus),
+        thesis_only(Cause::Numerics),
+        thesis_only(Cause::Reading),
+        count(Status::RecommendedOnly),
         count(Status::NotReproduced)
     );
     let reg = cases::registry();
@@ -308,7 +307,7 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
         if !e.runs.is_empty() && name.starts_with("sun-dhanasekar") {
             let _ = writeln!(md, "![{name}](report/{})\n", fig41(&dir, name, e)?);
         }
-        let _ = writeln!(md, "| quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |\n|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "{TABLE_HEADER}");
         for r in &e.rows {
             let _ = writeln!(md, "{}", row_line(r));
         }
@@ -319,7 +318,7 @@ pub fn build_from(evals: &[(&'static str, Evaluation)], svg_dir: Option<&Path>) 
         "## Fig 4.2: speed sweep\n\n![speed sweep](report/fig4_2_speed_sweep.svg)\n\n{}",
         fig42(&dir)?
     );
-    let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir)?);
+    let _ = writeln!(md, "## Convergence of the recommended model\n\nFrom the committed study (`railfmu convergence --write validation`; full tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`, `validation/convergence-lead-in.md`).\n\n{}", convergence_section());
     md.push_str(&indicator_section()?);
     let _ = writeln!(md, "## Newton–Clark and Sun–Dhanasekar\n");
     let _ = writeln!(

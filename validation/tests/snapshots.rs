@@ -1,7 +1,6 @@
-//! Every built-in case, evaluated once at thesis and converged settings: its metrics (4 significant
+//! Every built-in case, evaluated once with each face (thesis settings, recommended, printed G): its metrics (4 significant
 //! digits) and, for the Fig 4.1 and sec. 4.3 cases, down-sampled histories, as insta snapshots; and
 //! the committed report must equal a fresh one. CI runs with `INSTA_UPDATE=no`.
-use railfmu::input::scenario::Settings;
 use std::sync::OnceLock;
 use validation::cases::Evaluation;
 use validation::report::{self, sig4};
@@ -19,16 +18,18 @@ fn snapshot_name(case: &str) -> String {
 fn every_case_matches_its_snapshot() {
     for (name, e) in evaluations() {
         let mut text = String::from(
-            "quantity | unit | thesis | ours (thesis settings) | ours (converged) | status\n",
+            "quantity | unit | thesis | ours (thesis settings) | ours (recommended) | converged, printed G | verdict\n",
         );
+        let opt = |v: Option<f64>| v.map_or("–".into(), sig4);
         for r in &e.rows {
             text.push_str(&format!(
-                "{} | {} | {} | {} | {} | {}\n",
+                "{} | {} | {} | {} | {} | {} | {}\n",
                 r.quantity,
                 r.unit,
                 sig4(r.thesis),
                 sig4(r.ours),
-                r.ours_converged.map_or("–".into(), sig4),
+                opt(r.ours_recommended),
+                opt(r.ours_printed_g),
                 r.status.label()
             ));
         }
@@ -42,14 +43,9 @@ fn fig41_and_sec43_histories_match_their_snapshots() {
         .iter()
         .filter(|(n, _)| n.starts_with("sun-dhanasekar") || *n == "single-flat-100kmh")
     {
-        for (s, r) in &e.runs {
-            let tag = if *s == Settings::Thesis {
-                "thesis"
-            } else {
-                "converged"
-            };
+        for (face, r) in &e.runs {
             insta::assert_snapshot!(
-                format!("{}__history_{tag}", snapshot_name(name)),
+                format!("{}__history_{}", snapshot_name(name), face.tag()),
                 report::history_csv(r, 0.5)
             );
         }

@@ -4,7 +4,7 @@ use super::{Case, Compute, Quantity, Read};
 use railfmu::beam::modal::{Mover, Traverse};
 use railfmu::beam::{dmf, static_maxima, BeamParams};
 use railfmu::error::Result;
-use railfmu::input::scenario::Settings;
+use crate::face::Face;
 use railfmu::input::units::{kmh_to_m_s, m_s_to_kmh};
 
 /// Span of the finite beam (not stated in the thesis; B4 in INTERPRETATIONS: no length reproduces
@@ -58,7 +58,7 @@ fn infinite_q() -> Vec<Quantity> {
     ]
 }
 
-fn infinite(_: Settings) -> Result<Vec<f64>> {
+fn infinite(_: Face) -> Result<Vec<f64>> {
     let p = BeamParams::table_2_1();
     let w = p.winkler();
     let diff = |a: f64, b: f64| 100.0 * (a - b) / a;
@@ -157,9 +157,9 @@ fn peaks(beam: BeamParams, speed_kmh: f64, mover: Mover, modes: usize) -> Result
     ))
 }
 
-fn modal(settings: Settings) -> Result<Vec<f64>> {
+fn modal(face: Face) -> Result<Vec<f64>> {
     use rayon::prelude::*;
-    let modes = if settings == Settings::Thesis {
+    let modes = if face == Face::Thesis {
         60
     } else {
         120

@@ -5,7 +5,8 @@ use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::run;
 use railfmu::error::Result;
 use railfmu::indicator::thesis;
-use railfmu::input::scenario::{FlatSpec, Scenario, Settings};
+use crate::face::Face;
+use railfmu::input::scenario::{FlatSpec, Scenario};
 
 pub fn case() -> Case {
     let q = |name, unit, thesis, i, note| Quantity {
@@ -18,7 +19,7 @@ pub fn case() -> Case {
     Case {
         name: "indicator",
         source: "Sec. 6.2-6.4, eq. 6.1-6.7",
-        compute: Compute::Direct(values),
+        compute: Compute::DirectRail(values),
         tolerance_pct: 5.0,
         quantities: vec![
             q(
@@ -118,15 +119,14 @@ fn root(f: impl Fn(f64) -> f64, target: f64) -> f64 {
     f64::NAN
 }
 
-fn simulated(load_kn: f64, settings: Settings) -> Result<f64> {
+fn simulated(load_kn: f64, face: Face) -> Result<f64> {
     let mut sc = Scenario::new("freight", "thesis-4.3", 80.0, load_kn);
     sc.flats = vec![FlatSpec::new("1L", 60.0)];
-    sc.settings = settings;
-    let (cfg, opts) = sc.build()?;
+    let (cfg, opts) = face.apply(&sc).build()?;
     Ok(run(&mut Model::new(cfg), &opts)?.summary.peak_wheel_accel_g["1L"])
 }
 
-fn values(settings: Settings) -> Result<Vec<f64>> {
+fn values(face: Face) -> Result<Vec<f64>> {
     let lf: f64 = 60.0;
     let c2 = -5.25e-7 * lf.powi(3) + 9.60e-5 * lf * lf - 0.005 * lf + 0.081;
     let c1 = 2.34e-5 * lf.powi(3) - 0.0044 * lf * lf + 0.25 * lf - 3.98;
@@ -139,7 +139,7 @@ fn values(settings: Settings) -> Result<Vec<f64>> {
         root(|l| thesis::empty(l, 80.0), 7.9),
         c2,
         c1,
-        simulated(103.0, settings)?,
-        simulated(5.0, settings)?,
+        simulated(103.0, face)?,
+        simulated(5.0, face)?,
     ])
 }

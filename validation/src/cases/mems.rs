@@ -1,7 +1,7 @@
 //! Chapter 7 cases: the accelerometer design numbers.
 use super::{Case, Compute, Quantity, Read};
 use railfmu::error::Result;
-use railfmu::input::scenario::Settings;
+use crate::face::Face;
 use railfmu::mems::MemsParams;
 
 pub fn case() -> Case {
@@ -38,9 +38,9 @@ pub fn case() -> Case {
     }
 }
 
-fn design(settings: Settings) -> Result<Vec<f64>> {
+fn design(face: Face) -> Result<Vec<f64>> {
     let d = MemsParams::default().design()?;
-    let pull_in = if settings == Settings::Thesis {
+    let pull_in = if face == Face::Thesis {
         d.pull_in_voltage_one_finger_v
     } else {
         d.pull_in_voltage_v

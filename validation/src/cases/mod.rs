@@ -1,14 +1,18 @@
 //! Built-in validation cases: every number the thesis reports, with its inputs and its source. One
-//! registry, used by `railfmu validate`, the tests and the report.
+//! registry, used by `railfmu validate`, the tests and the report. Each case is evaluated with the
+//! thesis' procedure, the recommended model and the converged numerics at the printed G
+//! ([`Face`]); its verdict compares the first two with the thesis.
+pub use crate::face::Face;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunResult};
 use railfmu::error::{InputError, Result};
 use railfmu::input::reference;
-use railfmu::input::scenario::{FlatSpec, Scenario, Settings};
+use railfmu::input::scenario::{FlatSpec, Scenario};
 use railfmu::track::Law::{self, Linear, Nonlinear};
 use serde::Serialize;
 
 mod beam;
+mod chapter5;
 mod indicator;
 mod mems;
 mod modes;
@@ -18,17 +22,52 @@ pub type Extract = fn(&RunResult) -> f64;
 
 /// How a case computes its numbers.
 pub enum Compute {
-    /// A coupled simulation of this scenario; each quantity reads the run with its [`Read::Run`].
+    /// A coupled simulation of this scenario; each quantity reads the run with its [`Read`].
     Run(Scenario),
-    /// A direct computation giving one value per quantity ([`Read::Value`] indexes it).
-    Direct(fn(Settings) -> Result<Vec<f64>>),
+    /// A direct computation giving one value per quantity ([`Read::Value`] indexes it), independent of
+    /// the rail (no printed-G face).
+    Direct(fn(Face) -> Result<Vec<f64>>),
+    /// A direct computation on the rail: evaluated with the printed-G face too.
+    DirectRail(fn(Face) -> Result<Vec<f64>>),
+}
+
+/// A second run of a case's scenario that a quantity compares with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Companion {
+    /// The same timeline without flats (settling times, N9).
+    NoFlats,
+    /// Only the case's first flat (the single-flat comparison of ch. 5).
+    FirstFlatOnly,
+    /// The first flat on each of the four wheels of the front bogie, in phase (sec. 5.5).
+    FrontBogie,
+}
+
+impl Companion {
+    /// The companion of `sc`.
+    pub fn scenario(self, sc: &Scenario) -> Scenario {
+        let mut c = sc.clone();
+        match self {
+            Companion::NoFlats => c.flats.clear(),
+            Companion::FirstFlatOnly => c.flats.truncate(1),
+            Companion::FrontBogie => {
+                let f = sc.flats[0].clone();
+                c.flats = ["1L", "1R", "2L", "2R"]
+                    .map(|w| FlatSpec {
+                        wheel: w.into(),
+                        ..f.clone()
+                    })
+                    .to_vec();
+            }
+        }
+        c
+    }
 }
 
 /// Where a quantity's value comes from.
 pub enum Read {
     Run(Extract),
-    /// From the run and a reference run of the same scenario without flats.
-    RunAndReference(fn(&RunResult, &RunResult) -> f64),
+    /// From the run and a companion run (same face, same timeline).
+    Versus(Companion, fn(&RunResult, &RunResult) -> f64),
     Value(usize),
 }
 
@@ -56,8 +95,13 @@ impl Case {
     pub fn scenario(&self) -> Option<&Scenario> {
         match &self.compute {
             Compute::Run(s) => Some(s),
-            Compute::Direct(_) => None,
+            Compute::Direct(_) | Compute::DirectRail(_) => None,
         }
+    }
+
+    /// Whether the case depends on the rail (so the printed-G face differs from the recommended one).
+    pub fn on_rail(&self) -> bool {
+        !matches!(self.compute, Compute::Direct(_))
     }
 }
 
@@ -68,44 +112,97 @@ pub struct Row {
     pub quantity: String,
     pub unit: String,
     pub thesis: f64,
+    /// Ours at thesis settings.
     pub ours: f64,
-    pub ours_converged: Option<f64>,
+    /// Ours with the recommended model.
+    pub ours_recommended: Option<f64>,
+    /// Ours at converged numerics with the printed G (rail cases only).
+    pub ours_printed_g: Option<f64>,
     pub delta_pct: f64,
+    pub delta_recommended_pct: Option<f64>,
     pub tolerance_pct: f64,
     pub status: Status,
     pub source: String,
     pub note: String,
 }
 
-/// Agreement of a row with the thesis.
+/// Agreement of a row with the thesis, from the thesis-settings and the recommended values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Status {
-    /// Within the case's tolerance at thesis settings.
+    /// Within the case's tolerance with both the thesis' procedure and the recommended model.
     Reproduced,
-    /// Within tolerance only at converged settings.
-    ReproducedConverged,
-    /// Outside the tolerance: the note and INTERPRETATIONS.md say why.
+    /// Within tolerance with the thesis' procedure only; the cause says what moves the recommended
+    /// model away.
+    ThesisSettingsOnly(Cause),
+    /// Within tolerance with the recommended model only.
+    RecommendedOnly,
+    /// Outside the tolerance with both: the note and INTERPRETATIONS.md say why.
     NotReproduced,
     /// The thesis prints no number (a regression-only row).
     NoThesisValue,
+}
+
+/// Why a value the thesis' procedure reproduces leaves the tolerance in the recommended model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Cause {
+    /// The converged numerics at the printed G still reproduce it: steel's G (erratum T11) moves it.
+    ShearModulus,
+    /// The converged numerics move it already at the printed G: the thesis' 100 modes (N8).
+    Numerics,
+    /// Not a rail quantity: the recommended face uses the consistent reading, the thesis face the
+    /// printed one (the note names it).
+    Reading,
 }
 
 impl Status {
     pub fn label(self) -> &'static str {
         match self {
             Status::Reproduced => "reproduced",
-            Status::ReproducedConverged => "reproduced (converged)",
+            Status::ThesisSettingsOnly(Cause::ShearModulus) => {
+                "thesis settings only: steel's G moves it (T11)"
+            }
+            Status::ThesisSettingsOnly(Cause::Numerics) => {
+                "thesis settings only: converged numerics move it (N8)"
+            }
+            Status::ThesisSettingsOnly(Cause::Reading) => "thesis settings only: printed reading",
+            Status::RecommendedOnly => "recommended only",
             Status::NotReproduced => "not reproduced",
             Status::NoThesisValue => "no thesis value",
         }
     }
+
+    /// The verdict from the thesis-settings, recommended and printed-G values (`None`: not run).
+    pub fn of(
+        thesis: f64,
+        tolerance_pct: f64,
+        ours: f64,
+        recommended: Option<f64>,
+        printed_g: Option<f64>,
+    ) -> Self {
+        let within = |x: f64| (100.0 * (x - thesis) / thesis).abs() <= tolerance_pct;
+        if thesis.is_nan() {
+            return Status::NoThesisValue;
+        }
+        let t = within(ours);
+        match (t, recommended.map_or(t, within)) {
+            (true, true) => Status::Reproduced,
+            (true, false) => Status::ThesisSettingsOnly(match printed_g {
+                Some(p) if within(p) => Cause::ShearModulus,
+                Some(_) => Cause::Numerics,
+                None => Cause::Reading,
+            }),
+            (false, true) => Status::RecommendedOnly,
+            (false, false) => Status::NotReproduced,
+        }
+    }
 }
 
-/// Rows of a case and, for simulation cases, the runs behind them (thesis settings, then converged).
+/// Rows of a case and, for simulation cases, the runs behind them (one per evaluated face).
 pub struct Evaluation {
     pub rows: Vec<Row>,
-    pub runs: Vec<(Settings, RunResult)>,
+    pub runs: Vec<(Face, RunResult)>,
 }
 
 fn impact_factor(r: &RunResult) -> f64 {
@@ -130,7 +227,7 @@ fn mm(v: f64) -> f64 {
 /// Settling time (ms after the strike) of the flat's effect: the last time the difference between the
 /// run and the same run without flats exceeds 5 % of its largest value (N9). The reference removes
 /// the moving-load and sleeper-passing response, which never settles.
-fn settling_ms(r: &RunResult, reference: &RunResult, channel: &str) -> f64 {
+pub(crate) fn settling_ms(r: &RunResult, reference: &RunResult, channel: &str) -> f64 {
     let (t, y, y0) = (
         r.series.col("t_s"),
         r.series.col(channel),
@@ -159,7 +256,7 @@ fn sec43() -> Vec<Quantity> {
         name,
         unit,
         thesis,
-        read: Read::RunAndReference(extract),
+        read: Read::Versus(Companion::NoFlats, extract),
         note,
     };
     vec![
@@ -194,6 +291,27 @@ fn sec43() -> Vec<Quantity> {
         qr("wheelset 1 roll settling", "ms", 45.8, |r, o| settling_ms(r, o, "wheelset1_roll_rad"), "Fig 4.11 (N9)"),
         qr("rail deflection recovery at x = 30 m", "ms", 25.0, |r, o| settling_ms(r, o, "rail_disp_obs_L_m"), "Fig 4.15 (N9)"),
         qr("left rail acceleration settling at x = 30 m", "ms", 9.5, |r, o| settling_ms(r, o, "rail_acc_obs_L_m_s2"), "Fig 4.16 (N9)"),
+    ]
+}
+
+fn sec73() -> Vec<Quantity> {
+    vec![
+        Quantity {
+            name: "peak wheel 1L acceleration",
+            unit: "g",
+            thesis: 46.86,
+            read: Read::Run(|r| r.summary.peak_wheel_accel_g["1L"]),
+            note: "Fig 7.1c: 'as high as 46.86 g' at 130 km/h (the front wheel read as 1L, as in sec. 4.3)",
+        },
+        Quantity {
+            name: "wheel 1L acceleration settling",
+            unit: "ms",
+            thesis: 17.1,
+            read: Read::Versus(Companion::NoFlats, |r, o| {
+                settling_ms(r, o, "wheel_acc_1L_m_s2")
+            }),
+            note: "Fig 7.1c: the peaks 'die out after about 17.1 ms' (N9)",
+        },
     ]
 }
 
@@ -262,135 +380,22 @@ pub fn registry() -> Vec<Case> {
             quantities: sec43(),
             tolerance_pct: 10.0,
         },
-        multi_flat(
-            "multi-flat/two-on-1L-45deg",
-            vec![
-                FlatSpec::new("1L", 60.0).depth_mm(0.45),
-                FlatSpec::new("1L", 60.0).depth_mm(0.45).phase_deg(45.0),
-            ],
-            two_flats_45(),
-        ),
-        multi_flat(
-            "multi-flat/1L-and-1R",
-            vec![FlatSpec::new("1L", 60.0), FlatSpec::new("1R", 60.0)],
-            pair("1L", "1R"),
-        ),
-        multi_flat(
-            "multi-flat/1L-and-2L",
-            vec![FlatSpec::new("1L", 60.0), FlatSpec::new("2L", 60.0)],
-            pair("1L", "2L"),
-        ),
+        Case {
+            name: "single-flat-130kmh",
+            source: "Sec. 7.3, Tables 7.1-7.2, Fig 7.1",
+            compute: Compute::Run(reference::section_7_3()),
+            quantities: sec73(),
+            tolerance_pct: 10.0,
+        },
+    ]);
+    cases.extend(chapter5::cases());
+    cases.extend([
         modes::vehicle(),
         modes::track(),
         mems::case(),
         indicator::case(),
     ]);
     cases
-}
-
-/// A chapter 5 multiple-flat case at 100 km/h and 103 kN on the sec. 4.3 vehicle and track.
-fn multi_flat(name: &'static str, flats: Vec<FlatSpec>, quantities: Vec<Quantity>) -> Case {
-    let mut scenario = reference::freight_100kmh();
-    scenario.flats = flats;
-    Case {
-        name,
-        source: "Ch. 5, Figs 5.1-5.20",
-        compute: Compute::Run(scenario),
-        quantities,
-        tolerance_pct: 10.0,
-    }
-}
-
-/// Peak |acceleration| of a wheel in [t₁, t₂] s.
-fn peak_accel_g(r: &RunResult, wheel: &str, t1: f64, t2: f64) -> f64 {
-    let (t, a) = (
-        r.series.col("t_s"),
-        r.series.col(&format!("wheel_acc_{wheel}_m_s2")),
-    );
-    (0..t.len())
-        .filter(|&i| t[i] >= t1 && t[i] < t2)
-        .fold(0.0_f64, |m, i| m.max(a[i].abs()))
-        / railfmu::input::units::STANDARD_GRAVITY_M_S2
-}
-
-/// Second strike of the 45° flat: R φ / v after the first (R = 0.475 m, v = 100 km/h).
-const SECOND_STRIKE_S: f64 = 0.475 * std::f64::consts::FRAC_PI_4 / (100.0 / 3.6);
-
-fn two_flats_45() -> Vec<Quantity> {
-    const N: &str = "Ch. 5 prints no value: the leading and trailing flats' peaks differ 'not significantly' for phase > 45° and L_f ≤ 60 mm. Depth 0.45 mm as printed (eq. 3.51 gives 0.474 mm)";
-    fn lead(r: &RunResult) -> f64 {
-        let t0 = r.summary.strike_time_s;
-        peak_accel_g(r, "1L", t0 - 2e-3, t0 + 0.6 * SECOND_STRIKE_S)
-    }
-    fn trail(r: &RunResult) -> f64 {
-        let t0 = r.summary.strike_time_s + SECOND_STRIKE_S;
-        peak_accel_g(r, "1L", t0 - 0.4 * SECOND_STRIKE_S, t0 + SECOND_STRIKE_S)
-    }
-    vec![
-        Quantity {
-            name: "leading flat peak 1L acceleration",
-            unit: "g",
-            thesis: f64::NAN,
-            read: Read::Run(lead),
-            note: N,
-        },
-        Quantity {
-            name: "trailing flat peak 1L acceleration",
-            unit: "g",
-            thesis: f64::NAN,
-            read: Read::Run(trail),
-            note: N,
-        },
-        Quantity {
-            name: "trailing / leading peak",
-            unit: "-",
-            thesis: f64::NAN,
-            read: Read::Run(|r| trail(r) / lead(r)),
-            note: N,
-        },
-    ]
-}
-
-fn pair(a: &'static str, b: &'static str) -> Vec<Quantity> {
-    const N: &str =
-        "Ch. 5 prints no value for this case ('[withheld]' in the text): regression row";
-    let (fa, fb): (Extract, Extract) = match (a, b) {
-        ("1L", "1R") => (
-            |r| r.summary.peak_wheel_accel_g["1L"],
-            |r| r.summary.peak_wheel_accel_g["1R"],
-        ),
-        _ => (
-            |r| r.summary.peak_wheel_accel_g["1L"],
-            |r| r.summary.peak_wheel_accel_g["2L"],
-        ),
-    };
-    vec![
-        Quantity {
-            name: "peak 1L acceleration",
-            unit: "g",
-            thesis: f64::NAN,
-            read: Read::Run(fa),
-            note: N,
-        },
-        Quantity {
-            name: if b == "1R" {
-                "peak 1R acceleration"
-            } else {
-                "peak 2L acceleration"
-            },
-            unit: "g",
-            thesis: f64::NAN,
-            read: Read::Run(fb),
-            note: N,
-        },
-        Quantity {
-            name: "impact factor",
-            unit: "-",
-            thesis: f64::NAN,
-            read: Read::Run(impact_factor),
-            note: N,
-        },
-    ]
 }
 
 /// The built-in case called `name`.
@@ -422,101 +427,109 @@ pub fn simulation_scenario(name: &str) -> Result<Scenario, InputError> {
         })
 }
 
-/// Runs a simulation case's scenario with the given settings.
-pub fn run_case(case: &Case, settings: Settings) -> Result<RunResult> {
-    let mut sc = case
-        .scenario()
-        .expect("run_case on a simulation case")
-        .clone();
-    sc.settings = settings;
-    let (cfg, opts) = sc.build()?;
-    let mut model = Model::new(cfg);
-    run(&mut model, &opts)
+/// Runs `sc` with `face`.
+fn run_face(sc: &Scenario, face: Face) -> Result<RunResult> {
+    let (cfg, opts) = face.apply(sc).build()?;
+    run(&mut Model::new(cfg), &opts)
 }
 
-/// A case's values, one per quantity, at the given settings, with the run for simulation cases.
-pub fn values(case: &Case, settings: Settings) -> Result<(Vec<f64>, Option<RunResult>)> {
-    let direct = match &case.compute {
-        Compute::Run(_) => None,
-        Compute::Direct(f) => Some(f(settings)?),
+/// Runs a simulation case's scenario with `face`.
+pub fn run_case(case: &Case, face: Face) -> Result<RunResult> {
+    run_face(case.scenario().expect("run_case on a simulation case"), face)
+}
+
+/// A case's values, one per quantity, with `face`, and the run for simulation cases.
+pub fn values(case: &Case, face: Face) -> Result<(Vec<f64>, Option<RunResult>)> {
+    let sc = match &case.compute {
+        Compute::Run(sc) => sc,
+        Compute::Direct(f) | Compute::DirectRail(f) => {
+            let v = f(face)?;
+            return Ok((
+                case.quantities
+                    .iter()
+                    .map(|q| match q.read {
+                        Read::Value(i) => v[i],
+                        _ => unreachable!("case `{}` mixes run and value quantities", case.name),
+                    })
+                    .collect(),
+                None,
+            ));
+        }
     };
-    let sim = if direct.is_none() {
-        Some(run_case(case, settings)?)
-    } else {
-        None
-    };
-    let reference = if case
-        .quantities
-        .iter()
-        .any(|q| matches!(q.read, Read::RunAndReference(_)))
-    {
-        let mut sc = case.scenario().expect("simulation case").clone();
-        sc.settings = settings;
-        // Same timeline without the flats: keep the reference wheel and the duration.
-        let (mut cfg, opts) = sc.build()?;
-        cfg.flats.clear();
-        Some(run(&mut Model::new(cfg), &opts)?)
-    } else {
-        None
-    };
+    let sim = run_face(sc, face)?;
+    let mut companions: Vec<(Companion, RunResult)> = Vec::new();
+    for q in &case.quantities {
+        if let Read::Versus(c, _) = q.read {
+            if !companions.iter().any(|(k, _)| *k == c) {
+                companions.push((c, run_face(&c.scenario(sc), face)?));
+            }
+        }
+    }
     let v = case
         .quantities
         .iter()
-        .map(|q| match (&q.read, &sim, &direct) {
-            (Read::Run(f), Some(r), _) => f(r),
-            (Read::RunAndReference(f), Some(r), _) => {
-                f(r, reference.as_ref().expect("reference run"))
+        .map(|q| match &q.read {
+            Read::Run(f) => f(&sim),
+            Read::Versus(c, f) => {
+                let other = &companions.iter().find(|(k, _)| k == c).expect("run above").1;
+                f(&sim, other)
             }
-            (Read::Value(i), _, Some(v)) => v[*i],
-            _ => unreachable!("case `{}` mixes run and value quantities", case.name),
+            Read::Value(_) => unreachable!("case `{}` mixes run and value quantities", case.name),
         })
         .collect();
-    Ok((v, sim))
+    Ok((v, Some(sim)))
 }
 
-/// Evaluates a case at thesis settings and, when asked, at converged settings.
-pub fn evaluate(case: &Case, converged: bool) -> Result<Evaluation> {
-    let (ours, run_t) = values(case, Settings::Thesis)?;
-    let (conv, run_c) = if converged {
-        let (v, r) = values(case, Settings::Converged)?;
-        (Some(v), r)
-    } else {
-        (None, None)
+/// Evaluates a case with the thesis' procedure and, unless `thesis_only`, the recommended model and
+/// (rail cases) the printed-G converged numerics.
+pub fn evaluate(case: &Case, thesis_only: bool) -> Result<Evaluation> {
+    let faces: Vec<Face> = Face::ALL
+        .into_iter()
+        .filter(|f| match f {
+            Face::Thesis => true,
+            Face::Recommended => !thesis_only,
+            Face::PrintedG => !thesis_only && case.on_rail(),
+        })
+        .collect();
+    let mut values_of = Vec::new();
+    let mut runs = Vec::new();
+    for &face in &faces {
+        let (v, r) = values(case, face)?;
+        values_of.push((face, v));
+        if let Some(r) = r {
+            runs.push((face, r));
+        }
+    }
+    let of = |face: Face, i: usize| {
+        values_of
+            .iter()
+            .find(|(f, _)| *f == face)
+            .map(|(_, v)| v[i])
     };
-    let within = |x: f64, t: f64| (100.0 * (x - t) / t).abs() <= case.tolerance_pct;
+    let pct = |x: f64, t: f64| 100.0 * (x - t) / t;
     let rows = case
         .quantities
         .iter()
         .enumerate()
         .map(|(i, q)| {
-            let c = conv.as_ref().map(|c| c[i]);
-            let status = if q.thesis.is_nan() {
-                Status::NoThesisValue
-            } else if within(ours[i], q.thesis) {
-                Status::Reproduced
-            } else if c.is_some_and(|c| within(c, q.thesis)) {
-                Status::ReproducedConverged
-            } else {
-                Status::NotReproduced
-            };
+            let ours = of(Face::Thesis, i).expect("thesis face always runs");
+            let (rec, pg) = (of(Face::Recommended, i), of(Face::PrintedG, i));
             Row {
                 case: case.name.into(),
                 quantity: q.name.trim().into(),
                 unit: q.unit.into(),
                 thesis: q.thesis,
-                ours: ours[i],
-                ours_converged: c,
-                delta_pct: 100.0 * (ours[i] - q.thesis) / q.thesis,
+                ours,
+                ours_recommended: rec,
+                ours_printed_g: pg,
+                delta_pct: pct(ours, q.thesis),
+                delta_recommended_pct: rec.map(|r| pct(r, q.thesis)),
                 tolerance_pct: case.tolerance_pct,
-                status,
+                status: Status::of(q.thesis, case.tolerance_pct, ours, rec, pg),
                 source: case.source.into(),
                 note: q.note.into(),
             }
         })
-        .collect();
-    let runs = [(Settings::Thesis, run_t), (Settings::Converged, run_c)]
-        .into_iter()
-        .filter_map(|(s, r)| r.map(|r| (s, r)))
         .collect();
     Ok(Evaluation { rows, runs })
 }

@@ -2,7 +2,7 @@
 use super::{Case, Compute, Quantity, Read};
 use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
 use railfmu::error::Result;
-use railfmu::input::scenario::Settings;
+use crate::face::Face;
 use railfmu::track::modes::{dsm_frequencies, SupportReading, TrackEigenModel};
 use railfmu::track::TrackParams;
 use railfmu::vehicle::modes::{vehicle_modes, MatrixSource};
@@ -22,7 +22,7 @@ pub fn track() -> Case {
     Case {
         name: "track-modes",
         source: "Sec. 3.6.2, Table 3.3, Fig 3.6",
-        compute: Compute::Direct(track_fig_3_6),
+        compute: Compute::DirectRail(track_fig_3_6),
         tolerance_pct: 1.0,
         quantities: fig_3_6(),
     }
@@ -67,8 +67,8 @@ fn table_3_2() -> Vec<Quantity> {
     q
 }
 
-fn vehicle_table_3_2(settings: Settings) -> Result<Vec<f64>> {
-    let source = if settings == Settings::Thesis {
+fn vehicle_table_3_2(face: Face) -> Result<Vec<f64>> {
+    let source = if face == Face::Thesis {
         MatrixSource::Printed
     } else {
         MatrixSource::Consistent
@@ -109,7 +109,7 @@ fn fig_3_6() -> Vec<Quantity> {
         "track mode 9",
         "track mode 10",
     ];
-    const NOTE: &str = "Fig 3.6; dynamic stiffness + Wittrick–Williams, pinned 60 m rail on 100 sleepers. Thesis settings = K_s of eq. 3.130 under the sleeper, converged = K_b. No reading tried reproduces it (T14)";
+    const NOTE: &str = "Fig 3.6; dynamic stiffness + Wittrick–Williams, pinned 60 m rail on 100 sleepers. Thesis settings = K_s of eq. 3.130 under the sleeper, recommended = K_b and steel's G, converged with printed G = K_b. No reading tried reproduces it (T14)";
     FIG_3_6
         .iter()
         .zip(NAMES)
@@ -124,14 +124,18 @@ fn fig_3_6() -> Vec<Quantity> {
         .collect()
 }
 
-fn track_fig_3_6(settings: Settings) -> Result<Vec<f64>> {
-    let reading = if settings == Settings::Thesis {
+fn track_fig_3_6(face: Face) -> Result<Vec<f64>> {
+    let reading = if face == Face::Thesis {
         SupportReading::PrintedKs
     } else {
         SupportReading::Ballast
     };
+    let mut track = TrackParams::thesis_4_3();
+    if face == Face::Recommended {
+        track.rail_shear_modulus_pa = crate::face::STEEL_SHEAR_MODULUS_PA;
+    }
     dsm_frequencies(
-        &TrackEigenModel::new(&TrackParams::thesis_4_3(), None, reading)?,
+        &TrackEigenModel::new(&track, None, reading)?,
         FIG_3_6.len(),
     )
 }
