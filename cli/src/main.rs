@@ -300,7 +300,10 @@ fn convergence_write(dir: &Path, part: &str) -> Result<()> {
     let mut ok = true;
     if lead_in {
         ok &= write_lead_in(dir)?;
-        eprintln!("wrote {}", dir.join(validation::convergence::LEAD_IN_FILE).display());
+        eprintln!(
+            "wrote {}",
+            dir.join(validation::convergence::LEAD_IN_FILE).display()
+        );
     }
     if modes {
         for s in &STUDIES {

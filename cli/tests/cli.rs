@@ -15,7 +15,7 @@ fn scenario(name: &str, body: &str) -> PathBuf {
     p
 }
 
-const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nmodes = 24\nduration_s = 0.04\nspeed_kmh = 117\nstatic_wheel_load_kn = 82\n";
+const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nmodes = 24\nafter_strike_s = 0.01\nspeed_kmh = 117\nstatic_wheel_load_kn = 82\n";
 
 fn fails_naming(name: &str, extra: &str, field: &str) {
     let p = scenario(name, &format!("{BASE}{extra}"));
@@ -158,12 +158,25 @@ fn validate_lists_every_case_as_json() {
             "unit",
             "thesis",
             "ours",
-            "ours_converged",
+            "ours_recommended",
+            "ours_printed_g",
+            "status",
             "note",
         ] {
             assert!(r.get(k).is_some(), "row lacks {k}");
         }
     }
+    let both = bin()
+        .args(["validate", "--case", "mems-design"])
+        .output()
+        .unwrap();
+    let table = String::from_utf8_lossy(&both.stdout);
+    assert!(
+        both.status.success()
+            && table.contains("ours (thesis settings)")
+            && table.contains("ours (recommended)"),
+        "validate prints both faces: {table}"
+    );
     let bad = bin().args(["validate", "--case", "nope"]).output().unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("known"));
 }

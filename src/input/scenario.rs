@@ -62,8 +62,9 @@ impl Settings {
 
 /// Default lead-in of the recommended model in time (s): see [`Settings::lead_in_m`]. The start
 /// transient from the static equilibrium decays in time (the contact force's deviation from the
-/// steady sleeper-passing response halves about every 20 ms), so the lead-in scales with the speed.
-pub const CONVERGED_LEAD_IN_S: f64 = 0.1;
+/// steady sleeper-passing response halves about every 20 ms, from ~6 % at the start to ~0.2 % at
+/// 0.12 s), so the lead-in scales with the speed. 0.1 s left one case at 0.51 % (N11).
+pub const CONVERGED_LEAD_IN_S: f64 = 0.12;
 
 /// A preset name, or a table with an optional `preset` key and field overrides.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -311,8 +312,7 @@ impl Scenario {
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);
         let lead_in_m = positive(
             "lead_in_m",
-            self.lead_in_m
-                .unwrap_or(self.settings.lead_in_m(speed_m_s)),
+            self.lead_in_m.unwrap_or(self.settings.lead_in_m(speed_m_s)),
         )?;
         let impact_position_m = positive("impact_position_m", self.impact_position_m)?;
         let duration_s = match (self.duration_s, self.after_strike_s) {
@@ -395,7 +395,11 @@ mod tests {
         .unwrap();
         let (cfg, opts) = s.build().unwrap();
         let (modes, dt_s, _) = Settings::Converged.numerics();
-        assert_eq!(s.settings, Settings::Converged, "no settings key: the recommended model");
+        assert_eq!(
+            s.settings,
+            Settings::Converged,
+            "no settings key: the recommended model"
+        );
         assert_eq!((cfg.modes, opts.dt_s), (modes, dt_s));
         assert_eq!(cfg.lead_in_m, CONVERGED_LEAD_IN_S * cfg.speed_m_s);
         assert!((cfg.flats[0].depth_m - 2.15e-3).abs() < 1e-15);
@@ -406,8 +410,11 @@ mod tests {
 
     #[test]
     fn after_strike_window_follows_the_lead_in() {
-        let s = Scenario::from_toml(&format!("{BASE}lead_in_m = 6.5\nafter_strike_s = 0.05\n"), "t")
-            .unwrap();
+        let s = Scenario::from_toml(
+            &format!("{BASE}lead_in_m = 6.5\nafter_strike_s = 0.05\n"),
+            "t",
+        )
+        .unwrap();
         let (cfg, opts) = s.build().unwrap();
         assert!((opts.duration_s - (6.5 / cfg.speed_m_s + 0.05)).abs() < 1e-15);
         assert!(err("duration_s = 0.1\nafter_strike_s = 0.05\n").contains("after_strike_s"));

@@ -210,10 +210,10 @@ pub fn study_header(study: &Study) -> Result<String> {
     Ok(h)
 }
 
-/// The recommended row of a case's table.
+/// The recommended row of a case's table without its wall time (the staleness check recomputes it).
 pub fn recommended_row(case: &Case) -> Result<String> {
     let m = Run::RECOMMENDED.metrics(case)?;
-    Ok(row("recommended", &m))
+    Ok(format!("| recommended | {} |", m.cells()))
 }
 
 fn row(label: &str, m: &Metrics) -> String {
@@ -250,13 +250,21 @@ fn case_table(case: &Case) -> Result<(String, bool)> {
         case.name
     );
     for (i, &k) in BRUTE_FORCE_MODES.iter().enumerate() {
-        let _ = writeln!(t, "{}", row(&format!("{k} modes, dt {BRUTE_FORCE_DT_S:.1e} s"), &m[i]));
+        let _ = writeln!(
+            t,
+            "{}",
+            row(&format!("{k} modes, dt {BRUTE_FORCE_DT_S:.1e} s"), &m[i])
+        );
     }
     let _ = writeln!(
         t,
         "{}",
         row(
-            &format!("{} modes, dt {:.2e} s", BRUTE_FORCE_MODES[n - 1], BRUTE_FORCE_DT_S / 2.0),
+            &format!(
+                "{} modes, dt {:.2e} s",
+                BRUTE_FORCE_MODES[n - 1],
+                BRUTE_FORCE_DT_S / 2.0
+            ),
             &m[n]
         )
     );
@@ -291,7 +299,10 @@ pub fn write_study(dir: &Path, study: &Study) -> Result<bool> {
     let mut md = study_header(study)?;
     let mut ok = true;
     for name in study.cases {
-        let case = reg.iter().find(|c| c.name == *name).expect("registered case");
+        let case = reg
+            .iter()
+            .find(|c| c.name == *name)
+            .expect("registered case");
         let (t, good) = case_table(case)?;
         md.push_str(&t);
         ok &= good;

@@ -39,7 +39,7 @@ fn indicator_section() -> Result<String> {
     let mut md = String::from("## Indicator calibration and round trip (ch. 6)\n\n");
     let _ = writeln!(
         md,
-        "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`; the thesis-settings fit is `fit.json`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points at thesis settings: `tests/indicator.rs`). The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
+        "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points with the recommended model: `tests/indicator.rs`). The shipped calibration `src/indicator/fit.json` (CLI, MEMS FMU) is the fit to the recommended model's sweep (`railfmu indicator calibrate validation/indicator/calibration.toml --out validation/indicator --fit-out src/indicator/fit.json`); the thesis-settings fit `fit-thesis.json` stays as evidence. The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
     );
     let _ = writeln!(md, "| sweep | feature | load | R² | rms residual | cond(AᵀA) scaled / monomial | within 5 mm | beyond 30–80 mm | recommended |\n|---|---|---|---|---|---|---|---|---|");
     for (name, what, csv) in COMMITTED_SWEEPS {
@@ -124,7 +124,9 @@ fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
         .iter()
         .map(|(s, tc, y)| {
             (
-                s.heading().trim_start_matches("ours (").trim_end_matches(')'),
+                s.heading()
+                    .trim_start_matches("ours (")
+                    .trim_end_matches(')'),
                 t.iter().map(|&x| interp(tc, y, x)).collect(),
             )
         })
@@ -243,7 +245,9 @@ fn convergence_section() -> String {
         for l in f.lines() {
             if l.starts_with("## ") {
                 let _ = write!(s, "- {}: ", l.trim_start_matches("## "));
-            } else if l.starts_with("Recommended vs K") || l.starts_with("Recommended model: doubling") {
+            } else if l.starts_with("Recommended vs K")
+                || l.starts_with("Recommended model: doubling")
+            {
                 let _ = writeln!(s, "{l}");
             } else if l.starts_with("Recommended: ") && !s.contains("Recommended: ") {
                 let _ = writeln!(s, "{l}\n");

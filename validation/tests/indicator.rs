@@ -1,14 +1,20 @@
-//! The committed indicator calibration (`validation/indicator/`): the fit is reproducible and current,
-//! and the round trip simulated (v, L_f) → feature → estimated L_f has the accuracy the README states.
+//! The committed indicator calibration (`validation/indicator/`): the shipped fit (recommended model)
+//! and the thesis-settings fit are reproducible from their sweeps, and the round trip simulated with
+//! the recommended model (v, L_f) → feature → estimated L_f has the accuracy the README states.
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::run;
 use railfmu::indicator::{Feature, Fit, Fits, LoadCase, Sample};
 use railfmu::input::scenario::Scenario;
 use rayon::prelude::*;
-use validation::evidence::committed_samples;
+use validation::evidence::{committed_samples, thesis_fits};
+use validation::face::Face;
 
+/// The samples of the shipped calibration's sweep.
 fn samples(feature: Feature, load: LoadCase) -> Vec<Sample> {
-    committed_samples(feature).unwrap().for_load(load).to_vec()
+    committed_samples(0, feature)
+        .unwrap()
+        .for_load(load)
+        .to_vec()
 }
 
 fn committed() -> Fits {
@@ -18,29 +24,32 @@ fn committed() -> Fits {
 const LOADS: [(LoadCase, f64); 2] = [(LoadCase::Full, 103.0), (LoadCase::Empty, 5.0)];
 
 #[test]
-fn committed_fit_is_reproducible_and_current() {
-    let fits = committed();
-    for feature in Feature::ALL {
-        for (load, _) in LOADS {
-            let fresh = Fit::calibrate(feature, load, &samples(feature, load)).unwrap();
-            for (a, b) in fresh
-                .coefficients
-                .iter()
-                .zip(&fits.get(feature, load).coefficients)
-            {
-                assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-12), "{feature:?} {load:?}: {a} vs {b}: rerun `railfmu indicator fit validation/indicator`");
+fn committed_fits_are_reproducible_and_current() {
+    for (fits, sweep, how) in [
+        (committed(), 0, "`railfmu indicator calibrate validation/indicator/calibration.toml --out validation/indicator --fit-out src/indicator/fit.json`"),
+        (thesis_fits().unwrap(), 1, "calibration-thesis.toml (fit-thesis.json)"),
+    ] {
+        for feature in Feature::ALL {
+            for (load, _) in LOADS {
+                let data = committed_samples(sweep, feature).unwrap();
+                let fresh = Fit::calibrate(feature, load, data.for_load(load)).unwrap();
+                for (a, b) in fresh
+                    .coefficients
+                    .iter()
+                    .zip(&fits.get(feature, load).coefficients)
+                {
+                    assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-12), "{feature:?} {load:?}: {a} vs {b}: rerun {how}");
+                }
             }
         }
     }
 }
 
-/// Both features ([`Feature::ALL`] order) of one simulated run.
+/// Both features ([`Feature::ALL`] order) of one run of the recommended model.
 fn simulate(v: f64, l: f64, kn: f64) -> [f64; 2] {
     let text = format!("vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nspeed_kmh = {v}\nstatic_wheel_load_kn = {kn}\n[[flat]]\nwheel = \"1L\"\nlength_mm = {l}\n");
-    let (cfg, opts) = Scenario::from_toml(&text, "off-grid")
-        .unwrap()
-        .build()
-        .unwrap();
+    let sc = Scenario::from_toml(&text, "off-grid").unwrap();
+    let (cfg, opts) = Face::Recommended.apply(&sc).build().unwrap();
     let s = run(&mut Model::new(cfg), &opts).unwrap().summary;
     [
         s.peak_wheel_accel_g["1L"],

@@ -12,13 +12,18 @@ use validation::plot::lines;
 
 #[derive(Subcommand)]
 pub enum Indicator {
-    /// Run the calibration sweep (speed × flat length × load) in parallel: DIR/sweep.csv.
+    /// Run the calibration sweep (speed × flat length × load) in parallel and fit it: DIR/sweep.csv,
+    /// plots, and DIR/fit.json (or the `--fit-out` file). The shipped calibration: `railfmu indicator calibrate
+    /// validation/indicator/calibration.toml --out validation/indicator --fit-out src/indicator/fit.json`.
     Calibrate {
         sweep: PathBuf,
         #[arg(long, default_value = "out")]
         out: PathBuf,
         #[arg(long)]
         jobs: Option<usize>,
+        /// Write the fit here instead of DIR/fit.json (the shipped calibration is src/indicator/fit.json).
+        #[arg(long)]
+        fit_out: Option<PathBuf>,
     },
     /// Fit the compound polynomials to DIR/sweep.csv: DIR/fit.json and plots.
     Fit { dir: PathBuf },
@@ -48,8 +53,18 @@ pub enum Indicator {
 
 pub fn run(cmd: &Indicator) -> Result<()> {
     match cmd {
-        Indicator::Calibrate { sweep, out, jobs } => crate::run_sweep(sweep, out, *jobs, None),
-        Indicator::Fit { dir } => fit(dir),
+        Indicator::Calibrate {
+            sweep,
+            out,
+            jobs,
+            fit_out,
+        } => {
+            let t = std::time::Instant::now();
+            crate::run_sweep(sweep, out, *jobs, None)?;
+            eprintln!("calibration sweep: {:.1} s", t.elapsed().as_secs_f64());
+            fit(out, fit_out.as_deref())
+        }
+        Indicator::Fit { dir } => fit(dir, None),
         Indicator::Estimate {
             velocity_change_m_s,
             accel_g,
@@ -143,16 +158,17 @@ fn fit_feature(dir: &Path, feature: Feature) -> Result<ByLoad<Fit>> {
     Ok(fits)
 }
 
-fn fit(dir: &Path) -> Result<()> {
+fn fit(dir: &Path, out: Option<&Path>) -> Result<()> {
     let fits = Fits {
         peak_accel: fit_feature(dir, Feature::PeakAccel)?,
         velocity_change: fit_feature(dir, Feature::VelocityChange)?,
     };
+    let path = out.map_or_else(|| dir.join("fit.json"), Path::to_path_buf);
     write(
-        &dir.join("fit.json"),
+        &path,
         &(serde_json::to_string_pretty(&fits).expect("fit serialises") + "\n"),
     )?;
-    eprintln!("wrote {}", dir.join("fit.json").display());
+    eprintln!("wrote {}", path.display());
     Ok(())
 }
 

@@ -1,10 +1,10 @@
 //! Chapter 2 cases: the infinite beam (exact, residues) and the finite modal beam under a moving load
 //! and a moving mass (Table 2.1 parameters).
 use super::{Case, Compute, Quantity, Read};
+use crate::face::Face;
 use railfmu::beam::modal::{Mover, Traverse};
 use railfmu::beam::{dmf, static_maxima, BeamParams};
 use railfmu::error::Result;
-use crate::face::Face;
 use railfmu::input::units::{kmh_to_m_s, m_s_to_kmh};
 
 /// Span of the finite beam (not stated in the thesis; B4 in INTERPRETATIONS: no length reproduces
@@ -159,11 +159,7 @@ fn peaks(beam: BeamParams, speed_kmh: f64, mover: Mover, modes: usize) -> Result
 
 fn modal(face: Face) -> Result<Vec<f64>> {
     use rayon::prelude::*;
-    let modes = if face == Face::Thesis {
-        60
-    } else {
-        120
-    };
+    let modes = if face == Face::Thesis { 60 } else { 120 };
     let b = BeamParams::table_2_1();
     let kf = |s: f64| BeamParams {
         foundation_n_m2: s * b.foundation_n_m2,

@@ -19,7 +19,7 @@ fn case(
     Case {
         name,
         source: "Ch. 5, Figs 5.1-5.20",
-        compute: Compute::Run(scenario),
+        compute: Compute::Run(Box::new(scenario)),
         quantities,
         tolerance_pct: 10.0,
     }
@@ -85,7 +85,8 @@ fn case_minus_companion(r: &RunResult, c: &RunResult) -> f64 {
 /// Sec. 5.3: two flats on 1L `PHASE_DEG` apart (Figs 5.3-5.6).
 fn two_on_1l<const PHASE_DEG: u32>(name: &'static str) -> Case {
     const N: &str = "Sec. 5.3: the leading flat gives '±45.6 g at the left wheel and approximately ±13.5 g at the right wheel irrespective of the position of the trailing flat'; windows around each strike (R φ / v apart). Depth 0.45 mm as in Fig 5.2 (eq. 3.51 gives 0.474 mm; C7)";
-    const R: &str = "Sec. 5.3: trailing-flat peaks 'tend to increase with the phase angle'; no value printed";
+    const R: &str =
+        "Sec. 5.3: trailing-flat peaks 'tend to increase with the phase angle'; no value printed";
     let flat = FlatSpec::new("1L", 60.0).depth_mm(0.45);
     case(
         name,

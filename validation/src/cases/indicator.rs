@@ -1,11 +1,11 @@
 //! Chapter 6 cases: the thesis' indicator equations at its own worked examples, and our simulated
 //! peaks at the same points.
 use super::{Case, Compute, Quantity, Read};
+use crate::face::Face;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::run;
 use railfmu::error::Result;
 use railfmu::indicator::thesis;
-use crate::face::Face;
 use railfmu::input::scenario::{FlatSpec, Scenario};
 
 pub fn case() -> Case {

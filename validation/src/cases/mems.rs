@@ -1,7 +1,7 @@
 //! Chapter 7 cases: the accelerometer design numbers.
 use super::{Case, Compute, Quantity, Read};
-use railfmu::error::Result;
 use crate::face::Face;
+use railfmu::error::Result;
 use railfmu::mems::MemsParams;
 
 pub fn case() -> Case {

@@ -23,7 +23,7 @@ pub type Extract = fn(&RunResult) -> f64;
 /// How a case computes its numbers.
 pub enum Compute {
     /// A coupled simulation of this scenario; each quantity reads the run with its [`Read`].
-    Run(Scenario),
+    Run(Box<Scenario>),
     /// A direct computation giving one value per quantity ([`Read::Value`] indexes it), independent of
     /// the rail (no printed-G face).
     Direct(fn(Face) -> Result<Vec<f64>>),
@@ -344,7 +344,7 @@ pub fn registry() -> Vec<Case> {
         Case {
             name,
             source: "Sec. 4.2, Table 4.1, Fig 4.1",
-            compute: Compute::Run(reference::sun_dhanasekar(pad, ballast)),
+            compute: Compute::Run(Box::new(reference::sun_dhanasekar(pad, ballast))),
             quantities,
             tolerance_pct: 10.0,
         }
@@ -376,14 +376,14 @@ pub fn registry() -> Vec<Case> {
         Case {
             name: "single-flat-100kmh",
             source: "Sec. 4.3, Tables 4.2-4.3, Figs 4.4-4.16",
-            compute: Compute::Run(reference::section_4_3()),
+            compute: Compute::Run(Box::new(reference::section_4_3())),
             quantities: sec43(),
             tolerance_pct: 10.0,
         },
         Case {
             name: "single-flat-130kmh",
             source: "Sec. 7.3, Tables 7.1-7.2, Fig 7.1",
-            compute: Compute::Run(reference::section_7_3()),
+            compute: Compute::Run(Box::new(reference::section_7_3())),
             quantities: sec73(),
             tolerance_pct: 10.0,
         },
@@ -435,7 +435,10 @@ fn run_face(sc: &Scenario, face: Face) -> Result<RunResult> {
 
 /// Runs a simulation case's scenario with `face`.
 pub fn run_case(case: &Case, face: Face) -> Result<RunResult> {
-    run_face(case.scenario().expect("run_case on a simulation case"), face)
+    run_face(
+        case.scenario().expect("run_case on a simulation case"),
+        face,
+    )
 }
 
 /// A case's values, one per quantity, with `face`, and the run for simulation cases.
@@ -471,7 +474,11 @@ pub fn values(case: &Case, face: Face) -> Result<(Vec<f64>, Option<RunResult>)> 
         .map(|q| match &q.read {
             Read::Run(f) => f(&sim),
             Read::Versus(c, f) => {
-                let other = &companions.iter().find(|(k, _)| k == c).expect("run above").1;
+                let other = &companions
+                    .iter()
+                    .find(|(k, _)| k == c)
+                    .expect("run above")
+                    .1;
                 f(&sim, other)
             }
             Read::Value(_) => unreachable!("case `{}` mixes run and value quantities", case.name),

@@ -1,8 +1,8 @@
 //! Natural-frequency cases (thesis 3.6): Table 3.2 and Fig 3.6.
 use super::{Case, Compute, Quantity, Read};
+use crate::face::Face;
 use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
 use railfmu::error::Result;
-use crate::face::Face;
 use railfmu::track::modes::{dsm_frequencies, SupportReading, TrackEigenModel};
 use railfmu::track::TrackParams;
 use railfmu::vehicle::modes::{vehicle_modes, MatrixSource};
@@ -134,8 +134,5 @@ fn track_fig_3_6(face: Face) -> Result<Vec<f64>> {
     if face == Face::Recommended {
         track.rail_shear_modulus_pa = crate::face::STEEL_SHEAR_MODULUS_PA;
     }
-    dsm_frequencies(
-        &TrackEigenModel::new(&track, None, reading)?,
-        FIG_3_6.len(),
-    )
+    dsm_frequencies(&TrackEigenModel::new(&track, None, reading)?, FIG_3_6.len())
 }
