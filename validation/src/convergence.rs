@@ -174,7 +174,7 @@ fn recommended_line(case: &Case) -> Result<String> {
     let (cfg, opts) = Run::RECOMMENDED.scenario(case).build()?;
     let (m, dt, cut) = Settings::Converged.numerics();
     Ok(format!(
-        "Recommended: `Settings::Converged` = {m} modes per rail, dt {dt:.3e} s, rotation condensed above {} Hz, lead-in {} m, G = {:.2e} Pa (built: {} modes, dt {:.3e} s).",
+        "Recommended: `Settings::Converged` = {m} modes per rail, dt {dt:.3e} s, rotation condensed above {} Hz, lead-in {:.3} m, G = {:.2e} Pa (built: {} modes, dt {:.3e} s).",
         cut.map_or("– (none)".into(), |c| format!("{c}")),
         cfg.lead_in_m,
         cfg.track.rail_shear_modulus_pa,
