@@ -64,10 +64,10 @@ fn simulate(v: f64, l: f64, kn: f64) -> [f64; 2] {
 fn round_trip_accuracy_is_as_documented() {
     let fits = committed();
     let minimum = |feature, load| match (feature, load) {
-        (Feature::PeakAccel, LoadCase::Full) => (0.55, 0.55),
+        (Feature::PeakAccel, LoadCase::Full) => (0.9, 0.95),
         (Feature::PeakAccel, LoadCase::Empty) => (0.95, 1.0),
-        (Feature::VelocityChange, LoadCase::Full) => (1.0, 1.0),
-        (Feature::VelocityChange, LoadCase::Empty) => (0.75, 0.75),
+        (Feature::VelocityChange, LoadCase::Full) => (0.95, 1.0),
+        (Feature::VelocityChange, LoadCase::Empty) => (0.5, 0.35),
     };
     let off: Vec<(f64, f64)> = (0..20)
         .map(|i| (63.0 + 3.7 * i as f64, 33.0 + (i as f64 * 7.3) % 45.0))

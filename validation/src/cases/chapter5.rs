@@ -84,9 +84,9 @@ fn case_minus_companion(r: &RunResult, c: &RunResult) -> f64 {
 
 /// Sec. 5.3: two flats on 1L `PHASE_DEG` apart (Figs 5.3-5.6).
 fn two_on_1l<const PHASE_DEG: u32>(name: &'static str) -> Case {
-    const N: &str = "Sec. 5.3: the leading flat gives '±45.6 g at the left wheel and approximately ±13.5 g at the right wheel irrespective of the position of the trailing flat'; windows around each strike (R φ / v apart). Depth 0.45 mm as in Fig 5.2 (eq. 3.51 gives 0.474 mm; C7)";
+    const N: &str = "Sec. 5.3: the leading flat gives '±45.6 g at the left wheel and approximately ±13.5 g at the right wheel irrespective of the position of the trailing flat'; windows around each strike (R φ / v apart). Depth 0.45 mm as in Fig 5.2 (eq. 3.51 gives 0.474 mm; C7, C8)";
     const R: &str =
-        "Sec. 5.3: trailing-flat peaks 'tend to increase with the phase angle'; no value printed";
+        "Sec. 5.3: trailing-flat peaks 'tend to increase with the phase angle'; no value printed (C8)";
     let flat = FlatSpec::new("1L", 60.0).depth_mm(0.45);
     case(
         name,
@@ -128,9 +128,9 @@ fn two_on_1l<const PHASE_DEG: u32>(name: &'static str) -> Case {
 
 /// Sec. 5.4: one flat on 1L and one on 1R, the left one ahead by `PHASE_DEG` (Figs 5.10-5.12).
 fn out_of_phase<const PHASE_DEG: u32>(name: &'static str, cross_1l_g: f64) -> Case {
-    const D: &str = "Sec. 5.4: 'the left or right wheel acceleration due to direct wheel flat is in the order of 47.5 g irrespective of the phase angle'; window around the wheel's own strike";
-    const X: &str = "Sec. 5.4: 'the left wheel acceleration due to the right wheel flat (cross wheel flat effect) are 12.9, 14.6 and 16.4 g for 15°, 30° and 45°'; 1L in the window of the 1R strike";
-    const Y: &str = "Sec. 5.4: 'the right wheel acceleration due to cross wheel flat is in the order of 12.85 g irrespective of the phase angle'; 1R in the window of the 1L strike";
+    const D: &str = "Sec. 5.4: 'the left or right wheel acceleration due to direct wheel flat is in the order of 47.5 g irrespective of the phase angle'; window around the wheel's own strike (C8)";
+    const X: &str = "Sec. 5.4: 'the left wheel acceleration due to the right wheel flat (cross wheel flat effect) are 12.9, 14.6 and 16.4 g for 15°, 30° and 45°'; 1L in the window of the 1R strike (C8)";
+    const Y: &str = "Sec. 5.4: 'the right wheel acceleration due to cross wheel flat is in the order of 12.85 g irrespective of the phase angle'; 1R in the window of the 1L strike (C8)";
     let phase = f64::from(PHASE_DEG);
     case(
         name,
@@ -170,14 +170,14 @@ fn out_of_phase<const PHASE_DEG: u32>(name: &'static str, cross_1l_g: f64) -> Ca
 
 /// The chapter 5 cases.
 pub fn cases() -> Vec<Case> {
-    const IN_PHASE: &str = "Sec. 5.6 / Fig 5.17: 'the peak left or right wheel acceleration is in the order of 37.64 g'";
-    const VS_FOUR_PAIR: &str = "Sec. 5.6: 37.64 g is 'approximately 11 g more than' the four flats on the front bogie (Fig 5.16a)";
+    const IN_PHASE: &str = "Sec. 5.6 / Fig 5.17: 'the peak left or right wheel acceleration is in the order of 37.64 g' (C8)";
+    const VS_FOUR_PAIR: &str = "Sec. 5.6: 37.64 g is 'approximately 11 g more than' the four flats on the front bogie (Fig 5.16a) (C8)";
     const BOGIE: &str =
-        "Sec. 5.5 / Fig 5.16: 'for both of these cases, the peak magnitude of the impact acceleration is 26.7 g'";
+        "Sec. 5.5 / Fig 5.16: 'for both of these cases, the peak magnitude of the impact acceleration is 26.7 g' (C8)";
     const AXLES: &str =
-        "Sec. 5.7 / Fig 5.19: 'the peak left wheel acceleration is in the order of 38.80 g'";
+        "Sec. 5.7 / Fig 5.19: 'the peak left wheel acceleration is in the order of 38.80 g' (C8)";
     const VS_FOUR_AXLES: &str =
-        "Sec. 5.7: 38.80 g is 'approximately 12.2 g more than' the four flats on the front bogie";
+        "Sec. 5.7: 38.80 g is 'approximately 12.2 g more than' the four flats on the front bogie (C8)";
     const REGRESSION: &str = "Ch. 5 prints no value: regression row";
     let flat60 = || FlatSpec::new("1L", 60.0);
     vec![
@@ -197,13 +197,13 @@ pub fn cases() -> Vec<Case> {
                     "direct peak 1L acceleration",
                     51.81,
                     Read::Run(first::<'L', 15, 110>),
-                    "Sec. 5.4 / Fig 5.13: 'the left wheel ... will generate a peak acceleration of 51.81 g for a 15° phase angle' at 110 km/h",
+                    "Sec. 5.4 / Fig 5.13: 'the left wheel ... will generate a peak acceleration of 51.81 g for a 15° phase angle' at 110 km/h (C8)",
                 ),
                 q(
                     "direct peak 1R acceleration",
                     55.69,
                     Read::Run(second::<'R', 15, 110>),
-                    "Sec. 5.4 / Fig 5.13: 'the right wheel ... will generate a peak acceleration of 55.69 g' at 110 km/h",
+                    "Sec. 5.4 / Fig 5.13: 'the right wheel ... will generate a peak acceleration of 55.69 g' at 110 km/h (C8)",
                 ),
             ],
         ),
@@ -219,7 +219,7 @@ pub fn cases() -> Vec<Case> {
                     "single flat less four flats, peak 1L",
                     21.0,
                     Read::Versus(Companion::FirstFlatOnly, companion_minus_case),
-                    "Sec. 5.5: the four flats' peak 'is 21 g less than the peak impact acceleration due to single wheel flat of same size'",
+                    "Sec. 5.5: the four flats' peak 'is 21 g less than the peak impact acceleration due to single wheel flat of same size' (C8)",
                 ),
             ],
         ),
@@ -263,7 +263,7 @@ pub fn cases() -> Vec<Case> {
                 "single flat less two in-phase flats, peak 1L",
                 27.3,
                 Read::Versus(Companion::FirstFlatOnly, companion_minus_case),
-                "Sec. 5.6 / Fig 5.18: 'for a vehicle speed of 140 km/h and flat length of 80 mm, the difference can be as high as 27.3 g'",
+                "Sec. 5.6 / Fig 5.18: 'for a vehicle speed of 140 km/h and flat length of 80 mm, the difference can be as high as 27.3 g' (C8)",
             )],
         ),
         case(
@@ -298,7 +298,7 @@ pub fn cases() -> Vec<Case> {
                 "single flat less two in-phase flats, peak 1L",
                 13.25,
                 Read::Versus(Companion::FirstFlatOnly, companion_minus_case),
-                "Sec. 5.7 / Fig 5.20: 'for a vehicle speed of 100 km/h and flat length of 70 mm, the difference ... can be as high as 13.25 g'",
+                "Sec. 5.7 / Fig 5.20: 'for a vehicle speed of 100 km/h and flat length of 70 mm, the difference ... can be as high as 13.25 g' (C8)",
             )],
         ),
     ]
