@@ -409,6 +409,7 @@ mod tests {
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
         s.settings = crate::input::scenario::Settings::Thesis;
+        s.after_strike_s = None;
         s.duration_s = Some(0.045); // the strike is at 0.031 s
         s.build().unwrap()
     }

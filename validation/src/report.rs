@@ -1,14 +1,13 @@
 //! The validation report (`validation/REPORT.md`): every case's table against the thesis, the
 //! Fig 4.1 / Fig 4.2 / convergence figures, and the interpretations. Deterministic: numbers are printed
 //! to 4 significant digits and no wall time appears, so a test can regenerate it and compare.
-use crate::cases::{self, Evaluation, Row, Status};
+use crate::cases::{self, Cause, Evaluation, Face, Row, Status};
 use crate::evidence::COMMITTED_SWEEPS;
 use crate::plot::{lines, plot, Curve, Style};
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::{run, RunResult};
 use railfmu::error::Result;
 use railfmu::input::reference;
-use railfmu::input::scenario::Settings;
 use railfmu::track::Law;
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -40,7 +39,7 @@ fn indicator_section() -> Result<String> {
     let mut md = String::from("## Indicator calibration and round trip (ch. 6)\n\n");
     let _ = writeln!(
         md,
-        "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`; the thesis-settings fit is `fit.json`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points at thesis settings: `tests/indicator.rs`). The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
+        "Each feature fitted by clarabel in the thesis' compound-polynomial form to each committed sweep (`validation/indicator/`), and the round trip (v, L_f) → feature → estimated L_f on that grid at v ≥ {ROUND_TRIP_MIN_SPEED_KMH} km/h (20 off-grid points with the recommended model: `tests/indicator.rs`). The shipped calibration `src/indicator/fit.json` (CLI, MEMS FMU) is the fit to the recommended model's sweep (`railfmu indicator calibrate validation/indicator/calibration.toml --out validation/indicator --fit-out src/indicator/fit.json`); the thesis-settings fit `fit-thesis.json` stays as evidence. The thesis' indicator is the peak acceleration; the velocity change is ours (I6); \"recommended\" is the feature each load uses.\n"
     );
     let _ = writeln!(md, "| sweep | feature | load | R² | rms residual | cond(AᵀA) scaled / monomial | within 5 mm | beyond 30–80 mm | recommended |\n|---|---|---|---|---|---|---|---|---|");
     for (name, what, csv) in COMMITTED_SWEEPS {
@@ -76,16 +75,15 @@ fn indicator_section() -> Result<String> {
 /// Progress callback of the report: called once per finished unit of work (a case, a figure's run).
 pub type Tick<'a> = &'a (dyn Fn() + Sync);
 
-/// Fig 4.2's speeds (km/h) and the convergence figure's modes per rail.
+/// Fig 4.2's speeds (km/h).
 const FIG42_SPEEDS_KMH: [f64; 7] = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0];
-const CONVERGENCE_MODES: [usize; 5] = [100, 200, 400, 800, 1600];
 
-/// Number of [`Tick`]s of [`write`]: one per case and one per run of the two figures.
+/// Number of [`Tick`]s of [`write`]: one per case and one per run of Fig 4.2.
 pub fn progress_steps() -> usize {
-    cases::registry().len() + 2 * FIG42_SPEEDS_KMH.len() + CONVERGENCE_MODES.len()
+    cases::registry().len() + 2 * FIG42_SPEEDS_KMH.len()
 }
 
-/// Evaluates every case (thesis and converged settings), in parallel.
+/// Evaluates every case (all three faces), in parallel.
 pub fn evaluate_all() -> Result<Vec<(&'static str, Evaluation)>> {
     evaluate_all_ticking(&|| {})
 }
@@ -94,39 +92,43 @@ fn evaluate_all_ticking(tick: Tick) -> Result<Vec<(&'static str, Evaluation)>> {
     let all = cases::registry();
     all.par_iter()
         .map(|c| {
-            let e = cases::evaluate(c, true)?;
+            let e = cases::evaluate(c, false)?;
             tick();
             Ok((c.name, e))
         })
         .collect()
 }
 
+/// Heading of the validation table (markdown, with its rule).
+pub const TABLE_HEADER: &str = "| quantity | unit | thesis | ours (thesis settings) | Δ% | ours (recommended) | Δ% | converged, printed G | verdict | note |\n|---|---|---|---|---|---|---|---|---|---|";
+
 /// One table row in markdown.
 pub fn row_line(r: &Row) -> String {
-    let conv = r.ours_converged.map_or("–".into(), sig4);
-    let delta = if r.delta_pct.is_finite() {
-        format!("{:+.1}", r.delta_pct)
-    } else {
-        "–".into()
+    let opt = |v: Option<f64>| v.map_or("–".into(), sig4);
+    let delta = |d: Option<f64>| match d {
+        Some(d) if d.is_finite() => format!("{d:+.1}"),
+        _ => "–".into(),
     };
     format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} |",
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         r.quantity,
         r.unit,
         sig4(r.thesis),
         sig4(r.ours),
-        conv,
-        delta,
+        delta(Some(r.delta_pct)),
+        opt(r.ours_recommended),
+        delta(r.delta_recommended_pct),
+        opt(r.ours_printed_g),
         r.status.label(),
         r.note
     )
 }
 
-/// Contact force of the defective wheel over static load against time from the strike, both settings
-/// (the converged run interpolated onto the thesis run's time base).
+/// Contact force of the defective wheel over static load against time from the strike, every face
+/// (interpolated onto the thesis run's time base).
 fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
     let file = format!("{}.svg", name.replace('/', "_"));
-    let curves: Vec<(Settings, Vec<f64>, Vec<f64>)> = e
+    let curves: Vec<(Face, Vec<f64>, Vec<f64>)> = e
         .runs
         .iter()
         .map(|(s, r)| {
@@ -141,11 +143,9 @@ fn fig41(dir: &Path, name: &str, e: &Evaluation) -> Result<String> {
         .iter()
         .map(|(s, tc, y)| {
             (
-                if *s == Settings::Thesis {
-                    "thesis settings"
-                } else {
-                    "converged"
-                },
+                s.heading()
+                    .trim_start_matches("ours (")
+                    .trim_end_matches(')'),
                 t.iter().map(|&x| interp(tc, y, x)).collect(),
             )
         })
@@ -233,8 +233,8 @@ fn fig42(dir: &Path, tick: Tick) -> Result<String> {
         .map(|&(law, v)| {
             let mut sc = reference::sun_dhanasekar(law, law);
             sc.speed_kmh = v;
-            sc.duration_s = None;
-            let (cfg, opts) = sc.build()?;
+            sc.after_strike_s = None;
+            let (cfg, opts) = Face::Thesis.apply(&sc).build()?;
             let impact_factor = run(&mut Model::new(cfg), &opts)?.summary.impact_factor;
             tick();
             Ok(impact_factor)
@@ -270,52 +270,28 @@ fn fig42(dir: &Path, tick: Tick) -> Result<String> {
     Ok(s)
 }
 
-/// Impact factor vs deflection modes per rail (Sun–Dhanasekar nonlinear, G as printed).
-fn convergence_plot(dir: &Path, tick: Tick) -> Result<String> {
-    let modes = CONVERGENCE_MODES;
-    let base = cases::simulation_scenario("sun-dhanasekar/nonlinear")?;
-    let ifs: Vec<f64> = modes
-        .par_iter()
-        .map(|&m| {
-            let mut sc = base.clone();
-            // The plot's own numerics (printed G, no static correction), not a settings face.
-            sc.settings = Settings::Thesis;
-            sc.modes = Some(m);
-            sc.dt_s = Some(2e-5);
-            sc.rotary_cutoff_hz = Some(5_000.0);
-            let (cfg, opts) = sc.build()?;
-            let impact_factor = run(&mut Model::new(cfg), &opts)?.summary.impact_factor;
-            tick();
-            Ok(impact_factor)
-        })
-        .collect::<Result<_>>()?;
-    let x: Vec<f64> = modes.iter().map(|&m| m as f64).collect();
-    plot(
-        &dir.join("convergence_modes.svg"),
-        &format!(
-            "Sun–Dhanasekar nonlinear ({}): impact factor vs modes per rail",
-            crate::plot::scenario_title(&base)
-        ),
-        "modes",
-        "P_max / P₀",
-        &[
-            points(
-                "dt 2e-5 s, rotation condensed above 5 kHz",
-                &x,
-                ifs.clone(),
-                0,
-            ),
-            Curve {
-                style: Style::Dashed,
-                ..Curve::line("thesis 3.9", &x, vec![3.9; x.len()], 1)
-            },
-        ],
-    )?;
-    let mut s = String::from("| modes per rail | impact factor |\n|---|---|\n");
-    for (m, f) in modes.iter().zip(&ifs) {
-        let _ = writeln!(s, "| {m} | {} |", sig4(*f));
+/// The verdict lines of the committed convergence study (`validation/convergence-*.md`).
+fn convergence_section() -> String {
+    let files = [
+        include_str!("../convergence-sun-dhanasekar.md"),
+        include_str!("../convergence-single-flat.md"),
+        include_str!("../convergence-lead-in.md"),
+    ];
+    let mut s = String::new();
+    for f in files {
+        for l in f.lines() {
+            if l.starts_with("## ") {
+                let _ = write!(s, "- {}: ", l.trim_start_matches("## "));
+            } else if l.starts_with("Recommended vs K")
+                || l.starts_with("Recommended model: doubling")
+            {
+                let _ = writeln!(s, "{l}");
+            } else if l.starts_with("Recommended: ") && !s.contains("Recommended: ") {
+                let _ = writeln!(s, "{l}\n");
+            }
+        }
     }
-    Ok(s)
+    s
 }
 
 /// Builds the report from fresh evaluations; SVGs go to `dir/report/` when `dir` is given.
@@ -342,7 +318,13 @@ fn build_ticking(
     let mut md = String::new();
     let _ = writeln!(md, "# railfmu validation report\n");
     let _ = writeln!(md, "Generated by `railfmu validate --report validation/REPORT.md`; do not edit (a test fails when it is stale).");
-    let _ = writeln!(md, "Thesis settings reproduce what the thesis did (100 modes, dt 4.615e-5 s, printed matrices and readings where they differ); converged settings are our recommended model (1600 modes, dt 2e-5 s, consistent readings). Numbers to 4 significant digits.\n");
+    let (rc, ro) = Face::Recommended
+        .apply(&reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear))
+        .build()?;
+    let (m, dt, lead) = (rc.modes, ro.dt_s, rc.lead_in_m);
+    let lead_s = railfmu::input::scenario::CONVERGED_LEAD_IN_S;
+    let _ = writeln!(md, "Three faces of the model: **thesis settings** reproduce the thesis' procedure (100 modes, dt 4.615e-5 s, the printed G = 8.1e9 Pa, printed matrices and readings where they differ); **recommended** is the default model (`Settings::Converged`: {m} modes per rail, dt {dt:.1e} s, lead-in {lead_s} s of travel ({lead} m at 117 km/h), consistent readings) with steel's rail shear modulus G = 8.1e10 Pa (**erratum T11**: the printed 8.1e9 Pa is ten times too soft; with it the converged flat-free wheel rides hard over the sleepers and the impact depends on the lead-in); **converged, printed G** is the recommended numerics with the printed G, the evidence for T11. Numbers to 4 significant digits.\n");
+    let _ = writeln!(md, "Verdicts compare the thesis-settings and the recommended values with the thesis within the case's tolerance: *reproduced* (both), *thesis settings only* with its cause (*steel's G moves it*: the printed-G converged value is still within tolerance, so erratum T11 alone moves it; *converged numerics move it*: already the printed-G converged value is out, so the thesis' 100-mode truncation made the number, N8; *printed reading*: not a rail quantity, the thesis face uses the printed reading the note names), *recommended only*, *not reproduced* (the note and the interpretations say why) and *no thesis value* (regression rows).\n");
     let total = evals.iter().map(|(_, e)| e.rows.len()).sum::<usize>();
     let count = |s: Status| {
         evals
@@ -351,11 +333,17 @@ fn build_ticking(
             .filter(|r| r.status == s)
             .count()
     };
+    let thesis_only = |c| count(Status::ThesisSettingsOnly(c));
     let _ = writeln!(
         md,
-        "**{total} thesis values:** {} reproduced at thesis settings, {} only at converged settings, {} not reproduced (each with its reason).\n",
+        "**{total} rows, {} thesis values:** {} reproduced by both faces; {} by the thesis settings only ({} moved by steel's G, {} by the converged numerics, {} by the printed reading); {} by the recommended model only; {} not reproduced (each with its reason).\n",
+        total - count(Status::NoThesisValue),
         count(Status::Reproduced),
-        count(Status::ReproducedConverged),
+        thesis_only(Cause::ShearModulus) + thesis_only(Cause::Numerics) + thesis_only(Cause::Reading),
+        thesis_only(Cause::ShearModulus),
+        thesis_only(Cause::Numerics),
+        thesis_only(Cause::Reading),
+        count(Status::RecommendedOnly),
         count(Status::NotReproduced)
     );
     let reg = cases::registry();
@@ -369,7 +357,7 @@ fn build_ticking(
         if !e.runs.is_empty() && name.starts_with("sun-dhanasekar") {
             let _ = writeln!(md, "![{name}](report/{})\n", fig41(&dir, name, e)?);
         }
-        let _ = writeln!(md, "| quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | status | note |\n|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "{TABLE_HEADER}");
         for r in &e.rows {
             let _ = writeln!(md, "{}", row_line(r));
         }
@@ -380,7 +368,7 @@ fn build_ticking(
         "## Fig 4.2: speed sweep\n\n![speed sweep](report/fig4_2_speed_sweep.svg)\n\n{}",
         fig42(&dir, tick)?
     );
-    let _ = writeln!(md, "## Convergence with the number of rail modes\n\n![convergence](report/convergence_modes.svg)\n\n{}\nFull tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`.\n", convergence_plot(&dir, tick)?);
+    let _ = writeln!(md, "## Convergence of the recommended model\n\nFrom the committed study (`railfmu convergence --write validation`; full tables: `validation/convergence-sun-dhanasekar.md`, `validation/convergence-single-flat.md`, `validation/convergence-lead-in.md`).\n\n{}", convergence_section());
     md.push_str(&indicator_section()?);
     let _ = writeln!(md, "## Newton–Clark and Sun–Dhanasekar\n");
     let _ = writeln!(
