@@ -444,7 +444,8 @@ mod tests {
         )
         .unwrap();
         let (cfg, opts) = s.build().unwrap();
-        let (modes, dt_s, _) = Settings::Converged.numerics();
+        let n = Settings::Converged.numerics();
+        let (modes, dt_s) = (n.modes, n.dt_s);
         assert_eq!(
             s.settings,
             Settings::Converged,

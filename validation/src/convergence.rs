@@ -172,10 +172,12 @@ fn inputs(cases: &[&Case], runs: &[Run]) -> Result<String> {
 
 fn recommended_line(case: &Case) -> Result<String> {
     let (cfg, opts) = Run::RECOMMENDED.scenario(case).build()?;
-    let (m, dt, cut) = Settings::Converged.numerics();
+    let n = Settings::Converged.numerics();
+    let (m, dt) = (n.modes, n.dt_s);
     Ok(format!(
-        "Recommended: `Settings::Converged` = {m} modes per rail, dt {dt:.3e} s, rotation condensed above {} Hz, lead-in {:.3} m, G = {:.2e} Pa (built: {} modes, dt {:.3e} s).",
-        cut.map_or("– (none)".into(), |c| format!("{c}")),
+        "Recommended: `Settings::Converged` = {m} modes per rail{}, dt {dt:.3e} s, rotation condensed above {} Hz, lead-in {:.3} m, G = {:.2e} Pa (built: {} modes, dt {:.3e} s).",
+        if n.residual_flexibility { " with the static correction of the truncated modes" } else { "" },
+        n.rotary_cutoff_hz.map_or("– (none)".into(), |c| format!("{c}")),
         cfg.lead_in_m,
         cfg.track.rail_shear_modulus_pa,
         cfg.modes,

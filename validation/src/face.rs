@@ -5,8 +5,7 @@ use serde::Serialize;
 
 /// Rail shear modulus printed in Tables 4.1 / 7.2 (Pa): a likely typo (T11).
 pub const PRINTED_SHEAR_MODULUS_PA: f64 = 8.1e9;
-/// Steel's rail shear modulus (Pa), used by the recommended model (erratum T11).
-pub const STEEL_SHEAR_MODULUS_PA: f64 = 8.1e10;
+pub use railfmu::input::scenario::STEEL_SHEAR_MODULUS_PA;
 
 /// One face of the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -55,10 +54,7 @@ impl Face {
         sc.settings = self.settings();
         match self {
             Face::Thesis => {}
-            Face::Recommended => {
-                set_shear_modulus(&mut sc, STEEL_SHEAR_MODULUS_PA);
-                interim_step(&mut sc);
-            }
+            Face::Recommended => set_shear_modulus(&mut sc, STEEL_SHEAR_MODULUS_PA),
             Face::PrintedG => set_shear_modulus(&mut sc, PRINTED_SHEAR_MODULUS_PA),
         }
         sc
@@ -77,14 +73,4 @@ pub fn set_shear_modulus(sc: &mut Scenario, g_pa: f64) {
     };
     t.insert("rail_shear_modulus_pa".into(), toml::Value::Float(g_pa));
     sc.track = PresetOr::Table(t);
-}
-
-/// The pre-issue-14 converged numerics (1600 modes, dt 2e-5 s, rotation condensed above 5 kHz) are
-/// unstable with steel's G (the highest retained mode needs dt ≤ 1.53e-5 s); while
-/// `Settings::Converged` is that configuration the recommended face runs it at dt 1.5e-5 s. Any
-/// other `Settings::Converged` (issue 14 item 4) is used as it is.
-fn interim_step(sc: &mut Scenario) {
-    if Settings::Converged.numerics() == (1600, 2e-5, Some(5_000.0)) && sc.dt_s.is_none() {
-        sc.dt_s = Some(1.5e-5);
-    }
 }

@@ -16,8 +16,8 @@
 //! | sun-dhanasekar/linear | peak accel 1L (g) | 49.1333 | 48.8779 | 48.7514 | 48.6249 |
 //! | single-flat-100kmh | impact factor | 1.51010 | 1.50738 | 1.50628 | 1.50518 |
 //! | single-flat-100kmh | peak accel 1L (g) | 23.8036 | 23.7991 | 23.7936 | 23.7881 |
-use railfmu::input::scenario::Settings;
 use validation::cases::{registry, run_case};
+use validation::face::Face;
 
 /// (case, impact factor, peak acceleration of the flat wheel in g) at K → ∞.
 const REFERENCE: [(&str, f64, f64); 3] = [
@@ -35,7 +35,7 @@ fn converged_settings_are_within_one_percent_of_the_extrapolated_values() {
             .iter()
             .find(|c| c.name == name)
             .expect("built-in case");
-        let r = run_case(case, Settings::Converged).expect("converged run");
+        let r = run_case(case, Face::Recommended).expect("converged run");
         let s = &r.summary;
         let acc = s.peak_wheel_accel_g[&s.defective_wheel];
         for (what, ours, reference) in [

@@ -6,7 +6,7 @@ use clap::Args;
 use railfmu::error::{InputError, Result};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
-use validation::cases::{self, Row, Status};
+use validation::cases::{self, Cause, Row, Status};
 use validation::report::sig4;
 
 #[derive(Args)]
@@ -56,7 +56,7 @@ pub fn run(v: &Validate) -> Result<()> {
     let results: Vec<Result<Vec<Row>>> = selected
         .par_iter()
         .map(|c| {
-            let r = cases::evaluate(c, !v.thesis_only).map(|e| e.rows);
+            let r = cases::evaluate(c, v.thesis_only).map(|e| e.rows);
             pb.inc(1);
             r
         })
@@ -105,7 +105,10 @@ fn report(path: &Path) -> Result<()> {
 fn status(s: Status) -> &'static str {
     match s {
         Status::Reproduced => "reproduced",
-        Status::ReproducedConverged => "converged only",
+        Status::ThesisSettingsOnly(Cause::ShearModulus) => "thesis only: G",
+        Status::ThesisSettingsOnly(Cause::Numerics) => "thesis only: modes",
+        Status::ThesisSettingsOnly(Cause::Reading) => "thesis only: reading",
+        Status::RecommendedOnly => "recommended only",
         Status::NotReproduced => "NOT reproduced",
         Status::NoThesisValue => "no thesis value",
     }
@@ -178,7 +181,7 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
         "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
         "quantity", "unit", "value", "thesis", "converged", "Δ%", "±%", "status"
     );
-    out += "  (ours at thesis / converged settings; Δ% of ours at thesis settings; » the rows' notes)\n";
+    out += "  (ours at thesis settings / with the recommended model; Δ% of ours at thesis settings; » notes)\n";
     let mut i = 0;
     while i < rows.len() {
         let case = &rows[i].case;
@@ -196,7 +199,7 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
                 out += &note_lines(&r.note);
             }
             note = &r.note;
-            let conv = r.ours_converged.map_or("–".into(), sig4);
+            let conv = r.ours_recommended.map_or("–".into(), sig4);
             let q = wrap(&r.quantity, QUANTITY - 1);
             out += &format!(
                 "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
@@ -220,17 +223,20 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
 
 /// Every column and the full notes, as markdown.
 fn wide_table(rows: &[Row]) -> String {
-    let mut out = String::from("| case | quantity | unit | thesis | ours (thesis settings) | ours (converged) | Δ% | tolerance ±% | status | note |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    let mut out = String::from("| case | quantity | unit | thesis | ours (thesis settings) | Δ% | ours (recommended) | Δ% | converged, printed G | tolerance ±% | status | note |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
         out += &format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             r.case,
             r.quantity,
             r.unit,
             sig4(r.thesis),
             sig4(r.ours),
-            r.ours_converged.map_or("–".into(), sig4),
             delta(r),
+            r.ours_recommended.map_or("–".into(), sig4),
+            r.delta_recommended_pct
+                .map_or("–".into(), |d| format!("{d:+.1}")),
+            r.ours_printed_g.map_or("–".into(), sig4),
             r.tolerance_pct,
             r.status.label(),
             r.note
@@ -240,17 +246,18 @@ fn wide_table(rows: &[Row]) -> String {
     out
 }
 
-/// One line: how many rows are reproduced, reproduced only at converged settings, not reproduced,
-/// and without a thesis value.
+/// One line: how many rows are reproduced by both faces, by one only, by neither, and without a
+/// thesis value.
 fn summary_line(rows: &[Row]) -> String {
-    let n = |s: Status| rows.iter().filter(|r| r.status == s).count();
+    let n = |f: fn(Status) -> bool| rows.iter().filter(|r| f(r.status)).count();
     format!(
-        "{} rows: {} reproduced, {} only at converged settings, {} not reproduced, {} no thesis value",
+        "{} rows: {} reproduced, {} with the thesis settings only, {} with the recommended model only, {} not reproduced, {} no thesis value",
         rows.len(),
-        n(Status::Reproduced),
-        n(Status::ReproducedConverged),
-        n(Status::NotReproduced),
-        n(Status::NoThesisValue)
+        n(|s| s == Status::Reproduced),
+        n(|s| matches!(s, Status::ThesisSettingsOnly(_))),
+        n(|s| s == Status::RecommendedOnly),
+        n(|s| s == Status::NotReproduced),
+        n(|s| s == Status::NoThesisValue)
     )
 }
 
