@@ -676,7 +676,11 @@ pub fn track_initial_state(model: &mut Model, loads_n: [f64; NWHEELS]) -> Result
                 .map(|(a, b)| a * b)
                 .sum()
         };
-        z_m[i] = dot(&shape[0], &x) + hertz_overlap(model.cfg.hertz_n_m15, loads_n[i]);
+        // Rail under the wheel: the retained modes plus the static correction of the truncated ones,
+        // in series with the Hertz overlap of the load (the contact of `Model::rhs`).
+        z_m[i] = dot(&shape[0], &x)
+            + model.residual_compliance_m_n() * loads_n[i]
+            + hertz_overlap(model.cfg.hertz_n_m15, loads_n[i]);
         let slope = (dot(&shape[1], &x) - dot(&shape[2], &x)) / (2.0 * d);
         zdot_m_s[i] = dot(&shape[0], &v) + model.cfg.speed_m_s * slope;
     }
@@ -804,10 +808,18 @@ mod jacobian_tests {
     }
 
     /// The track alone under the coupled state's contact forces is the coupled state's track, and the
-    /// contact-point displacement and rate it asks for are the vehicle's.
+    /// contact-point displacement and rate it asks for are the vehicle's: with and without the static
+    /// correction of the truncated modes.
     #[test]
     fn track_alone_under_the_static_loads_reproduces_the_coupled_state() {
-        let mut m = small_model(24);
+        for residual in [false, true] {
+            let mut cfg = crate::input::reference::sun_dhanasekar_config(24);
+            cfg.residual_flexibility = residual;
+            track_alone_matches_coupled(Model::new(cfg));
+        }
+    }
+
+    fn track_alone_matches_coupled(mut m: Model) {
         let full = initial_state(&mut m).unwrap();
         let mut dy = vec![0.0; full.y.len()];
         m.rhs(0.0, &full.y, &mut dy);
