@@ -409,7 +409,7 @@ mod tests {
     fn sd() -> (ModelConfig, RunOptions) {
         let mut s = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
         s.settings = crate::input::scenario::Settings::Thesis;
-        s.duration_s = Some(0.03);
+        s.duration_s = Some(0.04); // past the first strike at 0.031 s
         s.build().unwrap()
     }
 

@@ -2,7 +2,7 @@
 //! model description with its FMU's test, and packages
 //! `target/fmu/<id>.fmu`: modelDescription.xml generated from the variable table, a stripped copy
 //! of the library as binaries/x86_64-linux/<id>.so (the release build itself keeps its debug info),
-//! and `fmu/<id>/documentation/` (or `fmu/docs/<id>/`) plus the interface contract `fmu/INTERFACE.md`
+//! and `fmu/<id>/documentation/` plus the interface contract `fmu/INTERFACE.md`
 //! as documentation/ (entry point index.html; every link in its HTML must resolve to a file inside
 //! the archive). Stored without compression. The committed
 //! `modelDescription/<id>.xml` must equal the generated one; `--update-xml` rewrites it after a
@@ -113,6 +113,17 @@ fn broken_links(entries: &BTreeMap<String, Vec<u8>>) -> Vec<String> {
     broken
 }
 
+/// An FMU's documentation folder: `fmu/<id>/documentation/`.
+fn docs_dir(id: &str) -> PathBuf {
+    root().join("fmu").join(id).join("documentation")
+}
+
+/// The interface contract, written once and shipped in every FMU's documentation.
+fn contract() -> Result<Vec<u8>, String> {
+    let p = root().join("fmu").join("INTERFACE.md");
+    std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))
+}
+
 /// A stripped copy of the release library (symbols and debug info removed; the exports stay).
 fn stripped(so: &Path, out: &Path) -> Result<Vec<u8>, String> {
     let status = Command::new("strip")
@@ -142,21 +153,12 @@ fn package(f: &Fmu, target: &Path) -> Result<PathBuf, String> {
     let scratch = dir.join("stripped");
     std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
     let bin = stripped(&so, &scratch.join(format!("{}.so", f.id)))?;
-    let own = root().join("fmu").join(f.id).join("documentation");
-    let docs = if own.is_dir() {
-        own
-    } else {
-        root().join("fmu").join("docs").join(f.id)
-    };
+    let docs = docs_dir(f.id);
     let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)?
         .into_iter()
         .map(|(k, v)| (format!("documentation/{k}"), v))
         .collect();
-    let contract = root().join("fmu").join("INTERFACE.md");
-    entries.insert(
-        "documentation/INTERFACE.md".into(),
-        std::fs::read(&contract).map_err(|e| format!("{}: {e}", contract.display()))?,
-    );
+    entries.insert("documentation/INTERFACE.md".into(), contract()?);
     if !entries.contains_key("documentation/index.html") {
         return Err(format!("{} has no index.html", docs.display()));
     }
@@ -274,12 +276,13 @@ mod tests {
     #[test]
     fn every_fmu_documentation_folder_links_only_inside_the_fmu() {
         for f in &FMUS {
-            let docs = root().join("fmu").join("docs").join(f.id);
+            let docs = docs_dir(f.id);
             let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)
                 .unwrap()
                 .into_iter()
                 .map(|(k, v)| (format!("documentation/{k}"), v))
                 .collect();
+            entries.insert("documentation/INTERFACE.md".into(), contract().unwrap());
             assert!(
                 entries.contains_key("documentation/index.html"),
                 "{}: index.html",
