@@ -28,6 +28,12 @@
     <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="Voltage" unit="V"/>
     <Float64Type name="Capacitance" unit="F"/>
+    <EnumerationType name="EstimateStatus" description="meaning of the flat-length estimate">
+      <Item name="no_estimate_yet" value="1" description="no revolution window has closed yet, or the speed is outside the calibrated speeds: the estimate is -1"/>
+      <Item name="at_most" value="2" description="below the model at the shortest calibrated length: the flat is at most this length (30 mm)"/>
+      <Item name="at_least" value="3" description="above the model at the longest calibrated length: the flat is at least this length (80 mm)"/>
+      <Item name="estimate" value="4" description="a length inside the calibrated range"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialization, steps refused, FMU states (debug logging)"/>
@@ -49,8 +55,9 @@
     <Boolean name="full_load" valueReference="10" causality="parameter" variability="fixed" description="indicator calibration: full (103 kN) or empty (5 kN) car" start="true"/>
     <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)" min="0.0" start="50.8"/>
     <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"/>
-    <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration), clamped to 30 or 80 mm beyond the calibrated range, -1 outside the calibrated speeds"/>
+    <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration); what it means is flat_length_estimate_status (-1: no estimate)"/>
     <Boolean name="flat_alarm" valueReference="14" causality="output" variability="discrete" description="estimate at or above removal_limit_mm"/>
+    <Enumeration name="flat_length_estimate_status" valueReference="16" causality="output" variability="discrete" description="what flat_length_estimate_mm is: no estimate yet, a bound beyond the calibrated lengths, or an estimate" declaredType="EstimateStatus"/>
     <Float64 name="velocity_change_m_s" valueReference="15" causality="output" variability="discrete" description="peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g" declaredType="Velocity"/>
   </ModelVariables>
   <ModelStructure>
@@ -62,6 +69,7 @@
     <Output valueReference="12"/>
     <Output valueReference="13"/>
     <Output valueReference="14"/>
+    <Output valueReference="16"/>
     <Output valueReference="15"/>
     <InitialUnknown valueReference="3"/>
     <InitialUnknown valueReference="4"/>
@@ -71,6 +79,7 @@
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="16"/>
     <InitialUnknown valueReference="15"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -120,6 +120,12 @@ mod abi {
                 fmi3Status_fmi3OK
             );
             assert!(alarm, "60 mm exceeds the AAR 50.8 mm default");
+            let mut status = 0i64;
+            assert_eq!(
+                unsafe { fmi3GetInt64(i, &16, 1, &mut status, 1) },
+                fmi3Status_fmi3OK
+            );
+            assert_eq!(status, 4, "an estimate inside the calibrated range");
             unsafe { fmi3FreeInstance(i) };
         }
     }

@@ -2,10 +2,10 @@
 //! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
 //! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
 //! capacitances, bridge output voltage, stop contact.
-use railfmu::indicator::{Features, Fits, LoadCase, RevolutionMonitor};
+use railfmu::indicator::{Bound, Features, Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::bytes::{Reader, Writer};
-use railfmu_fmi3::{Causality::*, Error, Info, Kind, Result, Slave, Var, Variability::*};
+use railfmu_fmi3::{Causality::*, EnumType, Error, Info, Kind, Result, Slave, Var, Variability::*};
 
 #[allow(clippy::too_many_arguments)] // one argument per column of the variable table
 const fn f64v(
@@ -33,8 +33,20 @@ const fn f64v(
     }
 }
 
+/// What `flat_length_estimate_mm` is.
+pub static ESTIMATE_STATUS: EnumType = EnumType {
+    name: "EstimateStatus",
+    description: "meaning of the flat-length estimate",
+    items: &[
+        ("no_estimate_yet", 1, "no revolution window has closed yet, or the speed is outside the calibrated speeds: the estimate is -1"),
+        ("at_most", 2, "below the model at the shortest calibrated length: the flat is at most this length (30 mm)"),
+        ("at_least", 3, "above the model at the longest calibrated length: the flat is at least this length (80 mm)"),
+        ("estimate", 4, "a length inside the calibrated range"),
+    ],
+};
+
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
-pub static VARIABLES: [Var; 16] = [
+pub static VARIABLES: [Var; 17] = [
     f64v("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
     f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), Some(0.0), "half-bridge bias V_s (eq. 7.11)"),
     f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), None, "axle-box acceleration along the sense axis"),
@@ -48,8 +60,9 @@ pub static VARIABLES: [Var; 16] = [
     Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
     f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
     f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
-    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration), clamped to 30 or 80 mm beyond the calibrated range, -1 outside the calibrated speeds"),
+    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration); what it means is flat_length_estimate_status (-1: no estimate)"),
     Var { name: "flat_alarm", vr: 14, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "estimate at or above removal_limit_mm" },
+    Var { name: "flat_length_estimate_status", vr: 16, causality: Output, variability: Discrete, kind: Kind::Enumeration { ty: &ESTIMATE_STATUS, start: None, min: None, max: None }, description: "what flat_length_estimate_mm is: no estimate yet, a bound beyond the calibrated lengths, or an estimate" },
     f64v("velocity_change_m_s", 15, Output, Discrete, "Velocity", None, None, "peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g"),
 ];
 
@@ -69,6 +82,8 @@ pub struct Mems {
     /// Features of the last closed windows (what `peak_accel_g` and `velocity_change_m_s` report).
     held: Features,
     estimate_mm: f64,
+    /// An [`ESTIMATE_STATUS`] item.
+    status: i64,
     alarm: bool,
     volts_per_g: f64,
 }
@@ -96,15 +111,18 @@ impl Mems {
             LoadCase::Empty
         };
         let feature = load.recommended_feature();
-        let est = self
-            .fits
-            .as_ref()
-            .and_then(|fits| {
-                fits.get(feature, load)
-                    .estimate(f.get(feature), self.speed * 3.6)
-                    .ok()
-            })
-            .map(|e| e.flat_length_mm);
+        let est = self.fits.as_ref().and_then(|fits| {
+            fits.get(feature, load)
+                .estimate(f.get(feature), self.speed * 3.6)
+                .ok()
+        });
+        self.status = match est.as_ref().map(|e| e.bound) {
+            None => 1,
+            Some(Some(Bound::AtMost)) => 2,
+            Some(Some(Bound::AtLeast)) => 3,
+            Some(None) => 4,
+        };
+        let est = est.map(|e| e.flat_length_mm);
         self.estimate_mm = est.unwrap_or(-1.0);
         self.alarm = est.is_some_and(|l| l >= self.limit_mm);
     }
@@ -139,6 +157,7 @@ impl Slave for Mems {
             monitor: RevolutionMonitor::default(),
             held: Features::default(),
             estimate_mm: -1.0,
+            status: 1,
             alarm: false,
             volts_per_g: 0.0,
         }
@@ -177,6 +196,16 @@ impl Slave for Mems {
             }
         }
         Ok(())
+    }
+
+    fn get_i64(&self, vr: u32) -> Result<i64> {
+        match vr {
+            16 => Ok(self.status),
+            _ => Err(Error::UnknownVariable {
+                vr,
+                kind: "integer",
+            }),
+        }
     }
 
     fn get_bool(&self, vr: u32) -> Result<bool> {
@@ -252,6 +281,7 @@ impl Slave for Mems {
             .f64(self.held.peak_accel_g)
             .f64(self.held.velocity_change_m_s)
             .f64(self.estimate_mm)
+            .u64(self.status as u64)
             .bool(self.alarm)
             .bool(self.sensor.is_some());
         if let Some(s) = &self.sensor {
@@ -276,6 +306,10 @@ impl Slave for Mems {
             velocity_change_m_s: r.f64()?,
         };
         self.estimate_mm = r.f64()?;
+        self.status = r.u64()? as i64;
+        if ESTIMATE_STATUS.item(self.status).is_none() {
+            return Err(Error::State(format!("estimate status {}", self.status)));
+        }
         self.alarm = r.bool()?;
         if r.bool()? {
             let (x, v) = (r.f64()?, r.f64()?);
