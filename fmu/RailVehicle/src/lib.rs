@@ -86,4 +86,42 @@ mod tests {
     fn conformance() {
         railfmu_fmi3::conformance::check::<RailVehicle>(&|_| {}, 1e-4);
     }
+
+    /// The reference result: a short default run (the FMU alone, inputs at their start values: the
+    /// rest loads) matches the committed `RailVehicle_ref.csv` (`UPDATE_REF=1` rewrites it).
+    #[test]
+    fn reference_result() {
+        use railfmu_fmi3::Slave;
+        let rows = super::variables::rows();
+        let mut v = <RailVehicle as Slave>::new();
+        v.initialize(0.0).unwrap();
+        let cols = ["z_1L_m", "axlebox_accel_1L_m_s2", "car_bounce_m"];
+        let vrs: Vec<u32> = cols.iter().map(|c| rows.vr(c).unwrap()).collect();
+        let mut csv = format!("time,{}\n", cols.join(","));
+        let h = 1e-4;
+        for s in 0..=100 {
+            let t = s as f64 * h;
+            if s > 0 {
+                v.step(t - h, h).unwrap();
+            }
+            csv += &format!("{t:.4}");
+            for &r in &vrs {
+                csv += &format!(",{:.6e}", v.get_f64(r).unwrap());
+            }
+            csv.push('\n');
+        }
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("RailVehicle_ref.csv");
+        if std::env::var_os("UPDATE_REF").is_some() {
+            std::fs::write(&path, &csv).unwrap();
+        }
+        let committed =
+            std::fs::read_to_string(&path).expect("RailVehicle_ref.csv (UPDATE_REF=1 writes it)");
+        assert_eq!(committed.lines().count(), csv.lines().count());
+        for (a, b) in committed.lines().zip(csv.lines()).skip(1) {
+            for (x, y) in a.split(',').zip(b.split(',')) {
+                let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+                assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-9), "{a}\n{b}");
+            }
+        }
+    }
 }
