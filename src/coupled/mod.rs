@@ -6,5 +6,6 @@ pub mod cosim;
 pub mod flat;
 pub mod model;
 pub mod pad_basis;
+pub mod residual;
 pub mod simulate;
 pub mod statics;

@@ -71,7 +71,11 @@ impl<'a> Problem<'a> {
         for m in 0..k {
             weighted.row_mut(m).scale_mut(scale / a_eff[m]);
         }
-        let g = shapes.transpose() * &weighted;
+        let mut g = shapes.transpose() * &weighted;
+        // The static correction of the truncated modes: a compliance under every wheel and pad.
+        for a in 0..np {
+            g[(a, a)] += model.residual_compliance_m_n();
+        }
         let mut slopes = DMatrix::zeros(k, 4);
         for w in 0..4 {
             let th = PI * pts[n + w] / tp.length_m;
@@ -104,6 +108,16 @@ impl<'a> Problem<'a> {
         NDOF + 4 * self.n + NWHEELS
     }
 
+    /// Static pad force at compression `z_m` (N), or its tangent at rest (`linear`).
+    fn pad_law(&self, z_m: f64, linear: bool) -> f64 {
+        let (pad, _) = self.model.supports();
+        if linear {
+            pad.stiffness(0.0) * z_m
+        } else {
+            pad.elastic_force(z_m)
+        }
+    }
+
     /// Rail point forces of `rail` (pads then wheelsets, downwards positive) from the unknowns.
     fn rail_forces(&self, u: &[f64], rail: usize) -> Vec<f64> {
         let n = self.n;
@@ -119,18 +133,12 @@ impl<'a> Problem<'a> {
     fn residual(&self, u: &[f64], linear: bool, r: &mut [f64]) {
         let m = self.model;
         let n = self.n;
-        let (pad, ballast) = m.supports();
+        let (_, ballast) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let c_h = m.cfg.hertz_n_m15;
         let p0 = m.cfg.static_wheel_load_n;
-        let pad_f = |z: f64| {
-            if linear {
-                pad.stiffness(0.0) * z
-            } else {
-                pad.elastic_force(z)
-            }
-        };
+        let pad_f = |z: f64| self.pad_law(z, linear);
         let bal_f = |z: f64| {
             if linear {
                 ballast.stiffness(0.0) * z
@@ -194,7 +202,7 @@ impl<'a> Problem<'a> {
         let m = self.model;
         let n = self.n;
         let len = self.len();
-        let (pad, ballast) = m.supports();
+        let (_, ballast) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let c_h = m.cfg.hertz_n_m15;
@@ -204,9 +212,9 @@ impl<'a> Problem<'a> {
         };
         let pad_k = |z: f64| {
             if linear {
-                pad.stiffness(0.0)
+                self.pad_law(1.0, true)
             } else {
-                slope(&|z| pad.elastic_force(z), z)
+                slope(&|z| self.pad_law(z, false), z)
             }
         };
         let bal_k = |z: f64| {
@@ -351,12 +359,11 @@ impl<'a> Problem<'a> {
         let m = self.model;
         let n = self.n;
         let v = m.cfg.speed_m_s;
-        let (pad, _) = m.supports();
         let ls = m.cfg.track.half_pad_gauge_m;
         let lp = m.cfg.vehicle.half_primary_gauge_m;
         let slope = |z: f64| {
             let h = 1e-7 * z.abs().max(1e-5);
-            (pad.elastic_force(z + h) - pad.elastic_force(z - h)) / (2.0 * h)
+            (self.pad_law(z + h, false) - self.pad_law(z - h, false)) / (2.0 * h)
         };
         let pc = &u[NDOF + 4 * n..];
         let mut drdt = vec![0.0; self.len()];
@@ -632,8 +639,9 @@ pub fn initial_state(model: &mut Model) -> Result<InitialState> {
 pub struct TrackStatic {
     /// Full state (the vehicle block zero): track positions and quasi-static velocities.
     pub initial: InitialState,
-    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it plus the
-    /// Hertz overlap of its load (eq. 3.47 inverted).
+    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it (with the
+    /// residual compliance of the truncated modes, if used) plus the Hertz overlap of its load (eq. 3.47
+    /// inverted).
     pub z_m: [f64; NWHEELS],
     /// Its quasi-static rate while rolling (m/s): the rate of the rail deflection under the moving
     /// wheel.
@@ -669,7 +677,10 @@ pub fn track_initial_state(model: &mut Model, loads_n: [f64; NWHEELS]) -> Result
                 .map(|(a, b)| a * b)
                 .sum()
         };
-        z_m[i] = dot(&shape[0], &x) + hertz_overlap(model.cfg.hertz_n_m15, loads_n[i]);
+        // Modal deflection, the truncated modes' residual compliance and the Hertz overlap, in series.
+        z_m[i] = dot(&shape[0], &x)
+            + model.residual_compliance_m_n() * loads_n[i]
+            + hertz_overlap(model.cfg.hertz_n_m15, loads_n[i]);
         let slope = (dot(&shape[1], &x) - dot(&shape[2], &x)) / (2.0 * d);
         zdot_m_s[i] = dot(&shape[0], &v) + model.cfg.speed_m_s * slope;
     }

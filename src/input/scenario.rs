@@ -6,7 +6,7 @@
 //! pad = "nonlinear"                   # "linear" | "nonlinear"
 //! ballast = "nonlinear"
 //! force_law = "tangent"               # "tangent" | "secant"
-//! settings = "thesis"                 # "thesis" | "converged"
+//! settings = "converged"              # default: the recommended model; "thesis" for the thesis' procedure
 //! speed_kmh = 117
 //! static_wheel_load_kn = 82
 //! [[flat]]
@@ -26,27 +26,85 @@ use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{wheel_index, VehicleParams};
 use serde::{Deserialize, Serialize};
 
-/// Numerical settings: reproduce the thesis, or the finest configuration we recommend.
+/// Numerical settings: the recommended (converged) model, or the thesis' procedure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Settings {
-    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2).
-    #[default]
+    /// 100 modes per field, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2), the printed
+    /// rail shear modulus: reproduces the thesis' procedure; asked for with `settings = "thesis"`.
     Thesis,
-    /// 1600 deflection modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s: doubling the modes
-    /// again changes the impact factor by < 1 % (validation/convergence-*.md).
+    /// The recommended model (the default): steel's rail shear modulus (erratum T11), 400 deflection
+    /// modes per rail with the static correction of the rest ([`crate::coupled::residual`]), rotation
+    /// condensed above 10 kHz, dt = 3e-5 s: within 1 % of the K → ∞, dt → 0 values
+    /// (validation/convergence-*.md, `validation/tests/converged_reference.rs`).
+    #[default]
     Converged,
 }
 
+/// What a [`Settings`] face fixes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Numerics {
+    pub modes: usize,
+    pub dt_s: f64,
+    pub rotary_cutoff_hz: Option<f64>,
+    /// Static correction of the truncated modes ([`crate::coupled::residual`]).
+    pub residual_flexibility: bool,
+    /// Rail shear modulus replacing the preset's, unless the scenario sets one (Pa).
+    pub rail_shear_modulus_pa: Option<f64>,
+}
+
+impl Numerics {
+    /// The track these numerics run on: `track` with the settings' rail shear modulus, unless the user
+    /// set one explicitly (`explicit_g`).
+    pub fn track(&self, mut track: TrackParams, explicit_g: bool) -> TrackParams {
+        if let (Some(g), false) = (self.rail_shear_modulus_pa, explicit_g) {
+            track.rail_shear_modulus_pa = g;
+        }
+        track
+    }
+}
+
+/// Shear modulus of rail steel (Pa): the value the thesis' 8.1e9 was meant to be (erratum T11).
+pub const STEEL_SHEAR_MODULUS_PA: f64 = 8.1e10;
+
 impl Settings {
-    /// (modes, dt_s, rotary cut-off Hz).
-    pub fn numerics(self) -> (usize, f64, Option<f64>) {
+    pub fn numerics(self) -> Numerics {
         match self {
-            Settings::Thesis => (100, 4.615e-5, None),
-            Settings::Converged => (1600, 2e-5, Some(5_000.0)),
+            Settings::Thesis => Numerics {
+                modes: 100,
+                dt_s: 4.615e-5,
+                rotary_cutoff_hz: None,
+                residual_flexibility: false,
+                rail_shear_modulus_pa: None,
+            },
+            Settings::Converged => Numerics {
+                modes: 400,
+                dt_s: 3e-5,
+                rotary_cutoff_hz: Some(10_000.0),
+                residual_flexibility: true,
+                rail_shear_modulus_pa: Some(STEEL_SHEAR_MODULUS_PA),
+            },
+        }
+    }
+
+    /// Default distance the reference wheel runs from the static equilibrium to the phase-0 strike
+    /// (m) at `speed_m_s`. Thesis settings keep the 1 m of their validation snapshots (the start
+    /// transient of the contact force is still ~1.5 % there at 117 km/h); the recommended model runs
+    /// [`CONVERGED_LEAD_IN_S`], long enough that doubling it changes the impact factor and peak wheel
+    /// acceleration of every built-in case by < 0.5 % (validation/convergence-lead-in.md).
+    pub fn lead_in_m(self, speed_m_s: f64) -> f64 {
+        match self {
+            Settings::Thesis => 1.0,
+            Settings::Converged => CONVERGED_LEAD_IN_S * speed_m_s,
         }
     }
 }
+
+/// Default lead-in of the recommended model in time (s): see [`Settings::lead_in_m`]. The start
+/// transient from the static equilibrium decays in time (the contact force's deviation from the
+/// steady sleeper-passing response halves about every 20 ms, from ~6 % at the start to ~0.2 % at
+/// 0.12 s), so the lead-in scales with the speed. 0.1 s left one case at 0.51 % (N11).
+pub const CONVERGED_LEAD_IN_S: f64 = 0.12;
 
 /// A preset name, or a table with an optional `preset` key and field overrides.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -94,16 +152,19 @@ pub struct Scenario {
     pub dt_s: Option<f64>,
     pub modes: Option<usize>,
     pub rotary_cutoff_hz: Option<f64>,
+    /// Static correction of the truncated rail modes; default: the settings'.
+    pub residual_flexibility: Option<bool>,
     #[serde(default)]
     pub contact_input: ContactInput,
-    /// Distance the reference wheel runs before the phase-0 strike (m).
-    #[serde(default = "default_lead_in")]
-    pub lead_in_m: f64,
+    /// Distance the reference wheel runs before the phase-0 strike (m); default [`Settings::lead_in_m`].
+    pub lead_in_m: Option<f64>,
     /// Rail position of the reference wheel at the phase-0 strike (m).
     #[serde(default = "default_impact")]
     pub impact_position_m: f64,
-    /// Simulated time (s); default: lead-in plus 1.2 wheel revolutions.
+    /// Simulated time (s); default: lead-in plus `after_strike_s`, or plus 1.2 wheel revolutions.
     pub duration_s: Option<f64>,
+    /// Simulated time after the phase-0 strike (s), whatever the lead-in; exclusive with `duration_s`.
+    pub after_strike_s: Option<f64>,
     /// Sleepers (1-based) whose pad and ballast forces are recorded.
     #[serde(default = "default_obs")]
     pub observe_sleepers: Vec<usize>,
@@ -126,9 +187,6 @@ fn nonlinear() -> Law {
 }
 fn tangent() -> ForceLaw {
     ForceLaw::Tangent
-}
-fn default_lead_in() -> f64 {
-    1.0
 }
 fn default_impact() -> f64 {
     30.0
@@ -220,10 +278,12 @@ impl Scenario {
             dt_s: None,
             modes: None,
             rotary_cutoff_hz: None,
+            residual_flexibility: None,
             contact_input: ContactInput::default(),
-            lead_in_m: default_lead_in(),
+            lead_in_m: None,
             impact_position_m: default_impact(),
             duration_s: None,
+            after_strike_s: None,
             observe_sleepers: default_obs(),
             observe_x_m: None,
             record_every: one(),
@@ -251,22 +311,27 @@ impl Scenario {
     /// Validates and converts to SI: the model configuration and the run options.
     pub fn build(&self) -> Result<(ModelConfig, RunOptions), InputError> {
         let vehicle = with_overrides(&self.vehicle, "vehicle", VehicleParams::preset, "freight")?;
-        let track = with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?;
+        let numerics = self.settings.numerics();
+        let explicit_g =
+            matches!(&self.track, PresetOr::Table(t) if t.contains_key("rail_shear_modulus_pa"));
+        let track = numerics.track(
+            with_overrides(&self.track, "track", TrackParams::preset, "thesis-4.3")?,
+            explicit_g,
+        );
         let speed_m_s = kmh_to_m_s(positive("speed_kmh", self.speed_kmh)?);
         let static_wheel_load_n =
             kn_to_n(positive("static_wheel_load_kn", self.static_wheel_load_kn)?);
-        let (modes0, dt0, cut0) = self.settings.numerics();
-        let modes = self.modes.unwrap_or(modes0);
+        let modes = self.modes.unwrap_or(numerics.modes);
         if modes == 0 {
             return Err(InputError::NotPositive {
                 field: "modes".into(),
                 value: 0.0,
             });
         }
-        let dt_s = positive("dt_s", self.dt_s.unwrap_or(dt0))?;
+        let dt_s = positive("dt_s", self.dt_s.unwrap_or(numerics.dt_s))?;
         let rotary_cutoff_hz = match self.rotary_cutoff_hz {
             Some(c) => Some(positive("rotary_cutoff_hz", c)?),
-            None => cut0,
+            None => numerics.rotary_cutoff_hz,
         };
         let r = vehicle.wheel_radius_m;
         let mut flats = Vec::with_capacity(self.flats.len());
@@ -288,11 +353,21 @@ impl Scenario {
             flats.push(flat);
         }
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);
-        let lead_in_m = positive("lead_in_m", self.lead_in_m)?;
+        let lead_in_m = positive(
+            "lead_in_m",
+            self.lead_in_m.unwrap_or(self.settings.lead_in_m(speed_m_s)),
+        )?;
         let impact_position_m = positive("impact_position_m", self.impact_position_m)?;
-        let duration_s = match self.duration_s {
-            Some(d) => positive("duration_s", d)?,
-            None => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
+        let duration_s = match (self.duration_s, self.after_strike_s) {
+            (Some(_), Some(_)) => {
+                return Err(InputError::Invalid {
+                    field: "after_strike_s".into(),
+                    reason: "give either duration_s or after_strike_s".into(),
+                })
+            }
+            (Some(d), None) => positive("duration_s", d)?,
+            (None, Some(a)) => lead_in_m / speed_m_s + positive("after_strike_s", a)?,
+            (None, None) => (lead_in_m + 1.2 * 2.0 * std::f64::consts::PI * r) / speed_m_s,
         };
         let strike_s = lead_in_m / speed_m_s;
         if !flats.is_empty() && duration_s <= strike_s {
@@ -320,6 +395,9 @@ impl Scenario {
             force_law: self.force_law,
             modes,
             rotary_cutoff_hz,
+            residual_flexibility: self
+                .residual_flexibility
+                .unwrap_or(numerics.residual_flexibility),
             hertz_n_m15: crate::coupled::contact::HERTZ_CONSTANT_N_M15,
             speed_m_s,
             static_wheel_load_n,
@@ -366,9 +444,30 @@ mod tests {
         )
         .unwrap();
         let (cfg, opts) = s.build().unwrap();
-        assert_eq!(cfg.modes, 100);
-        assert!((opts.dt_s - 4.615e-5).abs() < 1e-18);
+        let (modes, dt_s, _) = Settings::Converged.numerics();
+        assert_eq!(
+            s.settings,
+            Settings::Converged,
+            "no settings key: the recommended model"
+        );
+        assert_eq!((cfg.modes, opts.dt_s), (modes, dt_s));
+        assert_eq!(cfg.lead_in_m, CONVERGED_LEAD_IN_S * cfg.speed_m_s);
         assert!((cfg.flats[0].depth_m - 2.15e-3).abs() < 1e-15);
+        let t = Scenario::from_toml(&format!("{BASE}settings = \"thesis\"\n"), "t").unwrap();
+        let (cfg, opts) = t.build().unwrap();
+        assert_eq!((cfg.modes, opts.dt_s, cfg.lead_in_m), (100, 4.615e-5, 1.0));
+    }
+
+    #[test]
+    fn after_strike_window_follows_the_lead_in() {
+        let s = Scenario::from_toml(
+            &format!("{BASE}lead_in_m = 6.5\nafter_strike_s = 0.05\n"),
+            "t",
+        )
+        .unwrap();
+        let (cfg, opts) = s.build().unwrap();
+        assert!((opts.duration_s - (6.5 / cfg.speed_m_s + 0.05)).abs() < 1e-15);
+        assert!(err("duration_s = 0.1\nafter_strike_s = 0.05\n").contains("after_strike_s"));
     }
 
     #[test]
@@ -383,6 +482,26 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(neg.contains("speed_kmh"), "{neg}");
+    }
+
+    /// The converged face uses steel's G unless the scenario sets one; the thesis face keeps the print.
+    #[test]
+    fn converged_settings_use_steel_shear_modulus_unless_set() {
+        let g = |extra: &str| {
+            Scenario::from_toml(&format!("{BASE}{extra}"), "t")
+                .unwrap()
+                .build()
+                .unwrap()
+                .0
+                .track
+                .rail_shear_modulus_pa
+        };
+        assert_eq!(g(""), 8.1e9);
+        assert_eq!(g("settings = \"converged\"\n"), STEEL_SHEAR_MODULUS_PA);
+        let table = "speed_kmh = 117\nstatic_wheel_load_kn = 82\nsettings = \"converged\"\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e9\n";
+        let (cfg, _) = Scenario::from_toml(table, "t").unwrap().build().unwrap();
+        assert_eq!(cfg.track.rail_shear_modulus_pa, 8.1e9);
+        assert!(cfg.residual_flexibility);
     }
 
     #[test]

@@ -7,10 +7,18 @@ use railfmu::coupled::simulate::run;
 use railfmu::error::{non_negative, positive, InputError, Result};
 use railfmu::input::scenario::PresetOr;
 use rayon::prelude::*;
+use std::path::{Path, PathBuf};
 use validation::cases;
 
 #[derive(Args)]
 pub struct Convergence {
+    /// Regenerate the committed tables validation/convergence-*.md into DIR (brute force to 3200
+    /// modes and the lead-in table: minutes); without it, the ad-hoc grid below is printed.
+    #[arg(long, value_name = "DIR")]
+    write: Option<PathBuf>,
+    /// With --write: `all`, `modes` (the brute-force studies) or `lead-in`.
+    #[arg(long, default_value = "all")]
+    part: String,
     /// A built-in simulation case (`railfmu validate` lists them; `railfmu scenario CASE` prints one).
     #[arg(long, default_value = "sun-dhanasekar/nonlinear")]
     case: String,
@@ -39,6 +47,9 @@ pub struct Convergence {
 }
 
 pub fn run_study(c: &Convergence) -> Outcome {
+    if let Some(dir) = &c.write {
+        return write_tables(dir, &c.part);
+    }
     let base = cases::simulation_scenario(&c.case)?;
     if let Some(&m) = c.modes.iter().find(|&&m| m == 0) {
         return Err(InputError::NotPositive {
@@ -110,4 +121,37 @@ pub fn run_study(c: &Convergence) -> Outcome {
         }
     }
     Ok(Done::failures(failed, rows.len(), "runs"))
+}
+
+/// Regenerates the committed convergence tables in `dir`; a table whose criterion fails still gets
+/// written, and the command exits non-zero.
+fn write_tables(dir: &Path, part: &str) -> Outcome {
+    use validation::convergence::{write_lead_in, write_study, LEAD_IN_FILE, STUDIES};
+    let (modes, lead_in) = match part {
+        "all" => (true, true),
+        "modes" => (true, false),
+        "lead-in" => (false, true),
+        _ => {
+            return Err(InputError::Invalid {
+                field: "--part".into(),
+                reason: format!("`{part}`: use all, modes or lead-in"),
+            }
+            .into())
+        }
+    };
+    super::create_dir(dir)?;
+    let (mut failed, mut total) = (0, 0);
+    if lead_in {
+        total += 1;
+        failed += usize::from(!write_lead_in(dir)?);
+        eprintln!("wrote {}", dir.join(LEAD_IN_FILE).display());
+    }
+    if modes {
+        for s in &STUDIES {
+            total += 1;
+            failed += usize::from(!write_study(dir, s)?);
+            eprintln!("wrote {}", dir.join(s.file).display());
+        }
+    }
+    Ok(Done::failures(failed, total, "convergence criteria"))
 }

@@ -206,7 +206,12 @@ impl Track {
     }
 
     fn config(&self) -> Result<(ModelConfig, f64)> {
-        let (modes0, dt0, cut0) = self.settings.numerics();
+        let numerics = self.settings.numerics();
+        let (modes0, dt0, cut0) = (numerics.modes, numerics.dt_s, numerics.rotary_cutoff_hz);
+        let g_row = TrackParams::TABLE
+            .iter()
+            .position(|p| p.name == "rail_shear_modulus_pa")
+            .expect("the track table has G");
         let modes = if self.modes > 0 {
             self.modes as usize
         } else {
@@ -220,12 +225,13 @@ impl Track {
         let vehicle = VehicleParams::freight(); // not used by the track unit
         let cfg = ModelConfig {
             vehicle,
-            track: self.params(),
+            track: numerics.track(self.params(), self.overrides[g_row].is_some()),
             pad: self.pad,
             ballast: self.ballast,
             force_law: self.force_law,
             modes,
             rotary_cutoff_hz: cut0,
+            residual_flexibility: numerics.residual_flexibility,
             hertz_n_m15: self.hertz_n_m15,
             speed_m_s: self.speed_m_s,
             static_wheel_load_n: 1e5,
@@ -456,6 +462,9 @@ impl Track {
 impl Track {
     /// The state beyond the variables: whether built and started, the state vector, the outputs.
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
+        // Which track values were set (the variables carry the effective values).
+        let set: Vec<bool> = self.overrides.iter().map(Option::is_some).collect();
+        w.bools(&set);
         w.bool(self.model.is_some())
             .bool(self.started)
             .f64s(&self.y);
@@ -471,6 +480,12 @@ impl Track {
     /// Restores [`Track::save_state`] after the variables were set: rebuilds the model and its static
     /// state from the parameters, then takes the saved state vector.
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
+        let set: [bool; NTRACK] = r.bool_array()?;
+        for (o, s) in self.overrides.iter_mut().zip(set) {
+            if !s {
+                *o = None;
+            }
+        }
         let built = r.bool()?;
         let started = r.bool()?;
         let y = r.f64s()?;

@@ -169,7 +169,12 @@ impl Vehicle {
                 (p.set)(&mut track, v);
             }
         }
-        let (modes0, dt0, cut0) = self.settings.numerics();
+        let numerics = self.settings.numerics();
+        let (modes0, dt0, cut0) = (numerics.modes, numerics.dt_s, numerics.rotary_cutoff_hz);
+        let g_row = TrackParams::TABLE
+            .iter()
+            .position(|p| p.name == "rail_shear_modulus_pa")
+            .expect("the track table has G");
         let r = vehicle.wheel_radius_m;
         let mut flats = Vec::new();
         for (k, f) in self.flats.iter().enumerate().filter(|(_, f)| f.wheel > 0) {
@@ -187,7 +192,7 @@ impl Vehicle {
         }
         let cfg = ModelConfig {
             vehicle,
-            track,
+            track: numerics.track(track, self.track_overrides[g_row].is_some()),
             pad: self.pad,
             ballast: self.ballast,
             force_law: self.force_law,
@@ -197,6 +202,7 @@ impl Vehicle {
                 modes0
             },
             rotary_cutoff_hz: cut0,
+            residual_flexibility: numerics.residual_flexibility,
             hertz_n_m15: self.hertz_n_m15,
             speed_m_s: self.speed_m_s,
             static_wheel_load_n: self.static_wheel_load_n,
@@ -294,6 +300,14 @@ impl Vehicle {
     }
 
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
+        // Which table values were set (the variables carry the effective values).
+        let set: Vec<bool> = self
+            .vehicle_overrides
+            .iter()
+            .chain(&self.track_overrides)
+            .map(Option::is_some)
+            .collect();
+        w.bools(&set);
         w.bool(self.model.is_some()).f64s(&self.y);
         for a in [
             &self.x_m,
@@ -307,6 +321,17 @@ impl Vehicle {
     }
 
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
+        let set: [bool; NVEHICLE + NTRACK] = r.bool_array()?;
+        for (o, s) in self
+            .vehicle_overrides
+            .iter_mut()
+            .chain(self.track_overrides.iter_mut())
+            .zip(set)
+        {
+            if !s {
+                *o = None;
+            }
+        }
         let built = r.bool()?;
         let y = r.f64s()?;
         let outs: [[f64; NWHEELS]; 5] = [

@@ -236,7 +236,7 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
 #[test]
 fn interface_mobility_through_the_fmus_at_1e_4() {
     let h = 1e-4;
-    let thesis_dt = Settings::Thesis.numerics().1;
+    let thesis_dt = Settings::Thesis.numerics().dt_s;
     for (name, p, stop) in [("Sun-Dhanasekar", &SD, 0.06), ("sec. 4.3", &SEC_4_3, 0.09)] {
         let dt = h / (h / thesis_dt - 1e-9).ceil();
         let (m_if, _, m_wall) = monolithic(p, dt, stop);
