@@ -639,8 +639,9 @@ pub fn initial_state(model: &mut Model) -> Result<InitialState> {
 pub struct TrackStatic {
     /// Full state (the vehicle block zero): track positions and quasi-static velocities.
     pub initial: InitialState,
-    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it plus the
-    /// Hertz overlap of its load (eq. 3.47 inverted).
+    /// Contact-point displacement each wheel must have at rest (m): rail deflection under it (with the
+    /// residual compliance of the truncated modes, if used) plus the Hertz overlap of its load (eq. 3.47
+    /// inverted).
     pub z_m: [f64; NWHEELS],
     /// Its quasi-static rate while rolling (m/s): the rate of the rail deflection under the moving
     /// wheel.

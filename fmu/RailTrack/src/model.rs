@@ -462,6 +462,9 @@ impl Track {
 impl Track {
     /// The state beyond the variables: whether built and started, the state vector, the outputs.
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
+        // Which track values were set (the variables carry the effective values).
+        let set: Vec<bool> = self.overrides.iter().map(Option::is_some).collect();
+        w.bools(&set);
         w.bool(self.model.is_some())
             .bool(self.started)
             .f64s(&self.y);
@@ -477,6 +480,12 @@ impl Track {
     /// Restores [`Track::save_state`] after the variables were set: rebuilds the model and its static
     /// state from the parameters, then takes the saved state vector.
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
+        let set: [bool; NTRACK] = r.bool_array()?;
+        for (o, s) in self.overrides.iter_mut().zip(set) {
+            if !s {
+                *o = None;
+            }
+        }
         let built = r.bool()?;
         let started = r.bool()?;
         let y = r.f64s()?;

@@ -300,6 +300,14 @@ impl Vehicle {
     }
 
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
+        // Which table values were set (the variables carry the effective values).
+        let set: Vec<bool> = self
+            .vehicle_overrides
+            .iter()
+            .chain(&self.track_overrides)
+            .map(Option::is_some)
+            .collect();
+        w.bools(&set);
         w.bool(self.model.is_some()).f64s(&self.y);
         for a in [
             &self.x_m,
@@ -313,6 +321,17 @@ impl Vehicle {
     }
 
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
+        let set: [bool; NVEHICLE + NTRACK] = r.bool_array()?;
+        for (o, s) in self
+            .vehicle_overrides
+            .iter_mut()
+            .chain(self.track_overrides.iter_mut())
+            .zip(set)
+        {
+            if !s {
+                *o = None;
+            }
+        }
         let built = r.bool()?;
         let y = r.f64s()?;
         let outs: [[f64; NWHEELS]; 5] = [
