@@ -58,7 +58,6 @@ fn lead_in_criterion_is_met() {
 
 /// The acceptance criterion of issue 14 item 3 on the committed tables (current by the tests above).
 #[test]
-#[ignore = "fails until issue 14 item 4 lands: the pre-issue Settings::Converged (1600 modes) is 1.1 % / 1.5 % above the K → ∞ peak wheel acceleration of Sun–Dhanasekar linear / nonlinear"]
 fn recommended_model_is_within_the_tolerance_of_the_extrapolated_value() {
     for s in &STUDIES {
         assert_eq!(

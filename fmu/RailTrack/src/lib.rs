@@ -8,7 +8,7 @@ pub mod variables;
 
 use model::Track;
 use railfmu_fmi3::bytes::{Reader, Writer};
-use railfmu_fmi3::{Info, Result, Slave, Var};
+use railfmu_fmi3::{Error, Info, Result, Slave, Value, Var};
 
 /// The FMU: the model behind the variable table.
 #[derive(Clone)]
@@ -48,6 +48,26 @@ impl Slave for RailTrack {
     }
     fn set_bool(&mut self, vr: u32, v: bool) -> Result<()> {
         variables::rows().set_bool(&mut self.0, vr, v)
+    }
+    fn check(&self, var: &Var, value: Value) -> Result<()> {
+        let Value::Float64(v) = value else {
+            return Ok(());
+        };
+        if var.name.starts_with("mobility_") && !var.name.starts_with("mobility_cross_") && v < 0.0
+        {
+            return Err(Error::invalid(
+                var.name,
+                format!("{v} 1/kg: a self-mobility W_ii = B_i M^-1 B_i^T cannot be negative"),
+            ));
+        }
+        if let Some(i) = var
+            .name
+            .strip_prefix("x_")
+            .and_then(|w| railfmu::vehicle::wheel_index(w.trim_end_matches("_m")).ok())
+        {
+            self.0.check_position(i, v)?;
+        }
+        Ok(())
     }
     fn outputs_in_initialization(&mut self, _start: f64) -> Result<()> {
         self.0.outputs_in_initialization()

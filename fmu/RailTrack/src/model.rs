@@ -190,6 +190,23 @@ impl Track {
         Ok(x)
     }
 
+    /// After the first doStep the track moves each wheel at `speed_m_s` itself: a set position may
+    /// only confirm it (within 1 mm), never make the wheel jump along the rail.
+    pub fn check_position(&self, wheel: usize, x_m: f64) -> Result<()> {
+        let own = self.wheels[wheel].x_m;
+        if self.started && (x_m - own).abs() > 1e-3 {
+            return Err(Error::invalid(
+                "x",
+                format!(
+                    "x_{}_m = {x_m} m after the first doStep jumps {:+.4} m from the wheel's position {own} m (the track moves each wheel at speed_m_s itself; send x0 + v t or nothing)",
+                    WHEEL_NAMES[wheel],
+                    x_m - own
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Refuses an active wheel outside the rail at `x0 + v·dt` (m).
     fn check_on_rail(&self, len_m: f64, dt_s: f64) -> Result<()> {
         for (i, w) in self.wheels.iter().enumerate().filter(|(_, w)| w.active) {

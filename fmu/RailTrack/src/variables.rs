@@ -292,7 +292,7 @@ fn build() -> Rows<Track> {
             format!("x_{w}_m"),
             "Length",
             dw.x_m,
-            "wheel position on the rail; accepted until the first doStep (the initial state follows it)",
+            "wheel position on the rail; until the first doStep it places the wheel (the initial state follows it), after it the track moves the wheel at speed_m_s itself and a set x must agree within 1 mm",
             i,
             |m, i| m.wheels[i].x_m,
             |m, i, v| {
