@@ -173,9 +173,7 @@ fn validate_lists_every_case_as_json() {
         .unwrap();
     let table = String::from_utf8_lossy(&both.stdout);
     assert!(
-        both.status.success()
-            && table.contains("ours (thesis settings)")
-            && table.contains("ours (recommended)"),
+        both.status.success() && table.contains("thesis settings / with the recommended model"),
         "validate prints both faces: {table}"
     );
     let bad = bin().args(["validate", "--case", "nope"]).output().unwrap();
@@ -354,17 +352,17 @@ fn mems_respond_reads_its_header() {
 
 #[test]
 fn a_run_that_ends_before_the_strike_is_refused() {
-    // The strike is at 1 m / 117 km/h = 30.8 ms: a 20 ms run would report an impact factor of 1.
+    // The strike is 0.12 s of travel after the start: a 20 ms run would report an impact factor of 1.
     let p = scenario(
         "early.toml",
         &format!(
             "{}[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n",
-            BASE.replace("duration_s = 0.04", "duration_s = 0.02")
+            BASE.replace("after_strike_s = 0.01", "duration_s = 0.02")
         ),
     );
     refused(
         &["simulate", p.to_str().unwrap()],
-        "ends before the first strike at 0.0308 s",
+        "ends before the first strike at 0.1200 s",
     );
 }
 
@@ -385,8 +383,8 @@ fn sweeps_refuse_empty_axes_and_exit_non_zero_on_failed_runs() {
     let (out, _) = sweep("negative.toml", "speeds_kmh = [-10, 100]\n");
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("speed_kmh = -10"));
-    // At 400 km/h the car leaves the 60 m track within 0.3 s: one run fails, the CSV keeps both rows.
-    let (out, dir) = sweep("offtrack.toml", "speeds_kmh = [100, 400]\n");
+    // At 500 km/h the car leaves the 60 m track within 0.3 s: one run fails, the CSV keeps both rows.
+    let (out, dir) = sweep("offtrack.toml", "speeds_kmh = [100, 500]\n");
     assert!(!out.status.success(), "a failed run must fail the sweep");
     assert!(String::from_utf8_lossy(&out.stderr).contains("1 of 2 runs failed"));
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
@@ -453,7 +451,12 @@ fn example_scenarios_are_the_built_in_cases_and_run() {
         .into_iter()
         .filter(|c| c.scenario().is_some())
         .collect();
-    assert_eq!(cases.len(), 8);
+    let files = std::fs::read_dir(examples()).unwrap().count();
+    assert_eq!(
+        files,
+        cases.len() + 1,
+        "one file per simulation case, and sweep.toml"
+    );
     for case in &cases {
         let path = examples().join(format!("{}.toml", case.name.replace('/', "-")));
         let file = railfmu::input::scenario::Scenario::load(&path)

@@ -97,7 +97,16 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
         kept: Vec::new(),
         bar: super::progress(0, "rows"),
     };
-    let summary = run_recording(&mut model, &opts, &mut rec)?;
+    let summary = match run_recording(&mut model, &opts, &mut rec) {
+        Ok(s) => s,
+        Err(e) => {
+            // A refused or failed run leaves no partial time series behind.
+            rec.bar.finish_and_clear();
+            drop(rec);
+            let _ = std::fs::remove_file(&csv_path);
+            return Err(e);
+        }
+    };
     rec.bar.finish_and_clear();
     rec.out.flush().map_err(|e| rec.err(e))?;
     let json = serde_json::to_string_pretty(&summary).expect("summary serialises");

@@ -179,7 +179,7 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
     );
     out += &format!(
         "  {:<QUANTITY$} {:<6} {:>9} {:>9} {:>9} {:>7} {:>4} {}\n",
-        "quantity", "unit", "value", "thesis", "converged", "Δ%", "±%", "status"
+        "quantity", "unit", "value", "thesis", "recomm.", "Δ%", "±%", "status"
     );
     out += "  (ours at thesis settings / with the recommended model; Δ% of ours at thesis settings; » notes)\n";
     let mut i = 0;
