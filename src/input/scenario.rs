@@ -498,7 +498,11 @@ mod tests {
                 .rail_shear_modulus_pa
         };
         assert_eq!(g("settings = \"thesis\"\n"), 8.1e9);
-        assert_eq!(g(""), STEEL_SHEAR_MODULUS_PA, "the default is the recommended model");
+        assert_eq!(
+            g(""),
+            STEEL_SHEAR_MODULUS_PA,
+            "the default is the recommended model"
+        );
         assert_eq!(g("settings = \"converged\"\n"), STEEL_SHEAR_MODULUS_PA);
         let table = "speed_kmh = 117\nstatic_wheel_load_kn = 82\nsettings = \"converged\"\n[track]\npreset = \"thesis-4.1\"\nrail_shear_modulus_pa = 8.1e9\n";
         let (cfg, _) = Scenario::from_toml(table, "t").unwrap().build().unwrap();
