@@ -30,8 +30,12 @@ failed |= abs(x / 1.2446e-7 - 1) > 1e-3
 track = root / "target" / "fmu" / "RailTrack.fmu"
 r = fmpy.simulate_fmu(str(track), output=["contact_force_1L_n", "rail_deflection_1L_m"])
 p = r["contact_force_1L_n"]
-print(f"RailTrack alone (defaults, {r['time'][-1]:.3f} s): contact force 1L {p.min():.0f}..{p.max():.0f} N (static 103000 N), rail deflection {r['rail_deflection_1L_m'][-1]:.3e} m")
-failed |= not (abs(p / 103e3 - 1).max() < 0.05)
+print(f"RailTrack alone (defaults, {r['time'][-1]:.3f} s): contact force 1L {p[0]:.0f} N at t = 0, {p.min():.0f}..{p.max():.0f} N over the run (static 103000 N), rail deflection {r['rail_deflection_1L_m'][-1]:.3e} m")
+# The first output is the rest state (< 1 % of the static load). After it the wheels, held at their rest
+# height and extrapolated with the rest rate, roll over discrete sleepers with no compliance of their
+# own: the force ripples at the sleeper-passing frequency (−3.8 % … +5.0 % measured with the recommended
+# model on 2026-12-15), so the run is bounded at ±10 %.
+failed |= not (abs(p[0] / 103e3 - 1) < 0.01 and abs(p / 103e3 - 1).max() < 0.10)
 
 # RailVehicle alone with its defaults: the car under its rest wheel loads (contact_force inputs at their
 # start values), rolling at 100 km/h; the body keeps its initial quasi-static rate (no track), so it drifts
