@@ -212,10 +212,16 @@ impl Track {
         for (i, w) in self.wheels.iter().enumerate().filter(|(_, w)| w.active) {
             for x in [w.x_m, w.x_m + self.speed_m_s * dt_s] {
                 if !(0.0..=len_m).contains(&x) {
-                    return Err(Error::StepRefused(format!(
+                    let what = format!(
                         "wheel {} at x = {x:.4} m is outside the {len_m} m rail",
                         WHEEL_NAMES[i]
-                    )));
+                    );
+                    // Before the first step it is a bad input; during a run, a refused step.
+                    return Err(if dt_s == 0.0 {
+                        Error::invalid("x", format!("x_{}_m: {what}", WHEEL_NAMES[i]))
+                    } else {
+                        Error::StepRefused(what)
+                    });
                 }
             }
         }
