@@ -106,9 +106,9 @@ fn status(s: Status) -> &'static str {
     match s {
         Status::Reproduced => "reproduced",
         Status::ThesisSettingsOnly(Cause::ShearModulus) => "thesis only: G",
-        Status::ThesisSettingsOnly(Cause::Numerics) => "thesis only: modes",
-        Status::ThesisSettingsOnly(Cause::Reading) => "thesis only: reading",
-        Status::RecommendedOnly => "recommended only",
+        Status::ThesisSettingsOnly(Cause::Numerics) => "thesis: modes",
+        Status::ThesisSettingsOnly(Cause::Reading) => "thesis: reading",
+        Status::RecommendedOnly => "recomm. only",
         Status::NotReproduced => "NOT reproduced",
         Status::NoThesisValue => "no thesis value",
     }
@@ -182,6 +182,7 @@ fn narrow_table(rows: &[Row], sources: &[(&str, &str)]) -> String {
         "quantity", "unit", "value", "thesis", "recomm.", "Δ%", "±%", "status"
     );
     out += "  (ours at thesis settings / with the recommended model; Δ% of ours at thesis settings; » notes)\n";
+    out += "  (thesis only / thesis: … = reproduced with the thesis settings only, and what moves the\n   recommended model away: steel's G, the converged modes, or the printed reading)\n";
     let mut i = 0;
     while i < rows.len() {
         let case = &rows[i].case;
@@ -251,7 +252,7 @@ fn wide_table(rows: &[Row]) -> String {
 fn summary_line(rows: &[Row]) -> String {
     let n = |f: fn(Status) -> bool| rows.iter().filter(|r| f(r.status)).count();
     format!(
-        "{} rows: {} reproduced, {} with the thesis settings only, {} with the recommended model only, {} not reproduced, {} no thesis value",
+        "{} rows: {} reproduced, {} with the thesis settings only, {} with the recommended model only,\n  {} not reproduced, {} no thesis value",
         rows.len(),
         n(|s| s == Status::Reproduced),
         n(|s| matches!(s, Status::ThesisSettingsOnly(_))),
