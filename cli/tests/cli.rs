@@ -550,3 +550,14 @@ fn help_describes_every_argument() {
         "{help}"
     );
 }
+
+/// The whole `validate` table reads in a 100-column terminal (issue 15), with its summary line.
+#[test]
+fn validate_fits_100_columns() {
+    let out = run(&["validate"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let widest = text.lines().map(|l| l.chars().count()).max().unwrap_or(0);
+    assert!(widest <= 99, "widest line {widest} characters");
+    assert!(text.contains(" rows: ") && text.contains("not reproduced"));
+}
