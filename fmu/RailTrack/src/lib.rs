@@ -8,7 +8,7 @@ pub mod variables;
 
 use model::Track;
 use railfmu_fmi3::bytes::{Reader, Writer};
-use railfmu_fmi3::{Error, Info, Result, Slave, Value, Var};
+use railfmu_fmi3::{Info, Result, Slave, Value, Var};
 
 /// The FMU: the model behind the variable table.
 #[derive(Clone)]
@@ -53,13 +53,6 @@ impl Slave for RailTrack {
         let Value::Float64(v) = value else {
             return Ok(());
         };
-        if var.name.starts_with("mobility_") && !var.name.starts_with("mobility_cross_") && v < 0.0
-        {
-            return Err(Error::invalid(
-                var.name,
-                format!("{v} 1/kg: a self-mobility W_ii = B_i M^-1 B_i^T cannot be negative"),
-            ));
-        }
         if let Some(i) = var
             .name
             .strip_prefix("x_")

@@ -300,7 +300,9 @@ fn build() -> Rows<Track> {
                 m.stale = true;
             },
         );
-        t.input(
+        // Contact-point motions far beyond any wheel on a rail (flats are < 3 mm deep, deflections a
+        // few mm, impact rates ~1 m/s) are input errors, not states to integrate.
+        let z = t.input(
             format!("z_{w}_m"),
             "Length",
             d.rest_z(i),
@@ -309,7 +311,8 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].z_m,
             |m, i, v| m.wheels[i].z_m = v,
         );
-        t.input(
+        t.bound(z, -0.05, 0.05);
+        let zdot = t.input(
             format!("zdot_{w}_m_s"),
             "Velocity",
             d.rest_zdot(i),
@@ -318,6 +321,7 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].zdot_m_s,
             |m, i, v| m.wheels[i].zdot_m_s = v,
         );
+        t.bound(zdot, -50.0, 50.0);
         t.input(
             format!("a_free_{w}_m_s2"),
             "Acceleration",
@@ -327,7 +331,7 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].a_free_m_s2,
             |m, i, v| m.wheels[i].a_free_m_s2 = v,
         );
-        t.input(
+        let w_ii = t.input(
             format!("mobility_{w}_1_kg"),
             "",
             0.0,
@@ -336,6 +340,7 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].mobility_1_kg,
             |m, i, v| m.wheels[i].mobility_1_kg = v,
         );
+        t.bound(w_ii, 0.0, 1.0);
     }
     for a in 0..4 {
         t.input(

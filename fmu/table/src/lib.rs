@@ -101,6 +101,21 @@ impl<T: 'static> Rows<T> {
         vr
     }
 
+    /// Bounds the Float64 variable `vr` to [`min`, `max`] (in the model description, and so checked by
+    /// the layer on every set).
+    pub fn bound(&mut self, vr: u32, min: f64, max: f64) {
+        let bounded = |kind: &mut Kind| {
+            if let Kind::Float64 {
+                min: lo, max: hi, ..
+            } = kind
+            {
+                (*lo, *hi) = (Some(min), Some(max));
+            }
+        };
+        bounded(&mut self.rows[vr as usize].var.kind);
+        bounded(&mut self.vars[vr as usize].kind);
+    }
+
     /// A fixed Float64 parameter.
     #[allow(clippy::too_many_arguments)]
     pub fn parameter(
