@@ -23,31 +23,11 @@ impl Slave for RailTrack {
         step_s: 1e-4,
     };
 
-    fn variables() -> &'static [Var] {
-        variables::rows().vars()
-    }
+    railfmu_fmu_table::table_slave_access!(variables::rows);
     fn new() -> Self {
         let mut t = Track::new();
         variables::rows().apply_input_starts(&mut t);
         Self(t)
-    }
-    fn get_f64(&self, vr: u32) -> Result<f64> {
-        variables::rows().get_f64(&self.0, vr)
-    }
-    fn set_f64(&mut self, vr: u32, v: f64) -> Result<()> {
-        variables::rows().set_f64(&mut self.0, vr, v)
-    }
-    fn get_i64(&self, vr: u32) -> Result<i64> {
-        variables::rows().get_i64(&self.0, vr)
-    }
-    fn set_i64(&mut self, vr: u32, v: i64) -> Result<()> {
-        variables::rows().set_i64(&mut self.0, vr, v)
-    }
-    fn get_bool(&self, vr: u32) -> Result<bool> {
-        variables::rows().get_bool(&self.0, vr)
-    }
-    fn set_bool(&mut self, vr: u32, v: bool) -> Result<()> {
-        variables::rows().set_bool(&mut self.0, vr, v)
     }
     fn check(&self, var: &Var, value: Value) -> Result<()> {
         let Value::Float64(v) = value else {

@@ -7,7 +7,7 @@ pub mod variables;
 
 use model::Vehicle;
 use railfmu_fmi3::bytes::{Reader, Writer};
-use railfmu_fmi3::{Info, Result, Slave, Var};
+use railfmu_fmi3::{Info, Result, Slave};
 
 /// The FMU: the model behind the variable table.
 #[derive(Clone)]
@@ -22,31 +22,11 @@ impl Slave for RailVehicle {
         step_s: 1e-4,
     };
 
-    fn variables() -> &'static [Var] {
-        variables::rows().vars()
-    }
+    railfmu_fmu_table::table_slave_access!(variables::rows);
     fn new() -> Self {
         let mut v = Vehicle::new();
         variables::rows().apply_input_starts(&mut v);
         Self(v)
-    }
-    fn get_f64(&self, vr: u32) -> Result<f64> {
-        variables::rows().get_f64(&self.0, vr)
-    }
-    fn set_f64(&mut self, vr: u32, v: f64) -> Result<()> {
-        variables::rows().set_f64(&mut self.0, vr, v)
-    }
-    fn get_i64(&self, vr: u32) -> Result<i64> {
-        variables::rows().get_i64(&self.0, vr)
-    }
-    fn set_i64(&mut self, vr: u32, v: i64) -> Result<()> {
-        variables::rows().set_i64(&mut self.0, vr, v)
-    }
-    fn get_bool(&self, vr: u32) -> Result<bool> {
-        variables::rows().get_bool(&self.0, vr)
-    }
-    fn set_bool(&mut self, vr: u32, v: bool) -> Result<()> {
-        variables::rows().set_bool(&mut self.0, vr, v)
     }
     fn outputs_in_initialization(&mut self, start: f64) -> Result<()> {
         self.0.outputs_in_initialization(start)

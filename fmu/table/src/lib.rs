@@ -500,3 +500,33 @@ pub fn check_committed_xml<M: railfmu_fmi3::Slave>(
     }
     railfmu_fmi3::xml::check_committed(&path, &xml)
 }
+
+/// The [`railfmu_fmi3::Slave`] methods that a model wrapping its state in field `.0` gets from its
+/// variable table `$rows()`: the variable list and every typed get and set. Used inside the
+/// `impl Slave` block.
+#[macro_export]
+macro_rules! table_slave_access {
+    ($rows:path) => {
+        fn variables() -> &'static [railfmu_fmi3::Var] {
+            $rows().vars()
+        }
+        fn get_f64(&self, vr: u32) -> railfmu_fmi3::Result<f64> {
+            $rows().get_f64(&self.0, vr)
+        }
+        fn set_f64(&mut self, vr: u32, v: f64) -> railfmu_fmi3::Result<()> {
+            $rows().set_f64(&mut self.0, vr, v)
+        }
+        fn get_i64(&self, vr: u32) -> railfmu_fmi3::Result<i64> {
+            $rows().get_i64(&self.0, vr)
+        }
+        fn set_i64(&mut self, vr: u32, v: i64) -> railfmu_fmi3::Result<()> {
+            $rows().set_i64(&mut self.0, vr, v)
+        }
+        fn get_bool(&self, vr: u32) -> railfmu_fmi3::Result<bool> {
+            $rows().get_bool(&self.0, vr)
+        }
+        fn set_bool(&mut self, vr: u32, v: bool) -> railfmu_fmi3::Result<()> {
+            $rows().set_bool(&mut self.0, vr, v)
+        }
+    };
+}
