@@ -48,14 +48,13 @@ impl Face {
         }
     }
 
-    /// `sc` run with this face: its settings and, for the converged faces, the rail shear modulus.
+    /// `sc` run with this face: its settings (the recommended settings bring steel's G themselves,
+    /// `Numerics::track`) and, for the printed-G face, the printed rail shear modulus.
     pub fn apply(self, sc: &Scenario) -> Scenario {
         let mut sc = sc.clone();
         sc.settings = self.settings();
-        match self {
-            Face::Thesis => {}
-            Face::Recommended => set_shear_modulus(&mut sc, STEEL_SHEAR_MODULUS_PA),
-            Face::PrintedG => set_shear_modulus(&mut sc, PRINTED_SHEAR_MODULUS_PA),
+        if self == Face::PrintedG {
+            set_shear_modulus(&mut sc, PRINTED_SHEAR_MODULUS_PA);
         }
         sc
     }
