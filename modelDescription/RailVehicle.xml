@@ -235,70 +235,78 @@
     <Float64 name="zdot_1L_m_s" valueReference="145" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
     <Float64 name="axlebox_accel_1L_m_s2" valueReference="146" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
     <Float64 name="a_free_1L_m_s2" valueReference="147" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_1L_1_kg" valueReference="148" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_1R_m" valueReference="149" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_1R_m" valueReference="150" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_1R_m_s" valueReference="151" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_1R_m_s2" valueReference="152" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_1R_m_s2" valueReference="153" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_1R_1_kg" valueReference="154" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_2L_m" valueReference="155" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_2L_m" valueReference="156" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_2L_m_s" valueReference="157" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_2L_m_s2" valueReference="158" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_2L_m_s2" valueReference="159" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_2L_1_kg" valueReference="160" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_2R_m" valueReference="161" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_2R_m" valueReference="162" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_2R_m_s" valueReference="163" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_2R_m_s2" valueReference="164" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_2R_m_s2" valueReference="165" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_2R_1_kg" valueReference="166" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_3L_m" valueReference="167" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_3L_m" valueReference="168" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_3L_m_s" valueReference="169" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_3L_m_s2" valueReference="170" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_3L_m_s2" valueReference="171" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_3L_1_kg" valueReference="172" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_3R_m" valueReference="173" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_3R_m" valueReference="174" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_3R_m_s" valueReference="175" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_3R_m_s2" valueReference="176" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_3R_m_s2" valueReference="177" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_3R_1_kg" valueReference="178" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_4L_m" valueReference="179" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_4L_m" valueReference="180" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_4L_m_s" valueReference="181" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_4L_m_s2" valueReference="182" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_4L_m_s2" valueReference="183" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_4L_1_kg" valueReference="184" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="x_4R_m" valueReference="185" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
-    <Float64 name="z_4R_m" valueReference="186" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
-    <Float64 name="zdot_4R_m_s" valueReference="187" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
-    <Float64 name="axlebox_accel_4R_m_s2" valueReference="188" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
-    <Float64 name="a_free_4R_m_s2" valueReference="189" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
-    <Float64 name="mobility_4R_1_kg" valueReference="190" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
-    <Float64 name="rest_contact_force_1L_n" valueReference="191" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_1R_n" valueReference="192" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_2L_n" valueReference="193" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_2R_n" valueReference="194" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_3L_n" valueReference="195" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_3R_n" valueReference="196" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_4L_n" valueReference="197" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="rest_contact_force_4R_n" valueReference="198" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
-    <Float64 name="mobility_cross_1_1_kg" valueReference="199" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
-    <Float64 name="mobility_cross_2_1_kg" valueReference="200" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
-    <Float64 name="mobility_cross_3_1_kg" valueReference="201" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
-    <Float64 name="mobility_cross_4_1_kg" valueReference="202" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
-    <Float64 name="car_bounce_m" valueReference="203" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
-    <Float64 name="car_pitch_rad" valueReference="204" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
-    <Float64 name="car_roll_rad" valueReference="205" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
-    <Float64 name="bogie1_bounce_m" valueReference="206" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
-    <Float64 name="bogie2_bounce_m" valueReference="207" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
-    <Float64 name="bogie1_pitch_rad" valueReference="208" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
-    <Float64 name="bogie2_pitch_rad" valueReference="209" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
-    <Float64 name="bogie1_roll_rad" valueReference="210" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
-    <Float64 name="bogie2_roll_rad" valueReference="211" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="profile_accel_1L_m_s2" valueReference="148" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_1L_1_kg" valueReference="149" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_1R_m" valueReference="150" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_1R_m" valueReference="151" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_1R_m_s" valueReference="152" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_1R_m_s2" valueReference="153" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_1R_m_s2" valueReference="154" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_1R_m_s2" valueReference="155" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_1R_1_kg" valueReference="156" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_2L_m" valueReference="157" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_2L_m" valueReference="158" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_2L_m_s" valueReference="159" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_2L_m_s2" valueReference="160" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_2L_m_s2" valueReference="161" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_2L_m_s2" valueReference="162" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_2L_1_kg" valueReference="163" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_2R_m" valueReference="164" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_2R_m" valueReference="165" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_2R_m_s" valueReference="166" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_2R_m_s2" valueReference="167" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_2R_m_s2" valueReference="168" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_2R_m_s2" valueReference="169" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_2R_1_kg" valueReference="170" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_3L_m" valueReference="171" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_3L_m" valueReference="172" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_3L_m_s" valueReference="173" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_3L_m_s2" valueReference="174" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_3L_m_s2" valueReference="175" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_3L_m_s2" valueReference="176" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_3L_1_kg" valueReference="177" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_3R_m" valueReference="178" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_3R_m" valueReference="179" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_3R_m_s" valueReference="180" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_3R_m_s2" valueReference="181" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_3R_m_s2" valueReference="182" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_3R_m_s2" valueReference="183" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_3R_1_kg" valueReference="184" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_4L_m" valueReference="185" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_4L_m" valueReference="186" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_4L_m_s" valueReference="187" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_4L_m_s2" valueReference="188" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_4L_m_s2" valueReference="189" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_4L_m_s2" valueReference="190" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_4L_1_kg" valueReference="191" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="x_4R_m" valueReference="192" causality="output" variability="continuous" description="contact-point position along the rail" declaredType="Length"/>
+    <Float64 name="z_4R_m" valueReference="193" causality="output" variability="continuous" description="contact-point displacement (wheel minus flat profile), down positive, from the point where wheel and undeformed rail just touch" declaredType="Length"/>
+    <Float64 name="zdot_4R_m_s" valueReference="194" causality="output" variability="continuous" description="its rate" declaredType="Velocity"/>
+    <Float64 name="axlebox_accel_4R_m_s2" valueReference="195" causality="output" variability="continuous" description="axle-box (= contact point, V7) vertical acceleration under the applied force, down positive" declaredType="Acceleration"/>
+    <Float64 name="a_free_4R_m_s2" valueReference="196" causality="output" variability="continuous" description="free contact-point acceleration: every contact force zero, minus the flat profile's second time derivative (RailTrack's a_free)" declaredType="Acceleration"/>
+    <Float64 name="profile_accel_4R_m_s2" valueReference="197" causality="output" variability="continuous" description="second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)" declaredType="Acceleration"/>
+    <Float64 name="mobility_4R_1_kg" valueReference="198" causality="output" variability="continuous" description="interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)"/>
+    <Float64 name="rest_contact_force_1L_n" valueReference="199" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_1R_n" valueReference="200" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_2L_n" valueReference="201" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_2R_n" valueReference="202" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_3L_n" valueReference="203" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_3R_n" valueReference="204" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_4L_n" valueReference="205" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="rest_contact_force_4R_n" valueReference="206" causality="output" variability="continuous" description="contact force of the rest state: RailTrack's static_load for this wheel" declaredType="Force"/>
+    <Float64 name="mobility_cross_1_1_kg" valueReference="207" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_2_1_kg" valueReference="208" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_3_1_kg" valueReference="209" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="mobility_cross_4_1_kg" valueReference="210" causality="output" variability="continuous" description="interface cross-mobility of the axle's two wheels W_LR = 1/m_w - l_p^2/J_w (1/kg)"/>
+    <Float64 name="car_bounce_m" valueReference="211" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
+    <Float64 name="car_pitch_rad" valueReference="212" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="car_roll_rad" valueReference="213" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="bogie1_bounce_m" valueReference="214" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
+    <Float64 name="bogie2_bounce_m" valueReference="215" causality="output" variability="continuous" description="body motion" declaredType="Length"/>
+    <Float64 name="bogie1_pitch_rad" valueReference="216" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="bogie2_pitch_rad" valueReference="217" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="bogie1_roll_rad" valueReference="218" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
+    <Float64 name="bogie2_roll_rad" valueReference="219" causality="output" variability="continuous" description="body motion" declaredType="Angle"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="143"/>
@@ -370,6 +378,14 @@
     <Output valueReference="209"/>
     <Output valueReference="210"/>
     <Output valueReference="211"/>
+    <Output valueReference="212"/>
+    <Output valueReference="213"/>
+    <Output valueReference="214"/>
+    <Output valueReference="215"/>
+    <Output valueReference="216"/>
+    <Output valueReference="217"/>
+    <Output valueReference="218"/>
+    <Output valueReference="219"/>
     <InitialUnknown valueReference="143"/>
     <InitialUnknown valueReference="144"/>
     <InitialUnknown valueReference="145"/>
@@ -439,5 +455,13 @@
     <InitialUnknown valueReference="209"/>
     <InitialUnknown valueReference="210"/>
     <InitialUnknown valueReference="211"/>
+    <InitialUnknown valueReference="212"/>
+    <InitialUnknown valueReference="213"/>
+    <InitialUnknown valueReference="214"/>
+    <InitialUnknown valueReference="215"/>
+    <InitialUnknown valueReference="216"/>
+    <InitialUnknown valueReference="217"/>
+    <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="219"/>
   </ModelStructure>
 </fmiModelDescription>

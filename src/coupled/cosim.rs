@@ -46,6 +46,9 @@ pub struct WheelInput {
     pub zdot_m_s: [f64; NWHEELS],
     /// Free contact-point acceleration (m/s²) at t₀, held over the step; 0 without the mobility scheme.
     pub a_free_m_s2: [f64; NWHEELS],
+    /// Second time derivative of the vehicle's own flat profile at t₀ (m/s², the term a_free
+    /// subtracts); 0 for a vehicle without a flat model. Used only to rebuild the wheel acceleration.
+    pub profile_accel_m_s2: [f64; NWHEELS],
     /// Interface mobility W (1/kg), 0 without the mobility scheme.
     pub mobility_1_kg: [[f64; NWHEELS]; NWHEELS],
 }
@@ -59,10 +62,9 @@ pub struct CosimResult {
     /// Peak contact force of the defective wheel / static wheel load.
     pub impact_factor: f64,
     pub peak_contact_force_n: [f64; NWHEELS],
-    /// Peak contact-point (wheel) acceleration (g), rebuilt at the internal steps from the vehicle's
-    /// acceleration under the applied force plus the mobility times the fine-resolution force
-    /// difference, a = a(P̄) − W (P(t) − P̄), W = B M⁻¹ Bᵀ: the applied step-averaged force alone would
-    /// low-pass it.
+    /// Peak contact-point (wheel) acceleration (g), rebuilt by the track unit at its internal steps
+    /// ([`WheelAcceleration`]): the vehicle's acceleration under the applied step-averaged force
+    /// alone would low-pass it.
     pub peak_wheel_accel_g: [f64; NWHEELS],
     pub steps: usize,
 }
@@ -145,20 +147,84 @@ impl TrackFlats {
     }
 }
 
-/// Free contact-point acceleration of the vehicle unit at `t_s` (m/s²): every contact force zero, minus
-/// the flat profile's second time derivative (central difference). `dy` is scratch of the state length.
-pub fn free_acceleration(model: &mut Model, y: &[f64], t_s: f64, dy: &mut [f64]) -> [f64; NWHEELS] {
+/// What the vehicle unit gives for the mobility scheme at `t_s` (m/s²): the free contact-point
+/// acceleration a_free (every contact force zero, minus the flat profile's second time derivative)
+/// and that second derivative r̈ itself (central difference). `dy` is scratch of the state length.
+pub fn free_acceleration(
+    model: &mut Model,
+    y: &[f64],
+    t_s: f64,
+    dy: &mut [f64],
+) -> ([f64; NWHEELS], [f64; NWHEELS]) {
     let keep = model.drive;
     model.drive = Drive::Forces([0.0; NWHEELS]);
     model.rhs(t_s, y, dy);
     model.drive = keep;
     let np = model.layout.npos();
     let dt = 1e-6;
-    std::array::from_fn(|i| {
-        let a = model.cfg.vehicle.contact_point(i, &dy[np..]);
+    let r_dd: [f64; NWHEELS] = std::array::from_fn(|i| {
         let r = |t: f64| model.irregularity(i, t);
-        a - (r(t_s + dt) - 2.0 * r(t_s) + r(t_s - dt)) / (dt * dt)
-    })
+        (r(t_s + dt) - 2.0 * r(t_s) + r(t_s - dt)) / (dt * dt)
+    });
+    let a_free = std::array::from_fn(|i| model.cfg.vehicle.contact_point(i, &dy[np..]) - r_dd[i]);
+    (a_free, r_dd)
+}
+
+/// The wheels' contact-point accelerations (m/s², down positive), rebuilt by the track unit at its
+/// internal steps, where the contact force has its fine resolution:
+/// a_i(t) = f_i(t) − Σ_j W_ij P_j(t), with the vehicle's free wheel acceleration f = a_free + r̈
+/// (every contact force zero, no flat term: smooth) extrapolated across the step by the quadratic
+/// through its last three communication points. Holding f instead errs by +1.4 % (Sun–Dhanasekar) at
+/// h = 1e-4 s, as its suspension part moves within the step; the vehicle's own acceleration under
+/// the step-averaged force low-passes the peak by −4 %. 0 for a vehicle that gives no mobility data.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct WheelAcceleration {
+    /// (t, f) at the last three communication points, newest first.
+    history: Vec<(f64, [f64; NWHEELS])>,
+}
+
+impl WheelAcceleration {
+    /// Records the free wheel acceleration of the step starting at `t_s`.
+    pub fn begin_step(&mut self, t_s: f64, input: &WheelInput) {
+        let f = std::array::from_fn(|i| input.a_free_m_s2[i] + input.profile_accel_m_s2[i]);
+        self.history.retain(|(t, _)| *t < t_s); // a repeated step replaces its own point
+        self.history.insert(0, (t_s, f));
+        self.history.truncate(3);
+    }
+
+    /// The accelerations at `t_s` within the step under the contact forces `p_n`.
+    pub fn at(&self, input: &WheelInput, t_s: f64, p_n: &[f64; NWHEELS]) -> [f64; NWHEELS] {
+        std::array::from_fn(|i| {
+            let wp: f64 = (0..NWHEELS)
+                .map(|j| input.mobility_1_kg[i][j] * p_n[j])
+                .sum();
+            self.free(i, t_s) - wp
+        })
+    }
+
+    /// f_i at `t_s`: the Lagrange polynomial through the recorded points.
+    fn free(&self, i: usize, t_s: f64) -> f64 {
+        let h = &self.history;
+        (0..h.len())
+            .map(|a| {
+                let l: f64 = (0..h.len())
+                    .filter(|&b| b != a)
+                    .map(|b| (t_s - h[b].0) / (h[a].0 - h[b].0))
+                    .product();
+                l * h[a].1[i]
+            })
+            .sum()
+    }
+
+    /// The recorded points, for an FMU state.
+    pub fn history(&self) -> &[(f64, [f64; NWHEELS])] {
+        &self.history
+    }
+
+    /// Restores [`WheelAcceleration::history`].
+    pub fn from_history(history: Vec<(f64, [f64; NWHEELS])>) -> Self {
+        Self { history }
+    }
 }
 
 /// A track unit with its contact-point proxies (the last [`PROXY_STATES`] entries of the state) that
@@ -312,8 +378,8 @@ pub fn run_partitioned_with(
     let w = mobility(&veh);
     let np = veh.layout.npos();
     let vehicle = veh.cfg.vehicle.clone();
-    let mut p_sub = vec![[0.0; NWHEELS]; substeps];
     let mut peak_acc = [0.0_f64; NWHEELS];
+    let mut rebuild = WheelAcceleration::default();
     for s in 0..steps {
         let t = s as f64 * h_s;
         let (z_m, zd) = contact_point(&veh, &yv, t);
@@ -323,14 +389,17 @@ pub fn run_partitioned_with(
             z_m,
             zdot_m_s: [0.0; NWHEELS],
             a_free_m_s2: [0.0; NWHEELS],
+            profile_accel_m_s2: [0.0; NWHEELS],
             mobility_1_kg: [[0.0; NWHEELS]; NWHEELS],
         };
         if scheme != Scheme::ZeroOrderHold {
             input.zdot_m_s = zd;
         }
         if scheme == Scheme::InterfaceMobility {
-            input.a_free_m_s2 = free_acceleration(&mut veh, &yv, t, &mut scratch);
+            (input.a_free_m_s2, input.profile_accel_m_s2) =
+                free_acceleration(&mut veh, &yv, t, &mut scratch);
             input.mobility_1_kg = w;
+            rebuild.begin_step(t, &input);
         }
         let avg = advance_track(
             &mut trk,
@@ -342,9 +411,12 @@ pub fn run_partitioned_with(
             h_s,
             substeps,
             |k, p| {
-                p_sub[k] = *p;
                 for (m, p) in peak.iter_mut().zip(p) {
                     *m = m.max(*p);
+                }
+                let tk = t + k as f64 * dt;
+                for (m, a) in peak_acc.iter_mut().zip(rebuild.at(&input, tk, p)) {
+                    *m = m.max(a.abs());
                 }
             },
         );
@@ -365,12 +437,12 @@ pub fn run_partitioned_with(
             h_s,
             substeps,
             force,
-            |k, dy| {
-                let pk = p_sub[k];
-                for i in 0..NWHEELS {
-                    let a = vehicle.contact_point(i, &dy[np..]);
-                    let corr: f64 = (0..NWHEELS).map(|j| w[i][j] * (pk[j] - force[j])).sum();
-                    peak_acc[i] = peak_acc[i].max((a - corr).abs());
+            |_, dy| {
+                if scheme != Scheme::InterfaceMobility {
+                    // No mobility data: the vehicle's own acceleration under the applied force.
+                    for (i, m) in peak_acc.iter_mut().enumerate() {
+                        *m = m.max(vehicle.contact_point(i, &dy[np..]).abs());
+                    }
                 }
             },
         );
@@ -457,16 +529,21 @@ mod tests {
     }
 
     /// Issue 13 item 8: the interface-mobility scheme at h = 1e-4 s is within 0.5 % of the monolithic
-    /// impact factor and peak wheel acceleration (same internal step), on both reference cases; at
-    /// h = 2e-5 s within 0.1 %.
+    /// impact factor and peak wheel acceleration (same internal step), on both reference cases and
+    /// both settings; at h = 2e-5 s within 0.1 %.
     #[test]
     fn interface_mobility_is_within_half_a_percent_at_1e_4() {
-        let mut s43 = reference::section_4_3();
-        let mut sd = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
-        for s in [&mut s43, &mut sd] {
-            s.settings = crate::input::scenario::Settings::Thesis;
+        use crate::input::scenario::Settings;
+        let mut cases = Vec::new();
+        for settings in [Settings::Thesis, Settings::Converged] {
+            let mut s43 = reference::section_4_3();
+            let mut sd = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+            s43.settings = settings;
+            sd.settings = settings;
+            cases.push((format!("Sun-Dhanasekar, {settings:?}"), sd));
+            cases.push((format!("sec. 4.3, {settings:?}"), s43));
         }
-        for (name, s) in [("Sun-Dhanasekar", sd), ("sec. 4.3", s43)] {
+        for (name, s) in cases {
             let (cfg, opts) = s.build().unwrap();
             let wheel = cfg.reference_wheel;
             for (h, tol) in [(1e-4, 0.005), (2e-5, 0.001)] {

@@ -6,6 +6,7 @@ use railfmu::coupled::cosim::{run_partitioned, substeps, Scheme};
 use railfmu::coupled::model::{Model, ModelConfig};
 use railfmu::coupled::simulate::{self, RunOptions};
 use railfmu::error::{positive, Result};
+use railfmu::input::scenario::Settings;
 use rayon::prelude::*;
 use validation::cases;
 
@@ -22,10 +23,18 @@ pub struct Cosim {
         allow_hyphen_values = true
     )]
     steps: Vec<f64>,
+    /// Numerical settings: `converged` (the recommended model, the FMUs' default) or `thesis`.
+    #[arg(long, default_value = "converged", value_parser = ["converged", "thesis"])]
+    settings: String,
 }
 
 pub fn run(c: &Cosim) -> Outcome {
-    let (cfg, opts) = cases::simulation_scenario(&c.case)?.build()?;
+    let mut sc = cases::simulation_scenario(&c.case)?;
+    sc.settings = match c.settings.as_str() {
+        "thesis" => Settings::Thesis,
+        _ => Settings::Converged,
+    };
+    let (cfg, opts) = sc.build()?;
     for &h in &c.steps {
         positive("--steps", h)?;
         if opts.duration_s / h > MAX_STEPS {
@@ -48,8 +57,8 @@ pub fn run(c: &Cosim) -> Outcome {
         }
     }
     println!(
-        "case {} (thesis settings; errors against the monolithic run at the same internal step)\n",
-        c.case
+        "case {} ({} settings; errors against the monolithic run at the same internal step)\n",
+        c.case, c.settings
     );
     let (table, failed) = error_table(&cfg, &opts, &c.steps)?;
     print!("{table}");

@@ -2,7 +2,9 @@
 //! contact of up to eight wheels (thesis sec. 3.3–3.5), as the track unit of the partitioned core model
 //! ([`railfmu::coupled::cosim::advance_track`]). The interface contract is `fmu/INTERFACE.md`.
 use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
-use railfmu::coupled::cosim::{advance_track, substeps, TrackFlats, WheelInput, PROXY_STATES};
+use railfmu::coupled::cosim::{
+    advance_track, substeps, TrackFlats, WheelAcceleration, WheelInput, PROXY_STATES,
+};
 use railfmu::coupled::flat::{ContactInput, Flat, FlatShape, WheelProfile};
 use railfmu::coupled::model::{Drive, Model, ModelConfig};
 use railfmu::coupled::statics::{track_initial_state, TrackStatic};
@@ -41,6 +43,7 @@ pub struct Wheel {
     pub z_m: f64,
     pub zdot_m_s: f64,
     pub a_free_m_s2: f64,
+    pub profile_accel_m_s2: f64,
     /// Self mobility W_ii (1/kg).
     pub mobility_1_kg: f64,
 }
@@ -79,9 +82,11 @@ pub struct Track {
     scratch: Vec<f64>,
     shape: Vec<f64>,
     dt_s: f64,
+    wheel_accel: WheelAcceleration,
     // Outputs.
     pub force_n: [f64; NWHEELS],
     pub peak_n: [f64; NWHEELS],
+    pub peak_accel_m_s2: [f64; NWHEELS],
     pub rail_m: [f64; NWHEELS],
     pub obs: [f64; 4],
 }
@@ -118,6 +123,7 @@ impl Track {
                 z_m: 0.0, // the table's start value: the rest z
                 zdot_m_s: 0.0,
                 a_free_m_s2: 0.0,
+                profile_accel_m_s2: 0.0,
                 mobility_1_kg: 0.0,
             }),
             mobility_cross_1_kg: [0.0; 4],
@@ -133,8 +139,10 @@ impl Track {
             scratch: Vec::new(),
             shape: Vec::new(),
             dt_s: 0.0,
+            wheel_accel: WheelAcceleration::default(),
             force_n: [0.0; NWHEELS],
             peak_n: [0.0; NWHEELS],
+            peak_accel_m_s2: [0.0; NWHEELS],
             rail_m: [0.0; NWHEELS],
             obs: [0.0; 4],
         }
@@ -372,6 +380,13 @@ impl Track {
             z_m: std::array::from_fn(|i| if w[i].active { w[i].z_m } else { LIFTED_M }),
             zdot_m_s: std::array::from_fn(|i| if w[i].active { w[i].zdot_m_s } else { 0.0 }),
             a_free_m_s2: std::array::from_fn(|i| if w[i].active { w[i].a_free_m_s2 } else { 0.0 }),
+            profile_accel_m_s2: std::array::from_fn(|i| {
+                if w[i].active {
+                    w[i].profile_accel_m_s2
+                } else {
+                    0.0
+                }
+            }),
             mobility_1_kg: mob,
         })
     }
@@ -396,6 +411,9 @@ impl Track {
         if from_inputs {
             self.force_n = m.iface.contact_force_n;
             self.peak_n = self.force_n;
+            let mut rebuild = WheelAcceleration::default();
+            rebuild.begin_step(t_s, &input);
+            self.peak_accel_m_s2 = rebuild.at(&input, t_s, &self.force_n).map(f64::abs);
         }
         self.rail_m = m.iface.rail_under_wheel_m;
         let np = m.layout.npos();
@@ -426,6 +444,7 @@ impl Track {
         let m = self.model.as_mut().expect("built");
         railfmu_fmu_table::check_stable(m, &self.y[..self.scratch.len()], self.dt_s)?;
         self.started = false;
+        self.wheel_accel = WheelAcceleration::default();
         Ok(())
     }
 
@@ -451,6 +470,10 @@ impl Track {
             self.rk.as_mut().expect("built"),
         );
         let mut peak = [0.0_f64; NWHEELS];
+        let mut peak_accel = [0.0_f64; NWHEELS];
+        let rebuild = &mut self.wheel_accel;
+        rebuild.begin_step(t_s, &input);
+        let dt = h_s / k as f64;
         let avg = advance_track(
             m,
             rk,
@@ -460,13 +483,22 @@ impl Track {
             t_s,
             h_s,
             k,
-            |_, p| {
+            |j, p| {
                 for (a, b) in peak.iter_mut().zip(p) {
                     *a = a.max(*b);
                 }
+                let acc = rebuild.at(&input, t_s + j as f64 * dt, p);
+                for (a, b) in peak_accel.iter_mut().zip(acc) {
+                    *a = a.max(b.abs());
+                }
             },
         );
-        if !avg.iter().chain(&peak).all(|p| p.is_finite()) || !self.y.iter().all(|v| v.is_finite())
+        if !avg
+            .iter()
+            .chain(&peak)
+            .chain(&peak_accel)
+            .all(|p| p.is_finite())
+            || !self.y.iter().all(|v| v.is_finite())
         {
             return Err(Error::model(format!(
                 "the track state became non-finite at t = {} s",
@@ -475,6 +507,7 @@ impl Track {
         }
         self.force_n = avg;
         self.peak_n = peak;
+        self.peak_accel_m_s2 = peak_accel;
         for w in self.wheels.iter_mut() {
             w.x_m += self.speed_m_s * h_s; // until the master sets the next position
         }
@@ -494,10 +527,20 @@ impl Track {
         let rest: [f64; NWHEELS] = std::array::from_fn(|i| self.rest_z(i));
         let rest_rate: [f64; NWHEELS] = std::array::from_fn(|i| self.rest_zdot(i));
         w.f64s(&rest).f64s(&rest_rate);
-        for a in [&self.force_n, &self.peak_n, &self.rail_m] {
+        for a in [
+            &self.force_n,
+            &self.peak_n,
+            &self.peak_accel_m_s2,
+            &self.rail_m,
+        ] {
             w.f64s(a);
         }
         w.f64s(&self.obs);
+        let history = self.wheel_accel.history();
+        w.f64s(&history.iter().map(|(t, _)| *t).collect::<Vec<_>>());
+        for (_, f) in history {
+            w.f64s(f);
+        }
     }
 
     /// Restores [`Track::save_state`] after the variables were set: rebuilds the model and its static
@@ -513,8 +556,19 @@ impl Track {
         let started = r.bool()?;
         let y = r.f64s()?;
         let (rest, rest_rate) = (r.f64_array()?, r.f64_array()?);
-        let outs: [[f64; NWHEELS]; 3] = [r.f64_array()?, r.f64_array()?, r.f64_array()?];
+        let mut outs = [[0.0; NWHEELS]; 4];
+        for o in &mut outs {
+            *o = r.f64_array()?;
+        }
         let obs = r.f64_array()?;
+        let times = r.f64s()?;
+        if times.len() > 3 || !times.iter().all(|t| t.is_finite()) {
+            return Err(Error::State("bad wheel-acceleration history".into()));
+        }
+        let mut history = Vec::with_capacity(times.len());
+        for t in times {
+            history.push((t, r.f64_array()?));
+        }
         if built {
             self.stale = true;
             self.ensure_static()?;
@@ -532,8 +586,9 @@ impl Track {
             st.zdot_m_s = rest_rate;
         }
         self.started = started;
-        [self.force_n, self.peak_n, self.rail_m] = outs;
+        [self.force_n, self.peak_n, self.peak_accel_m_s2, self.rail_m] = outs;
         self.obs = obs;
+        self.wheel_accel = WheelAcceleration::from_history(history);
         Ok(())
     }
 }

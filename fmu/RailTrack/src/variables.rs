@@ -331,6 +331,15 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].a_free_m_s2,
             |m, i, v| m.wheels[i].a_free_m_s2 = v,
         );
+        t.input(
+            format!("profile_accel_{w}_m_s2"),
+            "Acceleration",
+            0.0,
+            "second time derivative of the vehicle's own flat profile at the contact point (the term a_free subtracts); 0 for a vehicle without a flat model. Only for peak_wheel_accel",
+            i,
+            |m, i| m.wheels[i].profile_accel_m_s2,
+            |m, i, v| m.wheels[i].profile_accel_m_s2 = v,
+        );
         let w_ii = t.input(
             format!("mobility_{w}_1_kg"),
             "",
@@ -367,6 +376,13 @@ fn build() -> Rows<Track> {
             "largest contact force at the internal steps of the last step",
             i,
             |m, i| m.peak_n[i],
+        );
+        t.output(
+            format!("peak_wheel_accel_{w}_m_s2"),
+            "Acceleration",
+            "largest |wheel contact-point acceleration| at the internal steps of the last step, rebuilt from the mobility inputs: a_free + profile_accel (extrapolated over the step) - W P; 0 without mobility inputs",
+            i,
+            |m, i| m.peak_accel_m_s2[i],
         );
         t.output(
             format!("rail_deflection_{w}_m"),

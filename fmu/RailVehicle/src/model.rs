@@ -70,6 +70,8 @@ pub struct Vehicle {
     pub zdot_m_s: [f64; NWHEELS],
     pub accel_m_s2: [f64; NWHEELS],
     pub a_free_m_s2: [f64; NWHEELS],
+    /// Second time derivative of the flat profile at the contact point (m/s²).
+    pub profile_accel_m_s2: [f64; NWHEELS],
     pub mobility_1_kg: [[f64; NWHEELS]; NWHEELS],
     /// Contact forces of the rest state (N): what RailTrack's `static_load_<w>_n` should be.
     pub rest_force_n: [f64; NWHEELS],
@@ -124,6 +126,7 @@ impl Vehicle {
             zdot_m_s: [0.0; NWHEELS],
             accel_m_s2: [0.0; NWHEELS],
             a_free_m_s2: [0.0; NWHEELS],
+            profile_accel_m_s2: [0.0; NWHEELS],
             mobility_1_kg: [[0.0; NWHEELS]; NWHEELS],
             rest_force_n: [0.0; NWHEELS],
         }
@@ -248,7 +251,8 @@ impl Vehicle {
         m.rhs(t, &self.y, &mut self.dy);
         let np = m.layout.npos();
         self.accel_m_s2 = std::array::from_fn(|i| m.cfg.vehicle.contact_point(i, &self.dy[np..]));
-        self.a_free_m_s2 = free_acceleration(m, &self.y, t, &mut self.dy);
+        (self.a_free_m_s2, self.profile_accel_m_s2) =
+            free_acceleration(m, &self.y, t, &mut self.dy);
     }
 
     /// Initialization Mode: the rest state from the parameters, and its outputs.
@@ -315,6 +319,7 @@ impl Vehicle {
             &self.zdot_m_s,
             &self.accel_m_s2,
             &self.a_free_m_s2,
+            &self.profile_accel_m_s2,
         ] {
             w.f64s(a);
         }
@@ -334,13 +339,10 @@ impl Vehicle {
         }
         let built = r.bool()?;
         let y = r.f64s()?;
-        let outs: [[f64; NWHEELS]; 5] = [
-            r.f64_array()?,
-            r.f64_array()?,
-            r.f64_array()?,
-            r.f64_array()?,
-            r.f64_array()?,
-        ];
+        let mut outs = [[0.0; NWHEELS]; 6];
+        for o in &mut outs {
+            *o = r.f64_array()?;
+        }
         if built {
             self.stale = true;
             self.ensure_built()?;
@@ -359,6 +361,7 @@ impl Vehicle {
             self.zdot_m_s,
             self.accel_m_s2,
             self.a_free_m_s2,
+            self.profile_accel_m_s2,
         ] = outs;
         Ok(())
     }

@@ -363,6 +363,13 @@ fn build() -> Rows<Vehicle> {
             |m, i| m.a_free_m_s2[i],
         );
         t.output(
+            format!("profile_accel_{w}_m_s2"),
+            "Acceleration",
+            "second time derivative of the flat profile at the contact point (the term a_free subtracts; RailTrack's profile_accel)",
+            i,
+            |m, i| m.profile_accel_m_s2[i],
+        );
+        t.output(
             format!("mobility_{w}_1_kg"),
             "",
             "interface self-mobility W_ii = 1/m_w + l_p^2/J_w (1/kg; RailTrack's mobility)",

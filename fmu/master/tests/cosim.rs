@@ -133,18 +133,23 @@ fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
         vrs("RailVehicle", |w| format!("contact_force_{w}_n")),
         vr("RailVehicle", "axlebox_accel_1L_m_s2"),
     );
-    let (tx, tz, tzd, tp, tpk) = (
+    let (tx, tz, tzd, tp, tpk, tpa) = (
         vrs("RailTrack", |w| format!("x_{w}_m")),
         vrs("RailTrack", |w| format!("z_{w}_m")),
         vrs("RailTrack", |w| format!("zdot_{w}_m_s")),
         vrs("RailTrack", |w| format!("contact_force_{w}_n")),
         vr("RailTrack", "peak_contact_force_1L_n"),
+        vr("RailTrack", "peak_wheel_accel_1L_m_s2"),
     );
     let mut links = vec![(vx.clone(), tx.clone()), (vz, tz), (vzd, tzd)];
     if mobility {
         links.push((
             vrs("RailVehicle", |w| format!("a_free_{w}_m_s2")),
             vrs("RailTrack", |w| format!("a_free_{w}_m_s2")),
+        ));
+        links.push((
+            vrs("RailVehicle", |w| format!("profile_accel_{w}_m_s2")),
+            vrs("RailTrack", |w| format!("profile_accel_{w}_m_s2")),
         ));
         links.push((
             vrs("RailVehicle", |w| format!("mobility_{w}_1_kg")),
@@ -178,13 +183,21 @@ fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
         let mut pk = [0.0];
         trk.get_float64(&[tpk], &mut pk).unwrap();
         peak_p = peak_p.max(pk[0]);
+        if mobility {
+            // The track rebuilds the wheel's acceleration at its internal steps.
+            trk.get_float64(&[tpa], &mut pk).unwrap();
+            peak_a = peak_a.max(pk[0]);
+        }
         trk.get_float64(&tp, &mut buf).unwrap();
         veh.set_float64(&vp, &buf).unwrap();
         veh.do_step(t, h, true, &mut e, &mut term, &mut early, &mut last)
             .unwrap();
-        let mut a = [0.0];
-        veh.get_float64(&[va], &mut a).unwrap();
-        peak_a = peak_a.max((a[0] - a0[0]).abs());
+        if !mobility {
+            // The vehicle's own, under the step-averaged force (low-passed at large h).
+            let mut a = [0.0];
+            veh.get_float64(&[va], &mut a).unwrap();
+            peak_a = peak_a.max((a[0] - a0[0]).abs());
+        }
     }
     Outcome {
         impact_factor: peak_p / p.static_wheel_load_n,
@@ -231,21 +244,24 @@ fn coupled_fmus_reproduce_the_monolithic_runs() {
 }
 
 /// Issue 13 item 8 through the packaged FMUs: at h = 1e-4 s the interface-mobility scheme keeps the
-/// impact factor within 0.5 % of the monolithic run at the same internal step, on both cases, at a
-/// wall time (both FMUs' initialisation included) that is printed against the monolithic run's.
+/// impact factor and the peak wheel acceleration (RailTrack's rebuilt `peak_wheel_accel`) within
+/// 0.5 % of the monolithic run at the same internal step, on both cases, at a wall time (both FMUs'
+/// initialisation included) that is printed against the monolithic run's.
 #[test]
 fn interface_mobility_through_the_fmus_at_1e_4() {
     let h = 1e-4;
     let thesis_dt = Settings::Thesis.numerics().dt_s;
     for (name, p, stop) in [("Sun-Dhanasekar", &SD, 0.06), ("sec. 4.3", &SEC_4_3, 0.09)] {
         let dt = h / (h / thesis_dt - 1e-9).ceil();
-        let (m_if, _, m_wall) = monolithic(p, dt, stop);
+        let (m_if, m_acc, m_wall) = monolithic(p, dt, stop);
         for mobility in [false, true] {
             let c = cosimulate(p, h, stop, mobility);
             let err = c.impact_factor / m_if - 1.0;
-            eprintln!("{name}, h = 1e-4 s, {}: impact factor {:+.2} %, wall {:.2} s vs monolithic {m_wall:.2} s ({:.2}x)", if mobility { "interface mobility" } else { "extrapolated average" }, 100.0 * err, c.wall_s, c.wall_s / m_wall);
+            let err_acc = c.peak_accel_1l_g / m_acc - 1.0;
+            eprintln!("{name}, h = 1e-4 s, {}: impact factor {:+.2} %, peak 1L acceleration {:+.2} %, wall {:.2} s vs monolithic {m_wall:.2} s ({:.2}x)", if mobility { "interface mobility" } else { "extrapolated average" }, 100.0 * err, 100.0 * err_acc, c.wall_s, c.wall_s / m_wall);
             if mobility {
                 assert!(err.abs() < 0.005, "{name}: {err:+e}");
+                assert!(err_acc.abs() < 0.005, "{name}: acceleration {err_acc:+e}");
             }
         }
     }
