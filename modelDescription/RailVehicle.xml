@@ -45,8 +45,8 @@
     <Float64Type name="Inertia" unit="kg.m2"/>
     <Float64Type name="Damping" unit="N.s/m"/>
     <EnumerationType name="Settings" description="numerical settings, as the CLI's `settings`">
-      <Item name="thesis" value="1" description="100 modes per rail, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2)"/>
-      <Item name="converged" value="2" description="1600 modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s (recommended)"/>
+      <Item name="thesis" value="1" description="the thesis' procedure: 100 modes per rail, dt = 4.615e-5 s, full rotary inertia, the printed G = 8.1e9 Pa (thesis sec. 3.5, 4.2); not converged"/>
+      <Item name="converged" value="2" description="the recommended model (default): 400 modes per rail with the static correction of the rest, rotation condensed above 10 kHz, dt = 3e-5 s, steel's G = 8.1e10 Pa"/>
     </EnumerationType>
     <EnumerationType name="VehiclePreset" description="vehicle table the unset vehicle parameters follow">
       <Item name="freight" value="1" description="the loaded freight car of Tables 3.1 / 4.2"/>

@@ -16,7 +16,7 @@ fn scenario(name: &str, body: &str) -> PathBuf {
     p
 }
 
-const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nmodes = 24\nafter_strike_s = 0.01\nspeed_kmh = 117\nstatic_wheel_load_kn = 82\n";
+const BASE: &str = "vehicle = \"sun-dhanasekar\"\ntrack = \"thesis-4.1\"\nsettings = \"thesis\"\nmodes = 24\nafter_strike_s = 0.01\nspeed_kmh = 117\nstatic_wheel_load_kn = 82\n";
 
 fn fails_naming(name: &str, extra: &str, field: &str) {
     let p = scenario(name, &format!("{BASE}{extra}"));
@@ -357,7 +357,8 @@ fn a_run_that_ends_before_the_strike_is_refused() {
         "early.toml",
         &format!(
             "{}[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n",
-            BASE.replace("after_strike_s = 0.01", "duration_s = 0.02")
+            BASE.replace("settings = \"thesis\"\nmodes = 24\n", "") // the recommended lead-in
+                .replace("after_strike_s = 0.01", "duration_s = 0.02")
         ),
     );
     refused(
@@ -368,7 +369,7 @@ fn a_run_that_ends_before_the_strike_is_refused() {
 
 #[test]
 fn sweeps_refuse_empty_axes_and_exit_non_zero_on_failed_runs() {
-    let base = "vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nmodes = 24\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\nduration_s = 0.3\n[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n[grid]\n";
+    let base = "vehicle = \"freight\"\ntrack = \"thesis-4.3\"\nsettings = \"thesis\"\nmodes = 24\nspeed_kmh = 100\nstatic_wheel_load_kn = 103\nduration_s = 0.3\n[[flat]]\nwheel = \"1L\"\nlength_mm = 50\n[grid]\n";
     let sweep = |name: &str, grid: &str| {
         let p = scenario(name, &format!("{base}{grid}"));
         let dir = p.with_extension("dir");

@@ -39,6 +39,17 @@ impl ModelConfig {
                 ),
             });
         }
+        if self.residual_flexibility && self.modes < self.track.sleepers {
+            // Measured (sec. 4.3, recommended settings): the static state leaves a dynamic residual of
+            // 0.24 N at 40 modes, 99 N at 30, 5.7 kN at 24 and 39 kN at 20 per 100 sleepers.
+            return Err(InputError::Invalid {
+                field: "modes".into(),
+                reason: format!(
+                    "{} modes per rail with the static correction of the truncated modes needs at least one mode per sleeper ({}): below that the truncated modes are not quasi-static and the static state is no equilibrium of the dynamic model (use more modes, or settings = \"thesis\" without the correction)",
+                    self.modes, self.track.sleepers
+                ),
+            });
+        }
         if let Some(c) = self.rotary_cutoff_hz {
             positive("rotary_cutoff_hz", c)?;
         }

@@ -1017,7 +1017,8 @@ fn first_non_finite<M: Slave>(m: &M) -> Option<Error> {
 }
 
 /// `fmi3DoStep`: `t` must be finite and equal the instance's time within a relative 1e-9 (of the
-/// time or the step, whichever is larger); the step finite and > 0, not past the stop time.
+/// time or the step, whichever is larger), and the step runs from `t`; the step finite and > 0, not
+/// past the stop time (within a relative 1e-9).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Slave>(
     instance: fmi3Instance,
@@ -1045,14 +1046,17 @@ pub unsafe fn do_step<M: Slave>(
                 "fmi3DoStep: communication step {h} must be finite and > 0"
             ));
         }
-        let now = i.time_s;
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(h) {
+        if !t.is_finite() || (t - i.time_s).abs() > 1e-9 * i.time_s.abs().max(h) {
             return i.error(&format!(
-                "fmi3DoStep: currentCommunicationPoint {t} but the FMU is at {now}"
+                "fmi3DoStep: currentCommunicationPoint {t} but the FMU is at {}",
+                i.time_s
             ));
         }
+        // The master's clock, not a sum of steps: a master stepping t = k h reaches its stop time
+        // without the instance's rounding drifting past it.
+        let now = t;
         let end = now + h;
-        if let Some(stop) = i.stop_time_s.filter(|s| end > s + 1e-9 * h) {
+        if let Some(stop) = i.stop_time_s.filter(|s| end > s + 1e-9 * s.abs().max(h)) {
             return i.error(&format!(
                 "fmi3DoStep: step to {end} passes the stop time {stop}"
             ));
@@ -1086,13 +1090,14 @@ mod tests {
     use super::*;
     use crate::{Info, Var};
 
-    /// A model that panics when stepped.
+    /// A model that panics when stepped (`PANIC`), or steps doing nothing.
     #[derive(Clone)]
-    struct Boom;
+    struct Test<const PANIC: bool>;
+    type Boom = Test<true>;
 
     static VARS: [Var; 0] = [];
 
-    impl Slave for Boom {
+    impl<const PANIC: bool> Slave for Test<PANIC> {
         const INFO: Info = Info {
             model_identifier: "Boom",
             instantiation_token: "{boom}",
@@ -1104,7 +1109,7 @@ mod tests {
             &VARS
         }
         fn new() -> Self {
-            Boom
+            Test
         }
         fn get_f64(&self, vr: u32) -> crate::Result<f64> {
             Err(Error::UnknownVariable {
@@ -1125,7 +1130,10 @@ mod tests {
             Ok(())
         }
         fn step(&mut self, _: f64, _: f64) -> crate::Result<()> {
-            panic!("model bug")
+            if PANIC {
+                panic!("model bug")
+            }
+            Ok(())
         }
         fn save(&self, _: &mut Vec<u8>) {}
         fn load(&mut self, _: &[u8]) -> crate::Result<()> {
@@ -1145,6 +1153,35 @@ mod tests {
             status,
             CStr::from_ptr(message).to_string_lossy().into_owned(),
         ));
+    }
+
+    /// A master stepping t = k h reaches its stop time: the instance follows the master's clock, so
+    /// the rounding of a sum of 17 500 steps does not carry the last step past the stop time.
+    #[test]
+    fn a_constant_step_master_reaches_its_stop_time() {
+        let (name, tok) = (CString::new("q").unwrap(), CString::new("{boom}").unwrap());
+        let h = 2e-5;
+        unsafe {
+            let i = instantiate::<Test<false>>(
+                name.as_ptr(),
+                tok.as_ptr(),
+                0,
+                0,
+                std::ptr::null_mut(),
+                Some(record),
+            );
+            assert_eq!(enter_initialization::<Test<false>>(i, 0.0, 1, 0.35), OK);
+            assert_eq!(exit_initialization::<Test<false>>(i), OK);
+            let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+            for k in 0..17_500 {
+                let t = k as f64 * h;
+                let st = do_step::<Test<false>>(i, t, h, &mut a, &mut b, &mut c, &mut d);
+                assert_eq!(st, OK, "step {k} from {t}");
+            }
+            let st = do_step::<Test<false>>(i, 0.35, h, &mut a, &mut b, &mut c, &mut d);
+            assert_eq!(st, ERROR, "a step past the stop time");
+            free_instance::<Test<false>>(i);
+        }
     }
 
     /// The panic test runs in a child process, so that a failure to contain the panic (an abort)

@@ -11,12 +11,12 @@ pub static SETTINGS: EnumType = EnumType {
         (
             "thesis",
             1,
-            "100 modes per rail, dt = 4.615e-5 s, full rotary inertia (thesis sec. 3.5, 4.2)",
+            "the thesis' procedure: 100 modes per rail, dt = 4.615e-5 s, full rotary inertia, the printed G = 8.1e9 Pa (thesis sec. 3.5, 4.2); not converged",
         ),
         (
             "converged",
             2,
-            "1600 modes per rail, rotation condensed above 5 kHz, dt = 2e-5 s (recommended)",
+            "the recommended model (default): 400 modes per rail with the static correction of the rest, rotation condensed above 10 kHz, dt = 3e-5 s, steel's G = 8.1e10 Pa",
         ),
     ],
 };
@@ -123,5 +123,33 @@ pub fn shape(v: i64) -> FlatShape {
         FlatShape::Chord
     } else {
         FlatShape::Haversine
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The `settings` items describe the core's numerics as they are (the text is written by hand).
+    #[test]
+    fn settings_descriptions_state_the_core_numerics() {
+        for (item, settings) in SETTINGS
+            .items
+            .iter()
+            .zip([Settings::Thesis, Settings::Converged])
+        {
+            let n = settings.numerics();
+            let text = item.2;
+            assert!(text.contains(&format!("{} modes", n.modes)), "{text}");
+            assert!(text.contains(&format!("dt = {:e} s", n.dt_s)), "{text}");
+            if let Some(c) = n.rotary_cutoff_hz {
+                assert!(text.contains(&format!("{} kHz", c / 1e3)), "{text}");
+            }
+            assert_eq!(
+                text.contains("static correction"),
+                n.residual_flexibility,
+                "{text}"
+            );
+        }
     }
 }
