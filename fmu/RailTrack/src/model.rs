@@ -91,10 +91,6 @@ pub struct Track {
     pub obs: [f64; 4],
 }
 
-fn err(name: &'static str, e: impl std::fmt::Display) -> Error {
-    Error::invalid(name, e.to_string())
-}
-
 impl Track {
     /// Every start value: the Table 4.3 track under the freight car's 103 kN wheels.
     pub fn new() -> Self {
@@ -272,7 +268,7 @@ impl Track {
             reference_wheel: 0,
             lead_in_m: 1.0,
         };
-        cfg.validate().map_err(|e| err("track", e))?;
+        cfg.validate().map_err(railfmu_fmu_table::config_error)?;
         let sleeper = self.observe_sleeper as usize;
         if sleeper == 0 || sleeper > cfg.track.sleepers {
             return Err(Error::invalid(
@@ -302,7 +298,13 @@ impl Track {
                     w.flat_shape,
                     w.wheel_radius_m,
                 )
-                .map_err(|e| err("flat_length", e))?]
+                .map_err(|e| {
+                    let w = WHEEL_NAMES[i];
+                    railfmu_fmu_table::flat_error(
+                        &format!("flat_length_{w}_m / flat_depth_{w}_m / flat_shape_{w}"),
+                        e,
+                    )
+                })?]
             } else {
                 Vec::new()
             };
@@ -372,6 +374,21 @@ impl Track {
                 if w[j].active {
                     mob[i][j] = self.mobility_cross_1_kg[i / 2];
                 }
+            }
+        }
+        // A mobility is B M⁻¹ Bᵀ: symmetric positive semi-definite, so per axle W_LR² ≤ W_LL W_RR.
+        for a in 0..4 {
+            let (l, r) = (2 * a, 2 * a + 1);
+            let cross = mob[l][r];
+            if cross * cross > mob[l][l] * mob[r][r] * (1.0 + 1e-9) {
+                return Err(Error::StepRefused(format!(
+                    "mobility_cross_{}_1_kg = {cross} 1/kg with mobility_{}_1_kg = {} and mobility_{}_1_kg = {}: a mobility matrix needs W_LR^2 <= W_LL W_RR (it is B M^-1 B^T)",
+                    a + 1,
+                    WHEEL_NAMES[l],
+                    mob[l][l],
+                    WHEEL_NAMES[r],
+                    mob[r][r]
+                )));
             }
         }
         Ok(WheelInput {

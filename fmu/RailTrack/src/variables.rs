@@ -238,7 +238,7 @@ fn build() -> Rows<Track> {
             "Length",
             0.0,
             (0.0, 0.05),
-            "its depth; 0 = L^2/16R (eq. 3.51)",
+            "its depth; 0 = the shape's own: haversine L^2/16R (eq. 3.51), chord R - sqrt(R^2 - L^2/4) (a chord flat takes only 0)",
             i,
             |m, i| m.wheels[i].flat_depth_m,
             |m, i, v| {
@@ -352,15 +352,16 @@ fn build() -> Rows<Track> {
         t.bound(w_ii, 0.0, 1.0);
     }
     for a in 0..4 {
-        t.input(
+        let cross = t.input(
             format!("mobility_cross_{}_1_kg", a + 1),
             "",
             0.0,
-            "interface cross-mobility of the two wheels of axle slots 2k, 2k+1 (1/kg)",
+            "interface cross-mobility W_LR of the two wheels of axle k (kL, kR) (1/kg); W_LR^2 <= W_LL W_RR (checked at doStep)",
             a,
             |m, a| m.mobility_cross_1_kg[a],
             |m, a, v| m.mobility_cross_1_kg[a] = v,
         );
+        t.bound(cross, -1.0, 1.0);
     }
     for (i, w) in WHEEL_NAMES.iter().enumerate() {
         t.output(

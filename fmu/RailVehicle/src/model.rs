@@ -77,10 +77,6 @@ pub struct Vehicle {
     pub rest_force_n: [f64; NWHEELS],
 }
 
-fn err(name: &'static str, e: impl std::fmt::Display) -> Error {
-    Error::invalid(name, e.to_string())
-}
-
 impl Vehicle {
     /// Every start value: sec. 4.3 (freight car, 100 km/h, 103 kN, a 50 mm × 0.35 mm flat on 1L).
     pub fn new() -> Self {
@@ -190,7 +186,13 @@ impl Vehicle {
                 f.shape,
                 r,
             )
-            .map_err(|e| Error::invalid("flat", format!("flat slot {}: {e}", k + 1)))?;
+            .map_err(|e| {
+                let n = k + 1;
+                railfmu_fmu_table::flat_error(
+                    &format!("flat{n}_length_m / flat{n}_depth_m / flat{n}_shape"),
+                    e,
+                )
+            })?;
             flats.push(flat);
         }
         let cfg = ModelConfig {
@@ -215,7 +217,7 @@ impl Vehicle {
             impact_position_m: self.impact_position_m,
             lead_in_m: self.lead_in_m,
         };
-        cfg.validate().map_err(|e| err("configuration", e))?;
+        cfg.validate().map_err(railfmu_fmu_table::config_error)?;
         let dt = if self.internal_step_s > 0.0 {
             self.internal_step_s
         } else {

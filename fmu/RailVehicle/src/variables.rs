@@ -171,7 +171,7 @@ fn build() -> Rows<Vehicle> {
             "Length",
             f.depth_m,
             (0.0, 0.05),
-            "flat depth; 0 = L^2/16R (eq. 3.51)",
+            "flat depth; 0 = the shape's own: haversine L^2/16R (eq. 3.51), chord R - sqrt(R^2 - L^2/4) (a chord flat takes only 0)",
             k,
             |m, k| m.flats[k].depth_m,
             |m, k, v| {

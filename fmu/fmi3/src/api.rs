@@ -507,6 +507,12 @@ fn read<M: Slave>(i: &mut Instance<M>, ty: Type, vr: u32) -> Result<Value, Error
             "outputs are computed from fmi3EnterInitializationMode on",
         ));
     }
+    if computed && i.state == State::Failed {
+        return Err(Error::invalid(
+            d.name,
+            "no valid value: the instance failed (see the log); fmi3Reset or fmi3FreeInstance",
+        ));
+    }
     if computed && i.state == State::Initialization && i.init_outputs_stale {
         i.model.outputs_in_initialization(i.time_s)?;
         i.init_outputs_stale = false;

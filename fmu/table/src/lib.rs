@@ -464,6 +464,18 @@ impl<T: 'static> Default for Rows<T> {
 }
 
 /// The row of a core table parameter (for accessors).
+/// A core configuration error in the FMUs' variable names: the core names a track-table row
+/// `track.<row>` (the scenario's key), the FMUs `track_<row>`.
+pub fn config_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
+    railfmu_fmi3::Error::invalid("configuration", e.to_string().replace("`track.", "`track_"))
+}
+
+/// A flat the core refuses, named by the FMU variables of its slot (`what`, e.g.
+/// "flat_length_1L_m / flat_depth_1L_m"); the core's message speaks of the scenario keys in mm.
+pub fn flat_error(what: &str, e: impl std::fmt::Display) -> railfmu_fmi3::Error {
+    railfmu_fmi3::Error::invalid("flat", format!("{what}: {e} (the FMU takes metres)"))
+}
+
 pub fn param<P: ParamTable>(k: usize) -> &'static Param<P> {
     &P::TABLE[k]
 }
