@@ -94,7 +94,7 @@ pub enum Error {
         limit: f64,
         dt_max_s: f64,
     },
-    #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N)")]
+    #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N): the track does not carry the wheel loads with these support laws; check the static wheel load and the pad and ballast laws and constants (`pad`, `ballast`, `track.pad_*`, `track.ballast_*`)")]
     StaticNotConverged { iterations: usize, residual_n: f64 },
     #[error(
         "the state became non-finite at t = {time_s:.6} s (step too large or input out of range)"

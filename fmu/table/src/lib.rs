@@ -467,7 +467,20 @@ impl<T: 'static> Default for Rows<T> {
 /// A core configuration error in the FMUs' variable names: the core names a track-table row
 /// `track.<row>` (the scenario's key), the FMUs `track_<row>`.
 pub fn config_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
-    railfmu_fmi3::Error::invalid("configuration", e.to_string().replace("`track.", "`track_"))
+    railfmu_fmi3::Error::invalid("configuration", fmu_names(&e.to_string()))
+}
+
+/// The scenario's keys in a core message, as the FMUs name them.
+fn fmu_names(message: &str) -> String {
+    message
+        .replace("`track.", "`track_")
+        .replace("`pad`", "`pad_law`")
+        .replace("`ballast`", "`ballast_law`")
+}
+
+/// A core model error (e.g. a static state that does not converge) in the FMUs' variable names.
+pub fn model_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
+    railfmu_fmi3::Error::model(fmu_names(&e.to_string()))
 }
 
 /// A flat the core refuses, named by the FMU variables of its slot (`what`, e.g.
