@@ -80,9 +80,10 @@ impl Case {
     }
 }
 
-/// Co-simulates `p` for `stop_s` at communication step `h`; with `mobility` the vehicle's free
-/// contact-point accelerations and mobilities go to the track too (the interface-mobility scheme).
-fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
+/// Co-simulates case `p` (`None`: both FMUs on their defaults) for `stop_s` at communication step
+/// `h`; with `mobility` the vehicle's free contact-point accelerations and mobilities go to the
+/// track too (the interface-mobility scheme).
+fn cosimulate(p: Option<&Case>, h: f64, stop_s: f64, mobility: bool) -> Outcome {
     let (vi, ti) = (fmu("RailVehicle"), fmu("RailTrack"));
     let mut veh = vi
         .instantiate_cs("vehicle", false, true, false, false, &[])
@@ -91,39 +92,41 @@ fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
         .instantiate_cs("track", false, true, false, false, &[])
         .expect("track instance");
     let start = Instant::now();
-    // Thesis settings on both; the same track, speed and wheel loads (fmu/INTERFACE.md).
-    let preset = if p.sun_dhanasekar { 2 } else { 1 };
-    veh.set_int64(
-        &[
-            vr("RailVehicle", "vehicle_preset"),
-            vr("RailVehicle", "track_preset"),
-            vr("RailVehicle", "settings"),
-        ],
-        &[preset, preset, 1],
-    )
-    .unwrap();
-    veh.set_float64(
-        &[
-            vr("RailVehicle", "speed_m_s"),
-            vr("RailVehicle", "static_wheel_load_n"),
-            vr("RailVehicle", "flat1_length_m"),
-            vr("RailVehicle", "flat1_depth_m"),
-        ],
-        &[p.speed_m_s, p.static_wheel_load_n, p.flat_m.0, p.flat_m.1],
-    )
-    .unwrap();
-    trk.set_int64(
-        &[vr("RailTrack", "track_preset"), vr("RailTrack", "settings")],
-        &[preset, 1],
-    )
-    .unwrap();
-    trk.set_float64(&[vr("RailTrack", "speed_m_s")], &[p.speed_m_s])
+    if let Some(p) = p {
+        // Thesis settings on both; the same track, speed and wheel loads (fmu/INTERFACE.md).
+        let preset = if p.sun_dhanasekar { 2 } else { 1 };
+        veh.set_int64(
+            &[
+                vr("RailVehicle", "vehicle_preset"),
+                vr("RailVehicle", "track_preset"),
+                vr("RailVehicle", "settings"),
+            ],
+            &[preset, preset, 1],
+        )
         .unwrap();
-    trk.set_float64(
-        &vrs("RailTrack", |w| format!("static_load_{w}_n")),
-        &[p.static_wheel_load_n; 8],
-    )
-    .unwrap();
+        veh.set_float64(
+            &[
+                vr("RailVehicle", "speed_m_s"),
+                vr("RailVehicle", "static_wheel_load_n"),
+                vr("RailVehicle", "flat1_length_m"),
+                vr("RailVehicle", "flat1_depth_m"),
+            ],
+            &[p.speed_m_s, p.static_wheel_load_n, p.flat_m.0, p.flat_m.1],
+        )
+        .unwrap();
+        trk.set_int64(
+            &[vr("RailTrack", "track_preset"), vr("RailTrack", "settings")],
+            &[preset, 1],
+        )
+        .unwrap();
+        trk.set_float64(&[vr("RailTrack", "speed_m_s")], &[p.speed_m_s])
+            .unwrap();
+        trk.set_float64(
+            &vrs("RailTrack", |w| format!("static_load_{w}_n")),
+            &[p.static_wheel_load_n; 8],
+        )
+        .unwrap();
+    }
     veh.enter_initialization_mode(None, 0.0, None).unwrap();
     veh.exit_initialization_mode().unwrap();
     let (vx, vz, vzd, vp, va) = (
@@ -186,8 +189,11 @@ fn cosimulate(p: &Case, h: f64, stop_s: f64, mobility: bool) -> Outcome {
         veh.get_float64(&[va], &mut a).unwrap();
         peak_a = peak_a.max((a[0] - a0[0]).abs());
     }
+    let mut load_n = [0.0];
+    veh.get_float64(&[vr("RailVehicle", "static_wheel_load_n")], &mut load_n)
+        .unwrap();
     Outcome {
-        impact_factor: peak_p / p.static_wheel_load_n,
+        impact_factor: peak_p / load_n[0],
         peak_accel_1l_g: peak_a / 9.80665,
         wall_s: start.elapsed().as_secs_f64(),
     }
@@ -214,12 +220,12 @@ fn monolithic(p: &Case, dt: f64, stop_s: f64) -> (f64, f64, f64) {
 #[test]
 fn coupled_fmus_reproduce_the_monolithic_runs() {
     let h = 2e-5;
-    let c = cosimulate(&SD, h, 0.06, false);
+    let c = cosimulate(Some(&SD), h, 0.06, false);
     let (m_if, _, m_wall) = monolithic(&SD, h, 0.06);
     let err = c.impact_factor / m_if - 1.0;
     eprintln!("Sun-Dhanasekar: impact factor {:.4} vs monolithic {m_if:.4} ({:+.2} %); wall {:.2} s vs {m_wall:.2} s ({:.2}x)", c.impact_factor, 100.0 * err, c.wall_s, c.wall_s / m_wall);
     assert!(err.abs() < 0.02);
-    let c = cosimulate(&SEC_4_3, h, 0.09, false);
+    let c = cosimulate(Some(&SEC_4_3), h, 0.09, false);
     let (_, m_acc, _) = monolithic(&SEC_4_3, h, 0.09);
     let err = c.peak_accel_1l_g / m_acc - 1.0;
     eprintln!(
@@ -241,7 +247,7 @@ fn interface_mobility_through_the_fmus_at_1e_4() {
         let dt = h / (h / thesis_dt - 1e-9).ceil();
         let (m_if, _, m_wall) = monolithic(p, dt, stop);
         for mobility in [false, true] {
-            let c = cosimulate(p, h, stop, mobility);
+            let c = cosimulate(Some(p), h, stop, mobility);
             let err = c.impact_factor / m_if - 1.0;
             eprintln!("{name}, h = 1e-4 s, {}: impact factor {:+.2} %, wall {:.2} s vs monolithic {m_wall:.2} s ({:.2}x)", if mobility { "interface mobility" } else { "extrapolated average" }, 100.0 * err, c.wall_s, c.wall_s / m_wall);
             if mobility {
@@ -249,4 +255,17 @@ fn interface_mobility_through_the_fmus_at_1e_4() {
             }
         }
     }
+}
+
+/// The figure `fmu/tests/tools_agree.py` compares with fmpy, an fmu-manipulation-toolbox container
+/// and cofmupy: both FMUs on their defaults (one case: sec. 4.3, the recommended model), the
+/// interface-mobility scheme at h = 2e-5 s for 50 ms (the flat strikes at 37 ms).
+#[test]
+fn tools_agree_defaults() {
+    let c = cosimulate(None, 2e-5, 0.05, true);
+    eprintln!(
+        "tools_agree: Rust master impact factor {:.9} wall {:.3} s",
+        c.impact_factor, c.wall_s
+    );
+    assert!((1.0..3.0).contains(&c.impact_factor), "{}", c.impact_factor);
 }

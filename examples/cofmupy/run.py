@@ -1,0 +1,63 @@
+"""Couple RailVehicle and RailTrack with cofmupy 1.0.0 from `rail_coupled.json` beside this file.
+
+    target/cofmupy-venv/bin/python examples/cofmupy/run.py [h_s] [stop_s]     (from the repository root)
+
+No parameter and no start value is set: both FMUs run on their defaults, which describe one case
+(sec. 4.3: 100 km/h, 103 kN wheels, a 50 mm flat on 1L striking at x = 30 m, the recommended model).
+The connections carry x, z, zdot, a_free and the mobilities from the vehicle to the track and the
+contact forces back (fmu/INTERFACE.md). Prints one JSON line: impact factor of 1L, start transient,
+wall time.
+
+Two things cofmupy 1.0.0 cannot be told in its configuration (see README, "Shipped couplings"):
+- The order of the FMUs inside an algebraic loop: cofmupy takes it from a Python set (so from
+  PYTHONHASHSEED). With RailTrack first, cofmupy steps it with x = 0 (it sets every input to 0
+  before the first step and propagates nothing in Initialization Mode), places the wheels at x = 0
+  and the next x is refused as a jump. This script therefore sets the order vehicle -> track, the
+  only one that runs, on the master cofmupy built from the configuration.
+- The vehicle's contact-force inputs in the first step: cofmupy sets them to 0 (not the FMU's start
+  value), so the vehicle runs its first step unloaded; the start transient and the impact factor
+  carry that step input (+0.035 % at h = 2e-5 s, +0.17 % at 1e-4 s against fmpy).
+cofmupy 1.0.0 pins FMPy 0.3.20, which cannot read FMI 3.0 type definitions with a `description`;
+FMPy 0.3.28+ returns the default step size as a string, which cofmupy's master cannot take the
+minimum of. It runs with FMPy 0.3.27 (examples/cofmupy/requirements.txt)."""
+import json
+import sys
+import time
+from pathlib import Path
+
+from cofmupy import Coordinator
+
+WHEELS = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"]
+START_WINDOW_S = 0.01  # the flat strikes after 36 ms: the first 10 ms show the start transient
+
+
+def run(h_s, stop_s):
+    config = Path(__file__).with_name("rail_coupled.json")
+    start = time.perf_counter()
+    coordinator = Coordinator()
+    coordinator.start(str(config))
+    coordinator.master.sequence_order = [["vehicle", "track"]]  # see the module doc
+    for _ in range(int(round(stop_s / h_s))):
+        coordinator.do_step(h_s)
+    wall_s = time.perf_counter() - start
+    results = coordinator.get_results()
+    load_n = coordinator.get_variable(("vehicle", "static_wheel_load_n"))[0]
+    steps_in_window = int(round(START_WINDOW_S / h_s))
+    transient = max(
+        abs(p - load_n) / load_n
+        for w in WHEELS
+        for p in results[("track", f"contact_force_{w}_n")][:steps_in_window]
+    )
+    return {
+        "tool": "cofmupy",
+        "h_s": h_s,
+        "impact_factor": max(results[("track", "peak_contact_force_1L_n")]) / load_n,
+        "start_transient": transient,
+        "wall_s": wall_s,
+    }
+
+
+if __name__ == "__main__":
+    h = float(sys.argv[1]) if len(sys.argv) > 1 else 2e-5
+    stop = float(sys.argv[2]) if len(sys.argv) > 2 else 0.05
+    print(json.dumps(run(h, stop)))
