@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
-# bindings, the pinned Python FMI master), checks the formatting, packages the FMUs, runs the Rust tests of the whole
+# bindings, the pinned Python FMI masters and tools), checks the formatting, packages the FMUs, runs the Rust tests of the whole
 # workspace (release profile; the CLI's first, in the build `cargo run --release` then reuses), checks the FMUs
 # with fmpy and fuzzes them (random FMI call sequences).
 set -euo pipefail
@@ -10,6 +10,9 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev
   $sudo_cmd apt-get update -q && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q libclang-dev
 fi
 python3 -m pip install -q -r requirements.txt 2>/dev/null || python3 -m pip install -q --break-system-packages -r requirements.txt
+# cofmupy in its own environment: it cannot share one with fmpy 0.3.32 (examples/cofmupy/requirements.txt).
+[ -x target/cofmupy-venv/bin/python ] || python3 -m venv target/cofmupy-venv
+target/cofmupy-venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -r examples/cofmupy/requirements.txt
 export INSTA_UPDATE=no
 if cargo fmt --version >/dev/null 2>&1; then cargo fmt --all --check; fi   # rustfmt defaults
 if cargo clippy --version >/dev/null 2>&1; then cargo clippy --release --workspace --all-targets -q -- -D warnings; fi
@@ -22,5 +25,6 @@ cargo xtask fmu                      # the .fmu archives the master tests load
 cargo test --release -p railfmu-cli --all-targets
 cargo test --release --workspace --exclude railfmu-cli --all-targets
 python3 fmu/tests/fmpy_check.py
+python3 fmu/tests/tools_agree.py        # one case through fmpy, the Rust master, an fmucontainer and cofmupy
 python3 examples/quarter_cars_fmpy.py   # a third-party vehicle (pythonfmu3) on RailTrack
 python3 fmu/tests/fuzz_fmi3.py 200       # >= 200 trials per FMU, each in its own process

@@ -1,12 +1,13 @@
 """Couple RailVehicle and RailTrack with cofmupy 1.0.0 from `rail_coupled.json` beside this file.
 
-    target/cofmupy-venv/bin/python examples/cofmupy/run.py [h_s] [stop_s]     (from the repository root)
+    target/cofmupy-venv/bin/python examples/cofmupy/run.py [h_s] [stop_s] [results.csv]   (from the repo root)
 
 No parameter and no start value is set: both FMUs run on their defaults, which describe one case
 (sec. 4.3: 100 km/h, 103 kN wheels, a 50 mm flat on 1L striking at x = 30 m, the recommended model).
 The connections carry x, z, zdot, a_free and the mobilities from the vehicle to the track and the
-contact forces back (fmu/INTERFACE.md). Prints one JSON line: impact factor of 1L, start transient,
-wall time.
+contact forces back (fmu/INTERFACE.md). Prints one JSON line (impact factor of 1L, the largest
+deviation of a first-step contact force from the static load, wall time); with a CSV name, also
+saves every output after each step there (cofmupy's `save_results`).
 
 Two things cofmupy 1.0.0 cannot be told in its configuration (see README, "Shipped couplings"):
 - The order of the FMUs inside an algebraic loop: cofmupy takes it from a Python set (so from
@@ -28,10 +29,9 @@ from pathlib import Path
 from cofmupy import Coordinator
 
 WHEELS = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"]
-START_WINDOW_S = 0.01  # the flat strikes after 36 ms: the first 10 ms show the start transient
 
 
-def run(h_s, stop_s):
+def run(h_s, stop_s, csv=None):
     config = Path(__file__).with_name("rail_coupled.json")
     start = time.perf_counter()
     coordinator = Coordinator()
@@ -40,19 +40,17 @@ def run(h_s, stop_s):
     for _ in range(int(round(stop_s / h_s))):
         coordinator.do_step(h_s)
     wall_s = time.perf_counter() - start
+    if csv:
+        coordinator.save_results(csv)  # every output after each step, cofmupy's own format
     results = coordinator.get_results()
     load_n = coordinator.get_variable(("vehicle", "static_wheel_load_n"))[0]
-    steps_in_window = int(round(START_WINDOW_S / h_s))
-    transient = max(
-        abs(p - load_n) / load_n
-        for w in WHEELS
-        for p in results[("track", f"contact_force_{w}_n")][:steps_in_window]
-    )
     return {
         "tool": "cofmupy",
         "h_s": h_s,
         "impact_factor": max(results[("track", "peak_contact_force_1L_n")]) / load_n,
-        "start_transient": transient,
+        "first_step_force_deviation": max(
+            abs(results[("track", f"contact_force_{w}_n")][0] / load_n - 1) for w in WHEELS
+        ),
         "wall_s": wall_s,
     }
 
@@ -60,4 +58,4 @@ def run(h_s, stop_s):
 if __name__ == "__main__":
     h = float(sys.argv[1]) if len(sys.argv) > 1 else 2e-5
     stop = float(sys.argv[2]) if len(sys.argv) > 2 else 0.05
-    print(json.dumps(run(h, stop)))
+    print(json.dumps(run(h, stop, sys.argv[3] if len(sys.argv) > 3 else None)))
