@@ -2,7 +2,8 @@
 # Runs every test from a fresh machine: installs what the tests need (libclang for the fmi-sys
 # bindings, the pinned Python FMI masters and tools), checks the formatting, packages the FMUs, runs the Rust tests of the whole
 # workspace (release profile; the CLI's first, in the build `cargo run --release` then reuses), checks the FMUs
-# with fmpy and fuzzes them (random FMI call sequences).
+# with fmpy, runs the shipped couplings (fmpy, Rust master, fmucontainer, cofmupy) and fuzzes them (random FMI
+# call sequences).
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p 2>/dev/null | grep -q 'libclang\.so'; then
