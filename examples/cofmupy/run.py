@@ -1,6 +1,6 @@
 """Couple RailVehicle and RailTrack with cofmupy 1.0.0 from `rail_coupled.json` beside this file.
 
-    target/cofmupy-venv/bin/python examples/cofmupy/run.py [h_s] [stop_s] [results.csv]   (from the repo root)
+    target/cofmupy-venv/bin/python examples/cofmupy/run.py [h_s] [stop_s] [results.csv]
 
 No parameter and no start value is set: both FMUs run on their defaults, which describe one case
 (sec. 4.3: 100 km/h, 103 kN wheels, a 50 mm flat on 1L striking at x = 30 m, the recommended model).
@@ -22,6 +22,7 @@ cofmupy 1.0.0 pins FMPy 0.3.20, which cannot read FMI 3.0 type definitions with 
 FMPy 0.3.28+ returns the default step size as a string, which cofmupy's master cannot take the
 minimum of. It runs with FMPy 0.3.27 (examples/cofmupy/requirements.txt)."""
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -32,7 +33,8 @@ WHEELS = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"]
 
 
 def run(h_s, stop_s, csv=None):
-    config = Path(__file__).with_name("rail_coupled.json")
+    config = Path(__file__).resolve().with_name("rail_coupled.json")
+    os.chdir(config.parents[2])  # the configuration's FMU paths are relative to the repository root
     start = time.perf_counter()
     coordinator = Coordinator()
     coordinator.start(str(config))
