@@ -12,7 +12,9 @@ master, coupled at h = 2e-5 s with the interface-mobility scheme of fmu/INTERFAC
   examples/fmu_container/RailCoupled.json and simulated by fmpy;
 - cofmupy 1.0.0 from examples/cofmupy/rail_coupled.json (examples/cofmupy/run.py, in its own venv).
 Each impact factor (largest 1L contact force over the static wheel load) must be within 0.1 % of
-fmpy's. Whether a master initialised the coupling consistently shows at the start: fmpy's first-step
+fmpy's; the Rust master and the container, which do the same step in the same order, within 1e-9
+(a missing a_free / mobility link moves the container by 4e-4, the FMUs listed the other way round
+by 5e-7). Whether a master initialised the coupling consistently shows at the start: fmpy's first-step
 contact forces must be within 1 % of the static load (fmu/INTERFACE.md), and the container's eight
 contact forces must follow fmpy's within 1 % of the static load over the first 10 ms (before the flat
 strikes; rolling over the sleepers moves both by up to 5 % there). cofmupy propagates nothing in
@@ -40,6 +42,8 @@ WHEELS = ["1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"]
 H_S, STOP_S = 2e-5, 0.05
 START_WINDOW_S = 0.01
 TOLERANCE = 1e-3
+SAME_STEP_TOLERANCE = 1e-9  # masters doing the contract's step exactly as the fmpy master does
+SAME_STEP = ("Rust master", "fmu container")
 
 
 def start_deviation(forces_n, reference_n, load_n):
@@ -141,10 +145,10 @@ if __name__ == "__main__":
     ref = results["fmpy"]
     failed = False
     print(f"RailVehicle + RailTrack on their defaults, h = {H_S:g} s, {STOP_S:g} s: impact factor of 1L vs fmpy's "
-          f"(limit {100 * TOLERANCE:.1f} %); start: contact forces in the first {1e3 * START_WINDOW_S:g} ms vs fmpy's")
+          f"(limit {TOLERANCE:g}; {SAME_STEP_TOLERANCE:g} for the {' and the '.join(SAME_STEP)}); start: contact forces in the first {1e3 * START_WINDOW_S:g} ms vs fmpy's")
     for name, r in results.items():
         diff = r["impact_factor"] / ref["impact_factor"] - 1.0
-        failed |= abs(diff) > TOLERANCE
+        failed |= abs(diff) > (SAME_STEP_TOLERANCE if name in SAME_STEP else TOLERANCE)
         if name == "fmpy":
             first = float(np.max(np.abs(ref["forces_n"][0] / ref["load_n"] - 1.0)))
             start = f"first-step forces within {100 * first:.4f} % of the static load"

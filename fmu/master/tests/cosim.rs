@@ -264,7 +264,7 @@ fn interface_mobility_through_the_fmus_at_1e_4() {
 fn tools_agree_defaults() {
     let c = cosimulate(None, 2e-5, 0.05, true);
     eprintln!(
-        "tools_agree: Rust master impact factor {:.9} wall {:.3} s",
+        "tools_agree: Rust master impact factor {:e} wall {:.3} s",
         c.impact_factor, c.wall_s
     );
     assert!((1.0..3.0).contains(&c.impact_factor), "{}", c.impact_factor);
