@@ -1,25 +1,16 @@
 //! The RailTrack model: two Timoshenko rails on discrete pads, sleepers and ballast with the Hertz
 //! contact of up to eight wheels (thesis sec. 3.3–3.5), as the track unit of the partitioned core model
 //! ([`railfmu::coupled::cosim::advance_track`]). The interface contract is `fmu/INTERFACE.md`.
-use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
 use railfmu::coupled::cosim::{
-    advance_track, substeps, TrackFlats, WheelAcceleration, WheelInput, PROXY_STATES,
+    advance_track, TrackFlats, WheelAcceleration, WheelInput, PROXY_STATES,
 };
 use railfmu::coupled::flat::{ContactInput, Flat, FlatShape, WheelProfile};
 use railfmu::coupled::model::{Drive, Model, ModelConfig};
 use railfmu::coupled::statics::{track_initial_state, TrackStatic};
-use railfmu::input::scenario::Settings;
-use railfmu::input::table::Table;
 use railfmu::numerics::integrate::Rk4;
-use railfmu::track::{ForceLaw, Law, TrackParams};
 use railfmu::vehicle::{VehicleParams, NWHEELS, WHEEL_NAMES};
 use railfmu_fmi3::{Error, Result};
-
-/// Number of rows of the track parameter table.
-pub const NTRACK: usize = <TrackParams as Table>::TABLE.len();
-
-/// Largest number of internal steps one `doStep` may take (bounded work).
-pub const MAX_SUBSTEPS: usize = 200_000;
+use railfmu_fmu_table::rail::{RailModel, RailSetup};
 
 /// A position inactive wheels are parked at (m above the rail): never in contact.
 const LIFTED_M: f64 = -1.0;
@@ -51,19 +42,7 @@ pub struct Wheel {
 /// The track unit.
 #[derive(Clone)]
 pub struct Track {
-    pub settings: Settings,
-    /// 0 = Table 4.3, 1 = Table 4.1.
-    pub preset: usize,
-    /// Track-table values set explicitly (the others follow the preset).
-    pub overrides: [Option<f64>; NTRACK],
-    pub pad: Law,
-    pub ballast: Law,
-    pub force_law: ForceLaw,
-    /// 0: from `settings`.
-    pub modes: i64,
-    /// 0: from `settings`.
-    pub internal_step_s: f64,
-    pub hertz_n_m15: f64,
+    pub setup: RailSetup,
     pub speed_m_s: f64,
     pub wheels: [Wheel; NWHEELS],
     /// Cross mobility W_LR of the two wheels of each axle (1/kg).
@@ -97,15 +76,7 @@ impl Track {
         let freight = VehicleParams::freight();
         let x = [36.43, 36.43, 33.93, 33.93, 26.07, 26.07, 23.57, 23.57];
         Self {
-            settings: Settings::default(),
-            preset: 0,
-            overrides: [None; NTRACK],
-            pad: Law::Nonlinear,
-            ballast: Law::Nonlinear,
-            force_law: ForceLaw::Tangent,
-            modes: 0,
-            internal_step_s: 0.0,
-            hertz_n_m15: HERTZ_CONSTANT_N_M15,
+            setup: RailSetup::default(),
             speed_m_s: 100.0 / 3.6,
             wheels: std::array::from_fn(|i| Wheel {
                 active: true,
@@ -142,30 +113,6 @@ impl Track {
             rail_m: [0.0; NWHEELS],
             obs: [0.0; 4],
         }
-    }
-
-    /// The preset's track table.
-    pub fn preset_params(&self) -> TrackParams {
-        match self.preset {
-            1 => TrackParams::thesis_4_1(),
-            _ => TrackParams::thesis_4_3(),
-        }
-    }
-
-    /// The track table in force: the preset with the explicit values.
-    pub fn params(&self) -> TrackParams {
-        let mut t = self.preset_params();
-        for (p, v) in TrackParams::TABLE.iter().zip(self.overrides) {
-            if let Some(v) = v {
-                (p.set)(&mut t, v);
-            }
-        }
-        t
-    }
-
-    /// Effective value of table row `k`.
-    pub fn param(&self, k: usize) -> f64 {
-        self.overrides[k].unwrap_or_else(|| (TrackParams::TABLE[k].get)(&self.preset_params()))
     }
 
     /// Wheelset positions (m): an axle's active wheels must agree.
@@ -233,38 +180,22 @@ impl Track {
     }
 
     fn config(&self) -> Result<(ModelConfig, f64)> {
-        let numerics = self.settings.numerics();
-        let (modes0, dt0, cut0) = (numerics.modes, numerics.dt_s, numerics.rotary_cutoff_hz);
-        let g_row = TrackParams::TABLE
-            .iter()
-            .position(|p| p.name == "rail_shear_modulus_pa")
-            .expect("the track table has G");
-        let modes = if self.modes > 0 {
-            self.modes as usize
-        } else {
-            modes0
-        };
-        let dt = if self.internal_step_s > 0.0 {
-            self.internal_step_s
-        } else {
-            dt0
-        };
-        let vehicle = VehicleParams::freight(); // not used by the track unit
+        let r = self.setup.resolve();
         let cfg = ModelConfig {
-            vehicle,
-            track: numerics.track(self.params(), self.overrides[g_row].is_some()),
-            pad: self.pad,
-            ballast: self.ballast,
-            force_law: self.force_law,
-            modes,
-            rotary_cutoff_hz: cut0,
-            residual_flexibility: numerics.residual_flexibility,
-            hertz_n_m15: self.hertz_n_m15,
+            vehicle: VehicleParams::freight(), // not used by the track unit
+            impact_position_m: 0.5 * r.track.length_m,
+            track: r.track,
+            pad: r.pad,
+            ballast: r.ballast,
+            force_law: r.force_law,
+            modes: r.modes,
+            rotary_cutoff_hz: r.rotary_cutoff_hz,
+            residual_flexibility: r.residual_flexibility,
+            hertz_n_m15: r.hertz_n_m15,
             speed_m_s: self.speed_m_s,
             static_wheel_load_n: 1e5,
             flats: Vec::new(),
             contact_input: ContactInput::RawProfile,
-            impact_position_m: 0.5 * self.params().length_m,
             reference_wheel: 0,
             lead_in_m: 1.0,
         };
@@ -279,7 +210,7 @@ impl Track {
         if !(0.0..=cfg.track.length_m).contains(&self.observe_x_m) {
             return Err(Error::invalid("observe_x_m", "outside the rail"));
         }
-        Ok((cfg, dt))
+        Ok((cfg, r.dt_s))
     }
 
     fn track_flats(&self) -> Result<Option<TrackFlats>> {
@@ -474,13 +405,7 @@ impl Track {
         self.started = true;
         let len = self.model.as_ref().expect("built").cfg.track.length_m;
         self.check_on_rail(len, h_s)?;
-        let k = substeps(h_s, self.dt_s);
-        if k > MAX_SUBSTEPS {
-            return Err(Error::StepRefused(format!(
-                "h = {h_s:e} s needs {k} internal steps of {:e} s (at most {MAX_SUBSTEPS} per doStep)",
-                self.dt_s
-            )));
-        }
+        let k = railfmu_fmu_table::rail::substeps(h_s, self.dt_s)?;
         let input = self.input()?;
         let (m, rk) = (
             self.model.as_mut().expect("built"),
@@ -535,9 +460,7 @@ impl Track {
 impl Track {
     /// The state beyond the variables: whether built and started, the state vector, the outputs.
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
-        // Which track values were set (the variables carry the effective values).
-        let set: Vec<bool> = self.overrides.iter().map(Option::is_some).collect();
-        w.bools(&set);
+        self.setup.save(w);
         w.bool(self.model.is_some())
             .bool(self.started)
             .f64s(&self.y);
@@ -563,12 +486,7 @@ impl Track {
     /// Restores [`Track::save_state`] after the variables were set: rebuilds the model and its static
     /// state from the parameters, then takes the saved state vector.
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
-        let set: [bool; NTRACK] = r.bool_array()?;
-        for (o, s) in self.overrides.iter_mut().zip(set) {
-            if !s {
-                *o = None;
-            }
-        }
+        self.setup.load(r)?;
         let built = r.bool()?;
         let started = r.bool()?;
         let y = r.f64s()?;
@@ -607,6 +525,16 @@ impl Track {
         self.obs = obs;
         self.wheel_accel = WheelAcceleration::from_history(history);
         Ok(())
+    }
+}
+
+impl RailModel for Track {
+    fn setup(&self) -> &RailSetup {
+        &self.setup
+    }
+    fn setup_mut(&mut self) -> &mut RailSetup {
+        self.stale = true;
+        &mut self.setup
     }
 }
 

@@ -1,14 +1,11 @@
 //! The RailTrack variable table, written once: value references (the row order), start values,
 //! bounds, units and docs. It drives get/set, the FMU state and `modelDescription.xml`.
-use crate::model::{Track, MAX_SUBSTEPS};
+use crate::model::Track;
 use railfmu::coupled::flat::FlatShape;
-use railfmu::input::scenario::Settings;
-use railfmu::track::{ForceLaw, TrackParams};
 use railfmu::vehicle::WHEEL_NAMES;
 use railfmu_fmi3::{Causality, Kind, Variability};
-use railfmu_fmu_table::enums::{
-    law, law_index, settings_index, shape_index, FLAT_SHAPE, FORCE_LAW, LAW, SETTINGS, TRACK_PRESET,
-};
+use railfmu_fmu_table::enums::{shape_index, FLAT_SHAPE};
+use railfmu_fmu_table::rail::setup_rows;
 use railfmu_fmu_table::{Access, Rows};
 use std::sync::OnceLock;
 
@@ -27,118 +24,7 @@ fn build() -> Rows<Track> {
     d.outputs_in_initialization()
         .expect("the default configuration is valid");
     let mut t: Rows<Track> = Rows::new();
-    t.enumeration(
-        "settings",
-        &SETTINGS,
-        settings_index(d.settings),
-        "numerical settings (modes, internal step, rotary cut-off) unless modes / internal_step_s are set",
-        0,
-        |m, _| settings_index(m.settings),
-        |m, _, v| {
-            m.settings = if v == 1 { Settings::Thesis } else { Settings::Converged };
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "track_preset",
-        &TRACK_PRESET,
-        1,
-        "track table the unset track_* parameters follow",
-        0,
-        |m, _| m.preset as i64 + 1,
-        |m, _, v| {
-            m.preset = (v - 1) as usize;
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "pad_law",
-        &LAW,
-        law_index(d.pad),
-        "railpad law",
-        0,
-        |m, _| law_index(m.pad),
-        |m, _, v| {
-            m.pad = law(v);
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "ballast_law",
-        &LAW,
-        law_index(d.ballast),
-        "ballast law",
-        0,
-        |m, _| law_index(m.ballast),
-        |m, _, v| {
-            m.ballast = law(v);
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "force_law",
-        &FORCE_LAW,
-        1,
-        "force of the nonlinear laws",
-        0,
-        |m, _| match m.force_law {
-            ForceLaw::Tangent => 1,
-            ForceLaw::Secant => 2,
-        },
-        |m, _, v| {
-            m.force_law = if v == 1 {
-                ForceLaw::Tangent
-            } else {
-                ForceLaw::Secant
-            };
-            m.stale = true;
-        },
-    );
-    t.push(
-        "modes",
-        Parameter,
-        Fixed,
-        Kind::Int32 {
-            start: Some(0),
-            min: Some(0),
-            max: Some(railfmu::coupled::config::MAX_MODES as i32),
-        },
-        "deflection modes per rail; 0 = from settings",
-        0,
-        Access::Int(
-            |m, _| m.modes,
-            Some(|m, _, v| {
-                m.modes = v;
-                m.stale = true;
-            }),
-        ),
-    );
-    t.parameter(
-        "internal_step_s",
-        "Time",
-        0.0,
-        (0.0, 1e-3),
-        format!("largest internal RK4 step; 0 = from settings. A communication step h is cut into ceil(h/dt) steps (at most {MAX_SUBSTEPS}); an unstable step is refused at exitInitializationMode with the largest stable one"),
-        0,
-        |m, _| m.internal_step_s,
-        |m, _, v| {
-            m.internal_step_s = v;
-            m.stale = true;
-        },
-    );
-    t.parameter(
-        "hertz_constant_n_m1_5",
-        "",
-        d.hertz_n_m15,
-        (1e8, 1e13),
-        "Hertz constant C_H of P = C_H d^1.5 (eq. 3.47) (N/m^1.5)",
-        0,
-        |m, _| m.hertz_n_m15,
-        |m, _, v| {
-            m.hertz_n_m15 = v;
-            m.stale = true;
-        },
-    );
+    setup_rows(&mut t, &d.setup, "");
     t.parameter(
         "speed_m_s",
         "Velocity",
@@ -149,15 +35,6 @@ fn build() -> Rows<Track> {
         |m, _| m.speed_m_s,
         |m, _, v| {
             m.speed_m_s = v;
-            m.stale = true;
-        },
-    );
-    t.params::<TrackParams>(
-        "track_",
-        &d.preset_params(),
-        |m, k| m.param(k),
-        |m, k, v| {
-            m.overrides[k] = Some(v);
             m.stale = true;
         },
     );

@@ -2,26 +2,19 @@
 //! ch. 5), as the vehicle unit of the partitioned core model
 //! ([`railfmu::coupled::cosim::advance_vehicle`]). Its rest state is the coupled static equilibrium
 //! on its track parameters, so it sends RailTrack's `rest_z` by itself (`fmu/INTERFACE.md`).
-use railfmu::coupled::contact::HERTZ_CONSTANT_N_M15;
-use railfmu::coupled::cosim::{
-    advance_vehicle, contact_point, free_acceleration, mobility, substeps,
-};
+use railfmu::coupled::cosim::{advance_vehicle, contact_point, free_acceleration, mobility};
 use railfmu::coupled::flat::{ContactInput, Flat, FlatShape};
 use railfmu::coupled::model::{Drive, Model, ModelConfig};
 use railfmu::coupled::statics::initial_state;
-use railfmu::input::scenario::Settings;
 use railfmu::input::table::Table;
 use railfmu::numerics::integrate::Rk4;
-use railfmu::track::{ForceLaw, Law, TrackParams};
 use railfmu::vehicle::{VehicleParams, NWHEELS};
 use railfmu_fmi3::{Error, Result};
+use railfmu_fmu_table::rail::{RailModel, RailSetup};
 
 pub const NVEHICLE: usize = <VehicleParams as Table>::TABLE.len();
-pub const NTRACK: usize = <TrackParams as Table>::TABLE.len();
 /// Flat slots: any number of flats on any wheels, up to this many in all.
 pub const MAX_FLATS: usize = 16;
-/// Largest number of internal steps one `doStep` may take (bounded work).
-pub const MAX_SUBSTEPS: usize = 200_000;
 
 /// One flat slot (wheel 0 = unused).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,19 +31,11 @@ pub struct FlatSlot {
 /// The vehicle unit.
 #[derive(Clone)]
 pub struct Vehicle {
-    pub settings: Settings,
+    /// Settings, laws, Hertz constant and the track the rest state stands on.
+    pub setup: RailSetup,
     /// 0 = freight car (Tables 3.1/4.2), 1 = Sun–Dhanasekar (Table 4.1).
     pub vehicle_preset: usize,
     pub vehicle_overrides: [Option<f64>; NVEHICLE],
-    /// 0 = Table 4.3, 1 = Table 4.1.
-    pub track_preset: usize,
-    pub track_overrides: [Option<f64>; NTRACK],
-    pub pad: Law,
-    pub ballast: Law,
-    pub force_law: ForceLaw,
-    pub modes: i64,
-    pub internal_step_s: f64,
-    pub hertz_n_m15: f64,
     pub speed_m_s: f64,
     pub static_wheel_load_n: f64,
     pub impact_position_m: f64,
@@ -94,17 +79,9 @@ impl Vehicle {
             ..none
         };
         Self {
-            settings: Settings::default(),
+            setup: RailSetup::default(),
             vehicle_preset: 0,
             vehicle_overrides: [None; NVEHICLE],
-            track_preset: 0,
-            track_overrides: [None; NTRACK],
-            pad: Law::Nonlinear,
-            ballast: Law::Nonlinear,
-            force_law: ForceLaw::Tangent,
-            modes: 0,
-            internal_step_s: 0.0,
-            hertz_n_m15: HERTZ_CONSTANT_N_M15,
             speed_m_s: 100.0 / 3.6,
             static_wheel_load_n: 103e3,
             impact_position_m: 30.0,
@@ -135,23 +112,10 @@ impl Vehicle {
         }
     }
 
-    pub fn track_preset_params(&self) -> TrackParams {
-        match self.track_preset {
-            1 => TrackParams::thesis_4_1(),
-            _ => TrackParams::thesis_4_3(),
-        }
-    }
-
     /// Effective value of vehicle-table row `k`.
     pub fn vehicle_param(&self, k: usize) -> f64 {
         self.vehicle_overrides[k]
             .unwrap_or_else(|| (VehicleParams::TABLE[k].get)(&self.vehicle_preset_params()))
-    }
-
-    /// Effective value of track-table row `k`.
-    pub fn track_param(&self, k: usize) -> f64 {
-        self.track_overrides[k]
-            .unwrap_or_else(|| (TrackParams::TABLE[k].get)(&self.track_preset_params()))
     }
 
     /// The configuration in SI, validated by the core (no scenario text).
@@ -162,18 +126,7 @@ impl Vehicle {
                 (p.set)(&mut vehicle, v);
             }
         }
-        let mut track = self.track_preset_params();
-        for (p, v) in TrackParams::TABLE.iter().zip(self.track_overrides) {
-            if let Some(v) = v {
-                (p.set)(&mut track, v);
-            }
-        }
-        let numerics = self.settings.numerics();
-        let (modes0, dt0, cut0) = (numerics.modes, numerics.dt_s, numerics.rotary_cutoff_hz);
-        let g_row = TrackParams::TABLE
-            .iter()
-            .position(|p| p.name == "rail_shear_modulus_pa")
-            .expect("the track table has G");
+        let rs = self.setup.resolve();
         let r = vehicle.wheel_radius_m;
         let mut flats = Vec::new();
         for (k, f) in self.flats.iter().enumerate().filter(|(_, f)| f.wheel > 0) {
@@ -197,18 +150,14 @@ impl Vehicle {
         }
         let cfg = ModelConfig {
             vehicle,
-            track: numerics.track(track, self.track_overrides[g_row].is_some()),
-            pad: self.pad,
-            ballast: self.ballast,
-            force_law: self.force_law,
-            modes: if self.modes > 0 {
-                self.modes as usize
-            } else {
-                modes0
-            },
-            rotary_cutoff_hz: cut0,
-            residual_flexibility: numerics.residual_flexibility,
-            hertz_n_m15: self.hertz_n_m15,
+            track: rs.track,
+            pad: rs.pad,
+            ballast: rs.ballast,
+            force_law: rs.force_law,
+            modes: rs.modes,
+            rotary_cutoff_hz: rs.rotary_cutoff_hz,
+            residual_flexibility: rs.residual_flexibility,
+            hertz_n_m15: rs.hertz_n_m15,
             speed_m_s: self.speed_m_s,
             static_wheel_load_n: self.static_wheel_load_n,
             reference_wheel: flats.first().map_or(0, |f| f.wheel),
@@ -218,12 +167,7 @@ impl Vehicle {
             lead_in_m: self.lead_in_m,
         };
         cfg.validate().map_err(railfmu_fmu_table::config_error)?;
-        let dt = if self.internal_step_s > 0.0 {
-            self.internal_step_s
-        } else {
-            dt0
-        };
-        Ok((cfg, dt))
+        Ok((cfg, rs.dt_s))
     }
 
     fn ensure_built(&mut self) -> Result<()> {
@@ -280,13 +224,7 @@ impl Vehicle {
     }
 
     pub fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        let k = substeps(h, self.dt_s);
-        if k > MAX_SUBSTEPS {
-            return Err(Error::StepRefused(format!(
-                "h = {h:e} s needs {k} internal steps of {:e} s (at most {MAX_SUBSTEPS} per doStep)",
-                self.dt_s
-            )));
-        }
+        let k = railfmu_fmu_table::rail::substeps(h, self.dt_s)?;
         let (m, rk) = (
             self.model.as_mut().expect("built"),
             self.rk.as_mut().expect("built"),
@@ -309,13 +247,9 @@ impl Vehicle {
 
     pub fn save_state(&self, w: &mut railfmu_fmi3::bytes::Writer) {
         // Which table values were set (the variables carry the effective values).
-        let set: Vec<bool> = self
-            .vehicle_overrides
-            .iter()
-            .chain(&self.track_overrides)
-            .map(Option::is_some)
-            .collect();
+        let set: Vec<bool> = self.vehicle_overrides.iter().map(Option::is_some).collect();
         w.bools(&set);
+        self.setup.save(w);
         w.bool(self.model.is_some()).f64s(&self.y);
         for a in [
             &self.x_m,
@@ -330,17 +264,13 @@ impl Vehicle {
     }
 
     pub fn load_state(&mut self, r: &mut railfmu_fmi3::bytes::Reader) -> Result<()> {
-        let set: [bool; NVEHICLE + NTRACK] = r.bool_array()?;
-        for (o, s) in self
-            .vehicle_overrides
-            .iter_mut()
-            .chain(self.track_overrides.iter_mut())
-            .zip(set)
-        {
+        let set: [bool; NVEHICLE] = r.bool_array()?;
+        for (o, s) in self.vehicle_overrides.iter_mut().zip(set) {
             if !s {
                 *o = None;
             }
         }
+        self.setup.load(r)?;
         let built = r.bool()?;
         let y = r.f64s()?;
         let mut outs = [[0.0; NWHEELS]; 6];
@@ -368,6 +298,16 @@ impl Vehicle {
             self.profile_accel_m_s2,
         ] = outs;
         Ok(())
+    }
+}
+
+impl RailModel for Vehicle {
+    fn setup(&self) -> &RailSetup {
+        &self.setup
+    }
+    fn setup_mut(&mut self) -> &mut RailSetup {
+        self.stale = true;
+        &mut self.setup
     }
 }
 

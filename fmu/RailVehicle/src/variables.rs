@@ -1,14 +1,11 @@
 //! The RailVehicle variable table, written once: value references (the row order), start values,
 //! bounds, units and docs. It drives get/set, the FMU state and `modelDescription.xml`.
-use crate::model::{Vehicle, MAX_FLATS, MAX_SUBSTEPS};
-use railfmu::track::{ForceLaw, TrackParams};
+use crate::model::{Vehicle, MAX_FLATS};
 use railfmu::vehicle::{dof, VehicleParams, WHEEL_NAMES};
-use railfmu_fmi3::{Causality, EnumType, Kind, Variability};
-use railfmu_fmu_table::enums::{
-    law, law_index, settings, settings_index, shape, shape_index, FLAT_SHAPE, FORCE_LAW, LAW,
-    SETTINGS, TRACK_PRESET, VEHICLE_PRESET,
-};
-use railfmu_fmu_table::{Access, Rows};
+use railfmu_fmi3::EnumType;
+use railfmu_fmu_table::enums::{shape, shape_index, FLAT_SHAPE, VEHICLE_PRESET};
+use railfmu_fmu_table::rail::setup_rows;
+use railfmu_fmu_table::Rows;
 use std::sync::OnceLock;
 
 static FLAT_WHEEL: EnumType = EnumType {
@@ -53,18 +50,6 @@ fn build() -> Rows<Vehicle> {
     d.outputs_in_initialization(0.0)
         .expect("the default configuration is valid");
     let mut t: Rows<Vehicle> = Rows::new();
-    t.enumeration(
-        "settings",
-        &SETTINGS,
-        settings_index(d.settings),
-        "numerical settings as the CLI's (modes, internal step, rotary cut-off) unless modes / internal_step_s are set; use RailTrack's",
-        0,
-        |m, _| settings_index(m.settings),
-        |m, _, v| {
-            m.settings = settings(v);
-            m.stale = true;
-        },
-    );
     t.enumeration(
         "vehicle_preset",
         &VEHICLE_PRESET,
@@ -206,114 +191,10 @@ fn build() -> Rows<Vehicle> {
         );
     }
     // The track the rest state stands on: give RailTrack the same values.
-    t.enumeration(
-        "track_preset",
-        &TRACK_PRESET,
-        1,
-        "track the rest state stands on (set RailTrack's the same); unset track_* follow it",
-        0,
-        |m, _| m.track_preset as i64 + 1,
-        |m, _, v| {
-            m.track_preset = (v - 1) as usize;
-            m.stale = true;
-        },
-    );
-    t.params::<TrackParams>(
-        "track_",
-        &d.track_preset_params(),
-        |m, k| m.track_param(k),
-        |m, k, v| {
-            m.track_overrides[k] = Some(v);
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "pad_law",
-        &LAW,
-        law_index(d.pad),
-        "railpad law of that track",
-        0,
-        |m, _| law_index(m.pad),
-        |m, _, v| {
-            m.pad = law(v);
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "ballast_law",
-        &LAW,
-        law_index(d.ballast),
-        "ballast law of that track",
-        0,
-        |m, _| law_index(m.ballast),
-        |m, _, v| {
-            m.ballast = law(v);
-            m.stale = true;
-        },
-    );
-    t.enumeration(
-        "force_law",
-        &FORCE_LAW,
-        1,
-        "force of the nonlinear laws",
-        0,
-        |m, _| match m.force_law {
-            ForceLaw::Tangent => 1,
-            ForceLaw::Secant => 2,
-        },
-        |m, _, v| {
-            m.force_law = if v == 1 {
-                ForceLaw::Tangent
-            } else {
-                ForceLaw::Secant
-            };
-            m.stale = true;
-        },
-    );
-    t.push(
-        "modes",
-        Causality::Parameter,
-        Variability::Fixed,
-        Kind::Int32 {
-            start: Some(0),
-            min: Some(0),
-            max: Some(railfmu::coupled::config::MAX_MODES as i32),
-        },
-        "deflection modes per rail of that track; 0 = from settings",
-        0,
-        Access::Int(
-            |m, _| m.modes,
-            Some(|m, _, v| {
-                m.modes = v;
-                m.stale = true;
-            }),
-        ),
-    );
-    t.parameter(
-        "internal_step_s",
-        "Time",
-        0.0,
-        (0.0, 1e-3),
-        format!("largest internal RK4 step; 0 = from settings. A communication step h is cut into ceil(h/dt) steps (at most {MAX_SUBSTEPS}); an unstable step is refused at exitInitializationMode with the largest stable one"),
-        0,
-        |m, _| m.internal_step_s,
-        |m, _, v| {
-            m.internal_step_s = v;
-            m.stale = true;
-        },
-    );
-    t.parameter(
-        "hertz_constant_n_m1_5",
-        "",
-        d.hertz_n_m15,
-        (1e8, 1e13),
-        "Hertz constant C_H of the rest state (N/m^1.5)",
-        0,
-        |m, _| m.hertz_n_m15,
-        |m, _, v| {
-            m.hertz_n_m15 = v;
-            m.stale = true;
-        },
+    setup_rows(
+        &mut t,
+        &d.setup,
+        " of the track the rest state stands on (give RailTrack the same)",
     );
     for (i, w) in WHEEL_NAMES.iter().enumerate() {
         t.input(

@@ -8,6 +8,7 @@ use railfmu::input::table::{Param, Table as ParamTable};
 use railfmu_fmi3::{Causality, EnumType, Error, Kind, Result, Var, Variability};
 
 pub mod enums;
+pub mod rail;
 
 /// How a row reads and writes the model `T`; `usize` is the row's index argument (a wheel, a table
 /// row).
@@ -463,7 +464,6 @@ impl<T: 'static> Default for Rows<T> {
     }
 }
 
-/// The row of a core table parameter (for accessors).
 /// A core configuration error in the FMUs' variable names: the core names a track-table row
 /// `track.<row>` (the scenario's key), the FMUs `track_<row>`.
 pub fn config_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
@@ -489,6 +489,7 @@ pub fn flat_error(what: &str, e: impl std::fmt::Display) -> railfmu_fmi3::Error 
     railfmu_fmi3::Error::invalid("flat", format!("{what}: {e} (the FMU takes metres)"))
 }
 
+/// The row of a core table parameter (for accessors).
 pub fn param<P: ParamTable>(k: usize) -> &'static Param<P> {
     &P::TABLE[k]
 }
