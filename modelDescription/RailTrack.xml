@@ -75,7 +75,7 @@
     <Float64 name="track_rail_youngs_modulus_pa" valueReference="4" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
     <Float64 name="track_rail_second_moment_m4" valueReference="5" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" min="1e-7" max="0.01" start="2.94e-5"/>
     <Float64 name="track_rail_area_m2" valueReference="6" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" min="0.0001" max="0.1" start="0.00777"/>
-    <Float64 name="track_rail_shear_modulus_pa" valueReference="7" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" min="100000000.0" max="1000000000000.0" start="8100000000.0"/>
+    <Float64 name="track_rail_shear_modulus_pa" valueReference="7" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" min="100000000.0" max="1000000000000.0" start="81000000000.0"/>
     <Float64 name="track_rail_shear_coefficient" valueReference="8" causality="parameter" variability="fixed" description="Timoshenko shear coefficient kappa (-)" min="0.01" max="1.0" start="0.34"/>
     <Float64 name="track_foundation_shear_n" valueReference="9" causality="parameter" variability="fixed" description="Pasternak shear-layer parameter k_1 under each rail (N)" declaredType="Force" min="0.0" max="1000000000.0" start="666870.0"/>
     <Float64 name="track_sleeper_mass_kg" valueReference="10" causality="parameter" variability="fixed" description="sleeper mass M_s (kg)" declaredType="Mass" min="1.0" max="5000.0" start="250.0"/>

@@ -90,10 +90,10 @@ impl RailSetup {
         }
     }
 
-    /// Effective value of track-table row `k`.
+    /// Value in force of track-table row `k`: the explicit one, else the settings' (the rail shear
+    /// modulus) or the preset's.
     pub fn track_param(&self, k: usize) -> f64 {
-        self.track_overrides[k]
-            .unwrap_or_else(|| (TrackParams::TABLE[k].get)(&self.track_preset_params()))
+        (TrackParams::TABLE[k].get)(&self.resolve().track)
     }
 
     /// The track table in force: the preset with the explicit values.
@@ -183,7 +183,7 @@ pub fn setup_rows<M: RailModel>(t: &mut Rows<M>, d: &RailSetup, role: &str) {
     );
     t.params::<TrackParams>(
         "track_",
-        &d.track_preset_params(),
+        &d.resolve().track,
         |m, k| m.setup().track_param(k),
         |m, k, v| m.setup_mut().track_overrides[k] = Some(v),
     );
@@ -256,4 +256,27 @@ pub fn setup_rows<M: RailModel>(t: &mut Rows<M>, d: &RailSetup, role: &str) {
         |m, _| m.setup().hertz_n_m15,
         |m, _, v| m.setup_mut().hertz_n_m15 = v,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shear modulus a master reads is the one the model uses.
+    #[test]
+    fn the_shear_modulus_read_is_the_one_in_force() {
+        let g = TrackParams::TABLE
+            .iter()
+            .position(|p| p.name == "rail_shear_modulus_pa")
+            .unwrap();
+        let mut s = RailSetup::default();
+        assert_eq!(s.track_param(g), s.resolve().track.rail_shear_modulus_pa);
+        assert_eq!(s.track_param(g), 8.1e10);
+        s.settings = Settings::Thesis;
+        assert_eq!(s.track_param(g), 8.1e9);
+        s.track_overrides[g] = Some(5e10);
+        assert_eq!(s.resolve().track.rail_shear_modulus_pa, 5e10);
+        s.settings = Settings::Converged;
+        assert_eq!(s.track_param(g), 5e10);
+    }
 }
