@@ -29,6 +29,24 @@
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" unit="s"/>
@@ -40,6 +58,12 @@
     <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Inertia" unit="kg.m2"/>
     <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Pressure" unit="Pa"/>
+    <Float64Type name="MassPerLength" unit="kg/m"/>
+    <Float64Type name="Area" unit="m2"/>
+    <Float64Type name="SecondMomentOfArea" unit="m4"/>
+    <Float64Type name="Wavenumber" unit="1/m"/>
+    <Float64Type name="CubicStiffness" unit="N/m3"/>
     <EnumerationType name="Settings" description="numerical settings, as the CLI's `settings`">
       <Item name="thesis" value="1" description="the thesis' procedure: 100 modes per rail, dt = 4.615e-5 s, full rotary inertia, the printed G = 8.1e9 Pa (thesis sec. 3.5, 4.2); not converged"/>
       <Item name="converged" value="2" description="the recommended model (default): 400 modes per rail with the static correction of the rest, rotation condensed above 10 kHz, dt = 3e-5 s, steel's G = 8.1e10 Pa"/>
@@ -71,11 +95,11 @@
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
     <Enumeration name="settings" valueReference="1" causality="parameter" variability="fixed" description="numerical settings (modes, internal step, rotary cut-off, shear modulus) unless modes / internal_step_s / track_rail_shear_modulus_pa are set" declaredType="Settings" start="2"/>
     <Enumeration name="track_preset" valueReference="2" causality="parameter" variability="fixed" description="track table: the unset track_* parameters follow it" declaredType="TrackPreset" start="1"/>
-    <Float64 name="track_rail_mass_kg_m" valueReference="3" causality="parameter" variability="fixed" description="rail mass per unit length m_r (kg/m)" min="1.0" max="500.0" start="60.64"/>
-    <Float64 name="track_rail_youngs_modulus_pa" valueReference="4" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
-    <Float64 name="track_rail_second_moment_m4" valueReference="5" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" min="1e-7" max="0.01" start="2.94e-5"/>
-    <Float64 name="track_rail_area_m2" valueReference="6" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" min="0.0001" max="0.1" start="0.00777"/>
-    <Float64 name="track_rail_shear_modulus_pa" valueReference="7" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" min="100000000.0" max="1000000000000.0" start="81000000000.0"/>
+    <Float64 name="track_rail_mass_kg_m" valueReference="3" causality="parameter" variability="fixed" description="rail mass per unit length m_r (kg/m)" declaredType="MassPerLength" min="1.0" max="500.0" start="60.64"/>
+    <Float64 name="track_rail_youngs_modulus_pa" valueReference="4" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" declaredType="Pressure" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
+    <Float64 name="track_rail_second_moment_m4" valueReference="5" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" declaredType="SecondMomentOfArea" min="1e-7" max="0.01" start="2.94e-5"/>
+    <Float64 name="track_rail_area_m2" valueReference="6" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" declaredType="Area" min="0.0001" max="0.1" start="0.00777"/>
+    <Float64 name="track_rail_shear_modulus_pa" valueReference="7" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" declaredType="Pressure" min="100000000.0" max="1000000000000.0" start="81000000000.0"/>
     <Float64 name="track_rail_shear_coefficient" valueReference="8" causality="parameter" variability="fixed" description="Timoshenko shear coefficient kappa (-)" min="0.01" max="1.0" start="0.34"/>
     <Float64 name="track_foundation_shear_n" valueReference="9" causality="parameter" variability="fixed" description="Pasternak shear-layer parameter k_1 under each rail (N)" declaredType="Force" min="0.0" max="1000000000.0" start="666870.0"/>
     <Float64 name="track_sleeper_mass_kg" valueReference="10" causality="parameter" variability="fixed" description="sleeper mass M_s (kg)" declaredType="Mass" min="1.0" max="5000.0" start="250.0"/>
@@ -85,10 +109,10 @@
     <Float64 name="track_ballast_stiffness_n_m" valueReference="14" causality="parameter" variability="fixed" description="linear ballast stiffness per rail seat (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="40000000.0"/>
     <Float64 name="track_ballast_damping_n_s_m" valueReference="15" causality="parameter" variability="fixed" description="linear ballast damping per rail seat (N.s/m)" declaredType="Damping" min="0.0" max="100000000.0" start="50000.0"/>
     <Float64 name="track_pad_k0_n_m" valueReference="16" causality="parameter" variability="fixed" description="unloaded railpad stiffness k_0 (eq. 3.40) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="115200000.0"/>
-    <Float64 name="track_pad_exponent_1_m" valueReference="17" causality="parameter" variability="fixed" description="railpad stiffening exponent b (eq. 3.40) (1/m)" min="0.0" max="1000000.0" start="7490.0"/>
+    <Float64 name="track_pad_exponent_1_m" valueReference="17" causality="parameter" variability="fixed" description="railpad stiffening exponent b (eq. 3.40) (1/m)" declaredType="Wavenumber" min="0.0" max="1000000.0" start="7490.0"/>
     <Float64 name="track_pad_loss_factor" valueReference="18" causality="parameter" variability="fixed" description="railpad loss factor eta_1 (eq. 3.41) (-)" min="0.0" max="10.0" start="0.25"/>
     <Float64 name="track_ballast_k0_n_m" valueReference="19" causality="parameter" variability="fixed" description="ballast stiffness constant term (eq. 3.43) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="22750000.0"/>
-    <Float64 name="track_ballast_k2_n_m3" valueReference="20" causality="parameter" variability="fixed" description="ballast stiffness quadratic coefficient (eq. 3.43) (N/m3)" min="0.0" max="1e20" start="260000000000000.0"/>
+    <Float64 name="track_ballast_k2_n_m3" valueReference="20" causality="parameter" variability="fixed" description="ballast stiffness quadratic coefficient (eq. 3.43) (N/m3)" declaredType="CubicStiffness" min="0.0" max="1e20" start="260000000000000.0"/>
     <Float64 name="track_ballast_loss_factor" valueReference="21" causality="parameter" variability="fixed" description="ballast loss factor eta_2 (eq. 3.44) (-)" min="0.0" max="10.0" start="1.0"/>
     <Float64 name="track_length_m" valueReference="22" causality="parameter" variability="fixed" description="rail length L between the simple supports (m)" declaredType="Length" min="1.0" max="1000.0" start="60.0"/>
     <Int32 name="track_sleepers" valueReference="23" causality="parameter" variability="fixed" description="number of sleepers N (1)" min="1" max="2000" start="100"/>

@@ -32,6 +32,24 @@
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" unit="s"/>
@@ -44,6 +62,12 @@
     <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Inertia" unit="kg.m2"/>
     <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Pressure" unit="Pa"/>
+    <Float64Type name="MassPerLength" unit="kg/m"/>
+    <Float64Type name="Area" unit="m2"/>
+    <Float64Type name="SecondMomentOfArea" unit="m4"/>
+    <Float64Type name="Wavenumber" unit="1/m"/>
+    <Float64Type name="CubicStiffness" unit="N/m3"/>
     <EnumerationType name="VehiclePreset" description="vehicle table the unset vehicle parameters follow">
       <Item name="freight" value="1" description="the loaded freight car of Tables 3.1 / 4.2"/>
       <Item name="sun_dhanasekar" value="2" description="the Sun-Dhanasekar vehicle of Table 4.1"/>
@@ -192,11 +216,11 @@
     <Enumeration name="flat16_shape" valueReference="102" causality="parameter" variability="fixed" description="flat shape" declaredType="FlatShape" start="1"/>
     <Enumeration name="settings" valueReference="103" causality="parameter" variability="fixed" description="numerical settings of the track the rest state stands on (give RailTrack the same) (modes, internal step, rotary cut-off, shear modulus) unless modes / internal_step_s / track_rail_shear_modulus_pa are set" declaredType="Settings" start="2"/>
     <Enumeration name="track_preset" valueReference="104" causality="parameter" variability="fixed" description="track table of the track the rest state stands on (give RailTrack the same): the unset track_* parameters follow it" declaredType="TrackPreset" start="1"/>
-    <Float64 name="track_rail_mass_kg_m" valueReference="105" causality="parameter" variability="fixed" description="rail mass per unit length m_r (kg/m)" min="1.0" max="500.0" start="60.64"/>
-    <Float64 name="track_rail_youngs_modulus_pa" valueReference="106" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
-    <Float64 name="track_rail_second_moment_m4" valueReference="107" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" min="1e-7" max="0.01" start="2.94e-5"/>
-    <Float64 name="track_rail_area_m2" valueReference="108" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" min="0.0001" max="0.1" start="0.00777"/>
-    <Float64 name="track_rail_shear_modulus_pa" valueReference="109" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" min="100000000.0" max="1000000000000.0" start="81000000000.0"/>
+    <Float64 name="track_rail_mass_kg_m" valueReference="105" causality="parameter" variability="fixed" description="rail mass per unit length m_r (kg/m)" declaredType="MassPerLength" min="1.0" max="500.0" start="60.64"/>
+    <Float64 name="track_rail_youngs_modulus_pa" valueReference="106" causality="parameter" variability="fixed" description="rail Young's modulus E (Pa)" declaredType="Pressure" min="1000000000.0" max="1000000000000.0" start="207000000000.0"/>
+    <Float64 name="track_rail_second_moment_m4" valueReference="107" causality="parameter" variability="fixed" description="rail second moment of area I (m4)" declaredType="SecondMomentOfArea" min="1e-7" max="0.01" start="2.94e-5"/>
+    <Float64 name="track_rail_area_m2" valueReference="108" causality="parameter" variability="fixed" description="rail cross-section area A (m2)" declaredType="Area" min="0.0001" max="0.1" start="0.00777"/>
+    <Float64 name="track_rail_shear_modulus_pa" valueReference="109" causality="parameter" variability="fixed" description="rail shear modulus G (printed 8.1e9; steel 8.1e10) (Pa)" declaredType="Pressure" min="100000000.0" max="1000000000000.0" start="81000000000.0"/>
     <Float64 name="track_rail_shear_coefficient" valueReference="110" causality="parameter" variability="fixed" description="Timoshenko shear coefficient kappa (-)" min="0.01" max="1.0" start="0.34"/>
     <Float64 name="track_foundation_shear_n" valueReference="111" causality="parameter" variability="fixed" description="Pasternak shear-layer parameter k_1 under each rail (N)" declaredType="Force" min="0.0" max="1000000000.0" start="666870.0"/>
     <Float64 name="track_sleeper_mass_kg" valueReference="112" causality="parameter" variability="fixed" description="sleeper mass M_s (kg)" declaredType="Mass" min="1.0" max="5000.0" start="250.0"/>
@@ -206,10 +230,10 @@
     <Float64 name="track_ballast_stiffness_n_m" valueReference="116" causality="parameter" variability="fixed" description="linear ballast stiffness per rail seat (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="40000000.0"/>
     <Float64 name="track_ballast_damping_n_s_m" valueReference="117" causality="parameter" variability="fixed" description="linear ballast damping per rail seat (N.s/m)" declaredType="Damping" min="0.0" max="100000000.0" start="50000.0"/>
     <Float64 name="track_pad_k0_n_m" valueReference="118" causality="parameter" variability="fixed" description="unloaded railpad stiffness k_0 (eq. 3.40) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="115200000.0"/>
-    <Float64 name="track_pad_exponent_1_m" valueReference="119" causality="parameter" variability="fixed" description="railpad stiffening exponent b (eq. 3.40) (1/m)" min="0.0" max="1000000.0" start="7490.0"/>
+    <Float64 name="track_pad_exponent_1_m" valueReference="119" causality="parameter" variability="fixed" description="railpad stiffening exponent b (eq. 3.40) (1/m)" declaredType="Wavenumber" min="0.0" max="1000000.0" start="7490.0"/>
     <Float64 name="track_pad_loss_factor" valueReference="120" causality="parameter" variability="fixed" description="railpad loss factor eta_1 (eq. 3.41) (-)" min="0.0" max="10.0" start="0.25"/>
     <Float64 name="track_ballast_k0_n_m" valueReference="121" causality="parameter" variability="fixed" description="ballast stiffness constant term (eq. 3.43) (N/m)" declaredType="Stiffness" min="100000.0" max="100000000000.0" start="22750000.0"/>
-    <Float64 name="track_ballast_k2_n_m3" valueReference="122" causality="parameter" variability="fixed" description="ballast stiffness quadratic coefficient (eq. 3.43) (N/m3)" min="0.0" max="1e20" start="260000000000000.0"/>
+    <Float64 name="track_ballast_k2_n_m3" valueReference="122" causality="parameter" variability="fixed" description="ballast stiffness quadratic coefficient (eq. 3.43) (N/m3)" declaredType="CubicStiffness" min="0.0" max="1e20" start="260000000000000.0"/>
     <Float64 name="track_ballast_loss_factor" valueReference="123" causality="parameter" variability="fixed" description="ballast loss factor eta_2 (eq. 3.44) (-)" min="0.0" max="10.0" start="1.0"/>
     <Float64 name="track_length_m" valueReference="124" causality="parameter" variability="fixed" description="rail length L between the simple supports (m)" declaredType="Length" min="1.0" max="1000.0" start="60.0"/>
     <Int32 name="track_sleepers" valueReference="125" causality="parameter" variability="fixed" description="number of sleepers N (1)" min="1" max="2000" start="100"/>

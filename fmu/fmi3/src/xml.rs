@@ -20,7 +20,7 @@ pub fn check_committed(path: &Path, fresh: &str) -> Result<(), String> {
 }
 
 /// (type name, unit, SI base-unit exponents kg, m, s, A).
-pub const QUANTITIES: [(&str, &str, [i32; 4]); 13] = [
+pub const QUANTITIES: [(&str, &str, [i32; 4]); 19] = [
     ("Time", "s", [0, 0, 1, 0]),
     ("Length", "m", [0, 1, 0, 0]),
     ("Velocity", "m/s", [0, 1, -1, 0]),
@@ -34,6 +34,12 @@ pub const QUANTITIES: [(&str, &str, [i32; 4]); 13] = [
     ("AccelerationG", "g", [0, 1, -2, 0]),
     ("Inertia", "kg.m2", [1, 2, 0, 0]),
     ("Damping", "N.s/m", [1, 0, -1, 0]),
+    ("Pressure", "Pa", [1, -1, -2, 0]),
+    ("MassPerLength", "kg/m", [1, -1, 0, 0]),
+    ("Area", "m2", [0, 2, 0, 0]),
+    ("SecondMomentOfArea", "m4", [0, 4, 0, 0]),
+    ("Wavenumber", "1/m", [0, -1, 0, 0]),
+    ("CubicStiffness", "N/m3", [1, -2, -2, 0]),
 ];
 
 fn esc(s: &str) -> String {

@@ -44,6 +44,12 @@ pub fn declared_type(unit: &str) -> &'static str {
         "s" => "Time",
         "m/s" => "Velocity",
         "rad" => "Angle",
+        "Pa" => "Pressure",
+        "kg/m" => "MassPerLength",
+        "m2" => "Area",
+        "m4" => "SecondMomentOfArea",
+        "1/m" => "Wavenumber",
+        "N/m3" => "CubicStiffness",
         _ => "",
     }
 }
