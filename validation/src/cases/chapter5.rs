@@ -64,6 +64,21 @@ fn second<const W: char, const PHASE_DEG: u32, const KMH: u32>(r: &RunResult) ->
     peak_accel_g(r, &format!("1{W}"), t0 + 0.6 * lag, t0 + 2.0 * lag)
 }
 
+const REGRESSION: &str = "Ch. 5 prints no value: regression row";
+
+/// The run's impact factor, a regression row (the thesis prints none for these cases).
+fn impact_factor_regression() -> Quantity {
+    Quantity {
+        unit: "-",
+        ..q(
+            "impact factor",
+            f64::NAN,
+            Read::Run(|r| r.summary.impact_factor),
+            REGRESSION,
+        )
+    }
+}
+
 fn peak(wheel: &'static str) -> Extract {
     match wheel {
         "1L" => |r| r.summary.peak_wheel_accel_g["1L"],
@@ -178,7 +193,6 @@ pub fn cases() -> Vec<Case> {
         "Sec. 5.7 / Fig 5.19: 'the peak left wheel acceleration is in the order of 38.80 g' (C8)";
     const VS_FOUR_AXLES: &str =
         "Sec. 5.7: 38.80 g is 'approximately 12.2 g more than' the four flats on the front bogie (C8)";
-    const REGRESSION: &str = "Ch. 5 prints no value: regression row";
     let flat60 = || FlatSpec::new("1L", 60.0);
     vec![
         two_on_1l::<5>("multi-flat/two-on-1L-5deg"),
@@ -238,15 +252,7 @@ pub fn cases() -> Vec<Case> {
             vec![
                 q("peak 1L acceleration", 37.64, Read::Run(peak("1L")), IN_PHASE),
                 q("peak 1R acceleration", 37.64, Read::Run(peak("1R")), IN_PHASE),
-                Quantity {
-                    unit: "-",
-                    ..q(
-                        "impact factor",
-                        f64::NAN,
-                        Read::Run(|r| r.summary.impact_factor),
-                        REGRESSION,
-                    )
-                },
+                impact_factor_regression(),
                 q(
                     "peak 1L less four flats on the front bogie",
                     11.0,
@@ -273,15 +279,7 @@ pub fn cases() -> Vec<Case> {
             vec![
                 q("peak 1L acceleration", 38.80, Read::Run(peak("1L")), AXLES),
                 q("peak 2L acceleration", f64::NAN, Read::Run(peak("2L")), REGRESSION),
-                Quantity {
-                    unit: "-",
-                    ..q(
-                        "impact factor",
-                        f64::NAN,
-                        Read::Run(|r| r.summary.impact_factor),
-                        REGRESSION,
-                    )
-                },
+                impact_factor_regression(),
                 q(
                     "peak 1L less four flats on the front bogie",
                     12.2,
