@@ -43,20 +43,20 @@
   <DefaultExperiment startTime="0.0" stopTime="0.01" stepSize="1e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
-    <Float64 name="supply_v" valueReference="1" causality="parameter" variability="fixed" description="half-bridge bias V_s (eq. 7.11)" declaredType="Voltage" min="0.0" start="5.0"/>
-    <Float64 name="accel_m_s2" valueReference="2" causality="input" variability="continuous" description="axle-box acceleration along the sense axis" declaredType="Acceleration" start="0.0"/>
-    <Float64 name="displacement_m" valueReference="3" causality="output" variability="continuous" description="proof-mass displacement relative to the frame" declaredType="Length"/>
+    <Float64 name="supply_v" valueReference="1" causality="parameter" variability="fixed" description="half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.23 mV/g per volt)" declaredType="Voltage" min="0.1" max="10.0" start="5.0"/>
+    <Float64 name="accel_m_s2" valueReference="2" causality="input" variability="continuous" description="axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 810 g" declaredType="Acceleration" min="-1000000.0" max="1000000.0" start="0.0"/>
+    <Float64 name="displacement_m" valueReference="3" causality="output" variability="continuous" description="proof-mass displacement relative to the frame, positive for positive acceleration (one communication step behind the input)" declaredType="Length"/>
     <Float64 name="c1_f" valueReference="4" causality="output" variability="continuous" description="sense capacitance C1 (gap closing)" declaredType="Capacitance"/>
     <Float64 name="c2_f" valueReference="5" causality="output" variability="continuous" description="sense capacitance C2 (gap opening)" declaredType="Capacitance"/>
-    <Float64 name="output_v" valueReference="6" causality="output" variability="continuous" description="bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply" declaredType="Voltage"/>
+    <Float64 name="output_v" valueReference="6" causality="output" variability="continuous" description="bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply (one communication step behind the input)" declaredType="Voltage"/>
     <Boolean name="on_stop" valueReference="7" causality="output" variability="discrete" description="proof mass on a mechanical stop"/>
-    <Float64 name="speed_m_s" valueReference="8" causality="input" variability="continuous" description="vehicle speed, for the revolution window and the indicator" declaredType="Velocity" min="0.0" start="0.0"/>
+    <Float64 name="speed_m_s" valueReference="8" causality="input" variability="continuous" description="vehicle speed, for the revolution window and the indicator (calibrated 5-140 km/h)" declaredType="Velocity" min="0.0" max="100.0" start="0.0"/>
     <Float64 name="wheel_radius_m" valueReference="9" causality="parameter" variability="fixed" description="wheel radius: one revolution is 2 pi R / v" declaredType="Length" min="0.1" max="1.0" start="0.475"/>
     <Boolean name="full_load" valueReference="10" causality="parameter" variability="fixed" description="indicator calibration: full (103 kN) or empty (5 kN) car" start="true"/>
-    <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)" min="0.0" start="50.8"/>
+    <Float64 name="removal_limit_mm" valueReference="11" causality="parameter" variability="fixed" description="flat length that raises the alarm, inside the calibrated 30-80 mm (AAR 50.8 mm; Transport Canada 63.5 mm; Swedish 40 mm)" min="30.0" max="80.0" start="50.8"/>
     <Float64 name="peak_accel_g" valueReference="12" causality="output" variability="discrete" description="peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"/>
     <Float64 name="flat_length_estimate_mm" valueReference="13" causality="output" variability="discrete" description="flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration); what it means is flat_length_estimate_status (-1: no estimate)"/>
-    <Boolean name="flat_alarm" valueReference="14" causality="output" variability="discrete" description="estimate at or above removal_limit_mm"/>
+    <Boolean name="flat_alarm" valueReference="14" causality="output" variability="discrete" description="the flat is at least removal_limit_mm: an estimate at or above it, or at least the longest calibrated length"/>
     <Enumeration name="flat_length_estimate_status" valueReference="16" causality="output" variability="discrete" description="what flat_length_estimate_mm is: no estimate yet, a bound beyond the calibrated lengths, or an estimate" declaredType="EstimateStatus"/>
     <Float64 name="velocity_change_m_s" valueReference="15" causality="output" variability="discrete" description="peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g" declaredType="Velocity"/>
   </ModelVariables>

@@ -1,7 +1,7 @@
 //! Capacitive MEMS accelerometer of the smart wheelset (thesis ch. 7): the design calculation from
-//! Table 7.3 and eq. 7.4–7.17, and, beyond the thesis, a dynamic sensor model (second-order proof mass
-//! with squeeze-film damping, exact discretisation, Brownian noise floor, mechanical stop, output
-//! saturation).
+//! Table 7.3 and eq. 7.4–7.17 (with the Brownian noise floor), and, beyond the thesis, a dynamic sensor
+//! model (second-order proof mass with squeeze-film damping, discretised exactly for an input linear
+//! between samples, mechanical stop, output saturation).
 use crate::error::{positive, InputError, Result};
 use crate::input::units::STANDARD_GRAVITY_M_S2;
 use nalgebra::Matrix2;
@@ -281,9 +281,10 @@ pub struct Reading {
     pub on_stop: bool,
 }
 
-/// The dynamic sensor: ẍ + (ω₀/Q) ẋ + ω₀² x = a, advanced exactly for a step-wise constant input, so
-/// a 10 kHz resonance is stable at any step. The stops at ±(g − finger width margin) hold the mass
-/// (inelastic contact).
+/// The dynamic sensor: ẍ + (ω₀/Q) ẋ + ω₀² x = a (ω₀ of eq. 7.5, static x = m a / 2K_c of eq. 7.10),
+/// advanced exactly for an input that varies linearly over each step (first-order hold between two
+/// samples), so the 10 kHz resonance is stable at any step and a sampled smooth input does not ring it
+/// as a staircase would. The stops at ±g hold the mass (inelastic contact, checked at the step ends).
 #[derive(Debug, Clone)]
 pub struct MemsSensor {
     k_n_m: f64,
@@ -318,10 +319,13 @@ impl MemsSensor {
         })
     }
 
-    /// Back to rest.
-    pub fn reset(&mut self) {
-        self.x = 0.0;
+    /// At rest under a constant `a_m_s2`: the static displacement of eq. 7.10 (on the stop beyond it),
+    /// no velocity.
+    pub fn settle(&mut self, a_m_s2: f64) -> Result<Reading> {
+        crate::error::finite("acceleration_m_s2", a_m_s2)?;
+        self.x = a_m_s2 / (self.omega0 * self.omega0);
         self.v = 0.0;
+        Ok(self.hold_on_stop())
     }
 
     /// (displacement, velocity) state for save/restore.
@@ -334,9 +338,12 @@ impl MemsSensor {
         self.v = v_m_s;
     }
 
-    /// Advances by `dt_s` with input acceleration `a_m_s2` held over the step.
-    pub fn step(&mut self, a_m_s2: f64, dt_s: f64) -> Result<Reading> {
-        crate::error::finite("acceleration_m_s2", a_m_s2)?;
+    /// Advances by `dt_s` with the input acceleration going linearly from `a_start_m_s2` to
+    /// `a_end_m_s2` over the step. Exact: the ramp a₀ + s t (s = slope) has the particular solution
+    /// x_p = (a₀ + s t − 2ζ s/ω₀)/ω₀², ẋ_p = s/ω₀², and the deviation from it decays with e^{A dt}.
+    pub fn step(&mut self, a_start_m_s2: f64, a_end_m_s2: f64, dt_s: f64) -> Result<Reading> {
+        crate::error::finite("acceleration_m_s2", a_start_m_s2)?;
+        crate::error::finite("acceleration_m_s2", a_end_m_s2)?;
         positive("dt_s", dt_s)?;
         let phi = match self.phi {
             Some((h, p)) if h == dt_s => p,
@@ -352,16 +359,24 @@ impl MemsSensor {
                 p
             }
         };
-        let x_eq = a_m_s2 / (self.omega0 * self.omega0);
-        let e = phi * nalgebra::Vector2::new(self.x - x_eq, self.v);
-        self.x = e[0] + x_eq;
-        self.v = e[1];
+        let w2 = self.omega0 * self.omega0;
+        let slope = (a_end_m_s2 - a_start_m_s2) / dt_s;
+        let lag = 2.0 * self.zeta * slope / self.omega0;
+        let v_p = slope / w2;
+        let e = phi * nalgebra::Vector2::new(self.x - (a_start_m_s2 - lag) / w2, self.v - v_p);
+        self.x = e[0] + (a_end_m_s2 - lag) / w2;
+        self.v = e[1] + v_p;
+        Ok(self.hold_on_stop())
+    }
+
+    /// The mass held on a stop it reached (inelastic contact), and the reading.
+    fn hold_on_stop(&mut self) -> Reading {
         let on_stop = self.x.abs() >= self.stop_m;
         if on_stop {
             self.x = self.x.clamp(-self.stop_m, self.stop_m);
             self.v = 0.0;
         }
-        Ok(self.reading(on_stop))
+        self.reading(on_stop)
     }
 
     fn reading(&self, on_stop: bool) -> Reading {
@@ -440,12 +455,14 @@ mod tests {
     fn exact_discretisation_settles_on_the_static_displacement() {
         let p = MemsParams::default();
         let d = p.design().unwrap();
+        let a = 50.0 * STANDARD_GRAVITY_M_S2;
         for dt in [1e-7, 1e-5, 1e-3] {
             let mut s = MemsSensor::new(&p).unwrap();
-            let mut r = s.step(0.0, dt).unwrap();
+            s.settle(0.0).unwrap();
+            let mut r = s.step(0.0, a, dt).unwrap();
             // 30 ms: ~27 decay times 2Q/ω₀ of the squeeze-film damped resonance.
             for _ in 0..((0.03 / dt) as usize).max(30) {
-                r = s.step(50.0 * STANDARD_GRAVITY_M_S2, dt).unwrap();
+                r = s.step(a, a, dt).unwrap();
             }
             assert!(
                 (r.displacement_m / d.displacement_50g_m - 1.0).abs() < 1e-6,
@@ -460,18 +477,51 @@ mod tests {
         }
     }
 
+    /// The first-order hold is exact: one step along a ramp lands where 10⁴ steps along the same
+    /// ramp do, and a sensor settled under its input stays put.
+    #[test]
+    fn a_ramp_in_one_step_equals_the_ramp_in_many() {
+        let p = MemsParams::default();
+        let (a0, a1, dt) = (
+            -20.0 * STANDARD_GRAVITY_M_S2,
+            80.0 * STANDARD_GRAVITY_M_S2,
+            3e-4,
+        );
+        let mut one = MemsSensor::new(&p).unwrap();
+        one.settle(a0).unwrap();
+        one.set_state(one.state().0, 1e-3);
+        let mut many = one.clone();
+        let r1 = one.step(a0, a1, dt).unwrap();
+        let n = 10_000;
+        let mut rn = r1;
+        for k in 0..n {
+            let at = |i: usize| a0 + (a1 - a0) * i as f64 / n as f64;
+            rn = many.step(at(k), at(k + 1), dt / n as f64).unwrap();
+        }
+        let (x1, xn) = (r1.displacement_m, rn.displacement_m);
+        assert!((x1 - xn).abs() < 1e-9 * xn.abs(), "{x1} vs {xn}");
+        assert!((one.state().1 - many.state().1).abs() < 1e-9 * many.state().1.abs());
+        let mut s = MemsSensor::new(&p).unwrap();
+        let settled = s.settle(a1).unwrap();
+        let later = s.step(a1, a1, 1e-4).unwrap();
+        assert!((later.displacement_m / settled.displacement_m - 1.0).abs() < 1e-12);
+    }
+
     #[test]
     fn overload_hits_the_stop_and_saturates() {
         let p = MemsParams::default();
         let mut s = MemsSensor::new(&p).unwrap();
-        let mut r = s.step(0.0, 1e-6).unwrap();
+        let a = 5e4 * STANDARD_GRAVITY_M_S2;
+        let mut r = s.step(0.0, a, 1e-6).unwrap();
         for _ in 0..1000 {
-            r = s.step(5e4 * STANDARD_GRAVITY_M_S2, 1e-6).unwrap();
+            r = s.step(a, a, 1e-6).unwrap();
         }
         assert!(r.on_stop && r.displacement_m == p.gap_m);
         assert!(r.output_v.abs() <= p.supply_v);
-        assert!(s.step(f64::NAN, 1e-6).is_err());
-        assert!(s.step(1.0, 0.0).is_err());
+        assert!(s.settle(-a).unwrap().on_stop);
+        assert!(s.step(f64::NAN, 0.0, 1e-6).is_err());
+        assert!(s.step(0.0, f64::INFINITY, 1e-6).is_err());
+        assert!(s.step(1.0, 1.0, 0.0).is_err());
     }
 
     #[test]

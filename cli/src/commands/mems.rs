@@ -14,8 +14,9 @@ pub enum Mems {
         #[arg(long)]
         json: bool,
     },
-    /// Run the dynamic sensor on a measured or simulated acceleration record; writes displacement,
-    /// capacitances and output voltage per sample.
+    /// Run the dynamic sensor on a measured or simulated acceleration record (at rest under the first
+    /// sample, the input linear between samples); writes displacement, capacitances and output
+    /// voltage per sample.
     Respond {
         /// CSV with a header naming its units: `t_s,accel_m_s2` (SI), or `t_ms,accel_g` (converted);
         /// one sample per line, times increasing. A file without a header is refused.
@@ -116,16 +117,17 @@ fn respond(input: &PathBuf, out: Option<&PathBuf>) -> Result<()> {
     }
     let mut sensor = MemsSensor::new(&MemsParams::default())?;
     let mut csv = String::from("t_s,accel_m_s2,displacement_m,c1_f,c2_f,output_v,on_stop\n");
-    let mut prev = samples[0].0;
+    // At rest under the first sample, then linear between samples (exact for that interpolant).
+    let (mut t_prev, mut a_prev) = samples[0];
     for (i, &(t, a)) in samples.iter().enumerate() {
         let r = if i == 0 {
-            sensor.step(a, 1e-9)?
+            sensor.settle(a)?
         } else {
-            if t <= prev {
+            if t <= t_prev {
                 return Err(bad(i + 2, "time does not increase".into()).into());
             }
-            let r = sensor.step(a, t - prev)?;
-            prev = t;
+            let r = sensor.step(a_prev, a, t - t_prev)?;
+            (t_prev, a_prev) = (t, a);
             r
         };
         csv.push_str(&format!(

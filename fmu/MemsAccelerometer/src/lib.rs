@@ -3,6 +3,8 @@
 pub mod model;
 pub use model::Mems;
 railfmu_fmi3::export_fmi3!(Mems);
+#[cfg(test)]
+mod step_accuracy;
 
 #[cfg(test)]
 mod tests {

@@ -1,7 +1,8 @@
 //! `MemsAccelerometer`: the dynamic MEMS sensor of `railfmu::mems` for its FMI 3.0 Co-Simulation FMU.
-//! Input: axle-box acceleration (m/s²), held over each communication step (the sensor is discretised
-//! exactly for a held input, so any step is stable). Outputs: proof-mass displacement, sense
-//! capacitances, bridge output voltage, stop contact.
+//! Input: axle-box acceleration (m/s²) at the communication points, taken as linear between them (the
+//! sensor is discretised exactly for that interpolant, so it lags the input by one communication
+//! step); steps above [`MAX_STEP_S`] are refused. Outputs: proof-mass displacement, sense
+//! capacitances, bridge output voltage, stop contact, and the flat indicator.
 use railfmu::indicator::{Bound, Features, Fits, LoadCase, RevolutionMonitor};
 use railfmu::mems::{MemsParams, MemsSensor};
 use railfmu_fmi3::bytes::{Reader, Writer};
@@ -15,7 +16,7 @@ const fn f64v(
     variability: railfmu_fmi3::Variability,
     declared_type: &'static str,
     start: Option<f64>,
-    min: Option<f64>,
+    (min, max): (Option<f64>, Option<f64>),
     description: &'static str,
 ) -> Var {
     Var {
@@ -27,7 +28,7 @@ const fn f64v(
             declared_type,
             start,
             min,
-            max: None,
+            max,
         },
         description,
     }
@@ -45,25 +46,36 @@ pub static ESTIMATE_STATUS: EnumType = EnumType {
     ],
 };
 
+/// Largest communication step (s): the interval over which the input is interpolated linearly. At it,
+/// the measured errors of `step_accuracy` (tests) stay within the tolerances the documentation
+/// states; a larger step is refused with this number in the message.
+pub const MAX_STEP_S: f64 = 1e-4;
+
+/// Longest interval between two looks of the indicator at the sensor output (s): a twentieth of the
+/// 10 kHz resonance period.
+const MONITOR_STEP_S: f64 = 5e-6;
+
+const NONE: (Option<f64>, Option<f64>) = (None, None);
+
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
 pub static VARIABLES: [Var; 17] = [
-    f64v("time", 0, Independent, Continuous, "Time", None, None, "simulation time"),
-    f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), Some(0.0), "half-bridge bias V_s (eq. 7.11)"),
-    f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), None, "axle-box acceleration along the sense axis"),
-    f64v("displacement_m", 3, Output, Continuous, "Length", None, None, "proof-mass displacement relative to the frame"),
-    f64v("c1_f", 4, Output, Continuous, "Capacitance", None, None, "sense capacitance C1 (gap closing)"),
-    f64v("c2_f", 5, Output, Continuous, "Capacitance", None, None, "sense capacitance C2 (gap opening)"),
-    f64v("output_v", 6, Output, Continuous, "Voltage", None, None, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply"),
+    f64v("time", 0, Independent, Continuous, "Time", None, NONE, "simulation time"),
+    f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), (Some(0.1), Some(10.0)), "half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.23 mV/g per volt)"),
+    f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), (Some(-1e6), Some(1e6)), "axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 810 g"),
+    f64v("displacement_m", 3, Output, Continuous, "Length", None, NONE, "proof-mass displacement relative to the frame, positive for positive acceleration (one communication step behind the input)"),
+    f64v("c1_f", 4, Output, Continuous, "Capacitance", None, NONE, "sense capacitance C1 (gap closing)"),
+    f64v("c2_f", 5, Output, Continuous, "Capacitance", None, NONE, "sense capacitance C2 (gap opening)"),
+    f64v("output_v", 6, Output, Continuous, "Voltage", None, NONE, "bridge output (C1 - C2)/(C1 + C2) V_s, clipped to the supply (one communication step behind the input)"),
     Var { name: "on_stop", vr: 7, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "proof mass on a mechanical stop" },
-    f64v("speed_m_s", 8, Input, Continuous, "Velocity", Some(0.0), Some(0.0), "vehicle speed, for the revolution window and the indicator"),
-    Var { name: "wheel_radius_m", vr: 9, causality: Parameter, variability: Fixed, kind: Kind::Float64 { declared_type: "Length", start: Some(0.475), min: Some(0.1), max: Some(1.0) }, description: "wheel radius: one revolution is 2 pi R / v" },
+    f64v("speed_m_s", 8, Input, Continuous, "Velocity", Some(0.0), (Some(0.0), Some(100.0)), "vehicle speed, for the revolution window and the indicator (calibrated 5-140 km/h)"),
+    f64v("wheel_radius_m", 9, Parameter, Fixed, "Length", Some(0.475), (Some(0.1), Some(1.0)), "wheel radius: one revolution is 2 pi R / v"),
     Var { name: "full_load", vr: 10, causality: Parameter, variability: Fixed, kind: Kind::Boolean { start: Some(true) }, description: "indicator calibration: full (103 kN) or empty (5 kN) car" },
-    f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), Some(0.0), "flat length that raises the alarm (AAR 50.8 mm; Transport Canada 63.5 mm)"),
-    f64v("peak_accel_g", 12, Output, Discrete, "", None, None, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
-    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, None, "flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration); what it means is flat_length_estimate_status (-1: no estimate)"),
-    Var { name: "flat_alarm", vr: 14, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "estimate at or above removal_limit_mm" },
+    f64v("removal_limit_mm", 11, Parameter, Fixed, "", Some(50.8), (Some(30.0), Some(80.0)), "flat length that raises the alarm, inside the calibrated 30-80 mm (AAR 50.8 mm; Transport Canada 63.5 mm; Swedish 40 mm)"),
+    f64v("peak_accel_g", 12, Output, Discrete, "", None, NONE, "peak |acceleration| seen by the sensor (g, from the output voltage), the larger of the last two closed one-revolution windows (staggered by half a revolution)"),
+    f64v("flat_length_estimate_mm", 13, Output, Discrete, "", None, NONE, "flat length from the more accurate indicator for the load (full: velocity change, empty: peak acceleration); what it means is flat_length_estimate_status (-1: no estimate)"),
+    Var { name: "flat_alarm", vr: 14, causality: Output, variability: Discrete, kind: Kind::Boolean { start: None }, description: "the flat is at least removal_limit_mm: an estimate at or above it, or at least the longest calibrated length" },
     Var { name: "flat_length_estimate_status", vr: 16, causality: Output, variability: Discrete, kind: Kind::Enumeration { ty: &ESTIMATE_STATUS, start: None, min: None, max: None }, description: "what flat_length_estimate_mm is: no estimate yet, a bound beyond the calibrated lengths, or an estimate" },
-    f64v("velocity_change_m_s", 15, Output, Discrete, "Velocity", None, None, "peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g"),
+    f64v("velocity_change_m_s", 15, Output, Discrete, "Velocity", None, NONE, "peak-to-peak of the integrated sensed acceleration over the same windows as peak_accel_g"),
 ];
 
 #[derive(Clone)]
@@ -71,6 +83,10 @@ pub struct Mems {
     params: MemsParams,
     sensor: Option<MemsSensor>,
     accel: f64,
+    /// The input at the last communication point and the interval since it (s): the sensor runs one
+    /// interval behind, along the line from that input to the current one.
+    last_accel: f64,
+    pending_s: f64,
     out: [f64; 4],
     on_stop: bool,
     speed: f64,
@@ -124,7 +140,8 @@ impl Mems {
         };
         let est = est.map(|e| e.flat_length_mm);
         self.estimate_mm = est.unwrap_or(-1.0);
-        self.alarm = est.is_some_and(|l| l >= self.limit_mm);
+        // "At most 30 mm" never alarms (the limit is at least 30 mm); "at least 80 mm" always does.
+        self.alarm = self.status != 2 && est.is_some_and(|l| l >= self.limit_mm);
     }
 }
 
@@ -147,6 +164,8 @@ impl Slave for Mems {
             params: MemsParams::default(),
             sensor: None,
             accel: 0.0,
+            last_accel: 0.0,
+            pending_s: 0.0,
             out: [0.0; 4],
             on_stop: false,
             speed: 0.0,
@@ -233,37 +252,64 @@ impl Slave for Mems {
         Ok(())
     }
 
-    /// The sensor at rest (the same as at `fmi3ExitInitializationMode`).
+    /// The sensor at rest under the current input (the same as at `fmi3ExitInitializationMode`).
     fn outputs_in_initialization(&mut self, start_time_s: f64) -> Result<()> {
         self.initialize(start_time_s)
     }
 
+    /// The sensor at rest under the input it has now (no start transient from a nonzero input).
     fn initialize(&mut self, _start_time_s: f64) -> Result<()> {
         self.build()?;
-        let c = self.params.design().map_err(Error::model)?.capacitance_f;
-        self.out = [0.0, c, c, 0.0];
-        Ok(())
-    }
-
-    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<()> {
         let s = self
             .sensor
             .as_mut()
-            .ok_or_else(|| Error::model("the sensor is not initialised"))?;
-        let r = s.step(self.accel, h_s).map_err(Error::model)?;
+            .ok_or_else(|| Error::model("the sensor is not built"))?;
+        let r = s.settle(self.accel).map_err(Error::model)?;
         self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
         self.on_stop = r.on_stop;
-        // The sensed acceleration (from the output voltage, so saturation and the stops count).
-        let sensed_m_s2 =
-            r.output_v / self.volts_per_g * railfmu::input::units::STANDARD_GRAVITY_M_S2;
+        (self.last_accel, self.pending_s) = (self.accel, 0.0);
+        Ok(())
+    }
+
+    /// Advances the sensor over the interval that ends at this communication point (the input is
+    /// known at both its ends), then starts the next one of `h_s`.
+    fn step(&mut self, _t_s: f64, h_s: f64) -> Result<()> {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN step is refused too
+        if !(h_s <= MAX_STEP_S) {
+            return Err(Error::StepRefused(format!(
+                "communication step {h_s} s is above {MAX_STEP_S} s, the largest step for which the \
+                 outputs meet their documented accuracy (documentation/index.html)"
+            )));
+        }
+        let dt_s = self.pending_s;
         let revolution_s = if self.speed > 0.0 {
             2.0 * std::f64::consts::PI * self.radius / self.speed
         } else {
             f64::INFINITY
         };
-        if let Some(f) = self.monitor.update(sensed_m_s2, h_s, revolution_s) {
-            self.close_window(f);
+        // The monitor looks at the output every MONITOR_STEP_S or finer, so it sees the sensor's
+        // ringing that a communication step near the resonance period would alias.
+        let n = (dt_s / MONITOR_STEP_S).ceil() as usize;
+        let (a0, a1) = (self.last_accel, self.accel);
+        for i in 0..n {
+            let at = |k: usize| a0 + (a1 - a0) * k as f64 / n as f64;
+            let sub_s = dt_s / n as f64;
+            let r = self
+                .sensor
+                .as_mut()
+                .ok_or_else(|| Error::model("the sensor is not initialised"))?
+                .step(at(i), at(i + 1), sub_s)
+                .map_err(Error::model)?;
+            self.out = [r.displacement_m, r.c1_f, r.c2_f, r.output_v];
+            self.on_stop = r.on_stop;
+            // The sensed acceleration (from the output voltage, so saturation and the stops count).
+            let sensed_m_s2 =
+                r.output_v / self.volts_per_g * railfmu::input::units::STANDARD_GRAVITY_M_S2;
+            if let Some(f) = self.monitor.update(sensed_m_s2, sub_s, revolution_s) {
+                self.close_window(f);
+            }
         }
+        (self.last_accel, self.pending_s) = (self.accel, h_s);
         Ok(())
     }
 
@@ -271,6 +317,8 @@ impl Slave for Mems {
         let mut w = Writer(out);
         w.f64(self.params.supply_v)
             .f64(self.accel)
+            .f64(self.last_accel)
+            .f64(self.pending_s)
             .f64s(&self.out)
             .bool(self.on_stop)
             .f64(self.speed)
@@ -294,6 +342,8 @@ impl Slave for Mems {
         let mut r = Reader(bytes);
         self.params.supply_v = r.f64()?;
         self.accel = r.f64()?;
+        self.last_accel = r.f64()?;
+        self.pending_s = r.f64()?;
         self.out = r.f64_array()?;
         self.on_stop = r.bool()?;
         self.speed = r.f64()?;
