@@ -43,8 +43,8 @@
   <DefaultExperiment startTime="0.0" stopTime="0.01" stepSize="1e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="simulation time" declaredType="Time"/>
-    <Float64 name="supply_v" valueReference="1" causality="parameter" variability="fixed" description="half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.23 mV/g per volt)" declaredType="Voltage" min="0.1" max="10.0" start="5.0"/>
-    <Float64 name="accel_m_s2" valueReference="2" causality="input" variability="continuous" description="axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 810 g" declaredType="Acceleration" min="-1000000.0" max="1000000.0" start="0.0"/>
+    <Float64 name="supply_v" valueReference="1" causality="parameter" variability="fixed" description="half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.245 mV/g per volt)" declaredType="Voltage" min="0.1" max="10.0" start="5.0"/>
+    <Float64 name="accel_m_s2" valueReference="2" causality="input" variability="continuous" description="axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 803 g" declaredType="Acceleration" min="-1000000.0" max="1000000.0" start="0.0"/>
     <Float64 name="displacement_m" valueReference="3" causality="output" variability="continuous" description="proof-mass displacement relative to the frame, positive for positive acceleration (one communication step behind the input)" declaredType="Length"/>
     <Float64 name="c1_f" valueReference="4" causality="output" variability="continuous" description="sense capacitance C1 (gap closing)" declaredType="Capacitance"/>
     <Float64 name="c2_f" valueReference="5" causality="output" variability="continuous" description="sense capacitance C2 (gap opening)" declaredType="Capacitance"/>

@@ -1,5 +1,5 @@
 """FMU checks through fmpy (the reference FMI 3.0 master): schema/structure validation of every packaged
-FMU, and a simulation of MemsAccelerometer against the design displacement at 50 g."""
+FMU, and simulations of MemsAccelerometer against the design displacement at 50 g and its reference result."""
 import sys
 from pathlib import Path
 
@@ -25,6 +25,25 @@ r = fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=0.01, step_size=1e-5,
 x = r["displacement_m"][-1]
 print(f"MemsAccelerometer: displacement after a 50 g step {x:.4e} m (design 1.2446e-07 m)")
 failed |= abs(x / 1.2446e-7 - 1) > 1e-3
+
+# MemsAccelerometer through fmpy against its reference result (written by the FMU crate's test
+# `reference_result`): the inputs are the CSV's own columns at each communication point.
+ref = np.genfromtxt(root / "fmu" / "MemsAccelerometer" / "MemsAccelerometer_ref.csv", delimiter=",", names=True)
+inp = np.zeros(len(ref), dtype=[("time", np.float64), ("accel_m_s2", np.float64), ("speed_m_s", np.float64)])
+inp["time"], inp["accel_m_s2"], inp["speed_m_s"] = ref["time"], ref["accel_m_s2"], ref["speed_m_s"]
+outs = ["output_v", "peak_accel_g", "velocity_change_m_s", "flat_length_estimate_mm", "flat_length_estimate_status"]
+r = fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=ref["time"][-1], output_interval=1e-4, input=inp, output=outs)
+worst = max(np.abs(r[c] - ref[c]).max() / max(np.abs(ref[c]).max(), 1e-12) for c in outs)
+print(f"MemsAccelerometer: fmpy replay of MemsAccelerometer_ref.csv ({len(ref)} rows): largest deviation {worst:.1e} of each column's range; "
+      f"final estimate {r['flat_length_estimate_mm'][-1]:.2f} mm (status {int(r['flat_length_estimate_status'][-1])})")
+failed |= len(r) != len(ref) or worst > 1e-4  # the CSV's inputs carry 7 digits
+# A communication step above the largest accurate one (1e-4 s) is refused, not run.
+try:
+    fmpy.simulate_fmu(str(mems), start_time=0.0, stop_time=0.01, output_interval=2e-4)
+    print("MemsAccelerometer: a 2e-4 s step was accepted")
+    failed = True
+except Exception as e:
+    print(f"MemsAccelerometer: a 2e-4 s step is refused ({str(e)[:60]})")
 
 # RailTrack alone with its defaults: its z inputs start at the rest state, so it carries rolling wheels.
 track = root / "target" / "fmu" / "RailTrack.fmu"

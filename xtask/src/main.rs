@@ -2,9 +2,9 @@
 //! model description with its FMU's test, and packages
 //! `target/fmu/<id>.fmu`: modelDescription.xml generated from the variable table, a stripped copy
 //! of the library as binaries/x86_64-linux/<id>.so (the release build itself keeps its debug info),
-//! and `fmu/<id>/documentation/` plus the interface contract `fmu/INTERFACE.md`
-//! as documentation/ (entry point index.html; every link in its HTML must resolve to a file inside
-//! the archive). Stored without compression. The committed
+//! and `fmu/<id>/documentation/` as documentation/, plus, for the two rail FMUs, the contact interface
+//! contract `fmu/INTERFACE.md` (entry point index.html; every link in its HTML must resolve to a file
+//! inside the archive; MemsAccelerometer has its own datasheet instead). Stored without compression. The committed
 //! `modelDescription/<id>.xml` must equal the generated one; `--update-xml` rewrites it after a
 //! change of the variable table (so CI, which never passes it, cannot silently refresh a stale file).
 use std::collections::BTreeMap;
@@ -15,20 +15,25 @@ use std::process::{Command, ExitCode};
 struct Fmu {
     id: &'static str,
     package: &'static str,
+    /// Ships the rail contact contract `fmu/INTERFACE.md` as documentation/INTERFACE.md.
+    contract: bool,
 }
 
 const FMUS: [Fmu; 3] = [
     Fmu {
         id: "RailVehicle",
         package: "rail-vehicle-fmu",
+        contract: true,
     },
     Fmu {
         id: "RailTrack",
         package: "rail-track-fmu",
+        contract: true,
     },
     Fmu {
         id: "MemsAccelerometer",
         package: "mems-accelerometer-fmu",
+        contract: false,
     },
 ];
 
@@ -118,10 +123,19 @@ fn docs_dir(id: &str) -> PathBuf {
     root().join("fmu").join(id).join("documentation")
 }
 
-/// The interface contract, written once and shipped in every FMU's documentation.
-fn contract() -> Result<Vec<u8>, String> {
-    let p = root().join("fmu").join("INTERFACE.md");
-    std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))
+/// The documentation/ entries of an FMU: its folder, and the contact contract (written once) for the
+/// rail FMUs.
+fn documentation(f: &Fmu) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs_dir(f.id))?
+        .into_iter()
+        .map(|(k, v)| (format!("documentation/{k}"), v))
+        .collect();
+    if f.contract {
+        let p = root().join("fmu").join("INTERFACE.md");
+        let text = std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+        entries.insert("documentation/INTERFACE.md".into(), text);
+    }
+    Ok(entries)
 }
 
 /// A stripped copy of the release library (symbols and debug info removed; the exports stay).
@@ -153,14 +167,9 @@ fn package(f: &Fmu, target: &Path) -> Result<PathBuf, String> {
     let scratch = dir.join("stripped");
     std::fs::create_dir_all(&scratch).map_err(|e| e.to_string())?;
     let bin = stripped(&so, &scratch.join(format!("{}.so", f.id)))?;
-    let docs = docs_dir(f.id);
-    let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)?
-        .into_iter()
-        .map(|(k, v)| (format!("documentation/{k}"), v))
-        .collect();
-    entries.insert("documentation/INTERFACE.md".into(), contract()?);
+    let mut entries = documentation(f)?;
     if !entries.contains_key("documentation/index.html") {
-        return Err(format!("{} has no index.html", docs.display()));
+        return Err(format!("{} has no index.html", docs_dir(f.id).display()));
     }
     entries.insert("modelDescription.xml".into(), xml.into_bytes());
     entries.insert(format!("binaries/x86_64-linux/{}.so", f.id), bin);
@@ -276,13 +285,13 @@ mod tests {
     #[test]
     fn every_fmu_documentation_folder_links_only_inside_the_fmu() {
         for f in &FMUS {
-            let docs = docs_dir(f.id);
-            let mut entries: BTreeMap<String, Vec<u8>> = files_under(&docs)
-                .unwrap()
-                .into_iter()
-                .map(|(k, v)| (format!("documentation/{k}"), v))
-                .collect();
-            entries.insert("documentation/INTERFACE.md".into(), contract().unwrap());
+            let mut entries = documentation(f).unwrap();
+            assert_eq!(
+                entries.contains_key("documentation/INTERFACE.md"),
+                f.id != "MemsAccelerometer",
+                "{}: the contact contract ships with the rail FMUs only",
+                f.id
+            );
             assert!(
                 entries.contains_key("documentation/index.html"),
                 "{}: index.html",

@@ -13,6 +13,75 @@ mod tests {
     fn committed_model_description_is_current() {
         railfmu_fmu_table::check_committed_xml::<super::Mems>(env!("CARGO_MANIFEST_DIR")).unwrap();
     }
+
+    /// The reference result: at 35 m/s (126 km/h), a 50 g, 1 ms half-sine strike once per revolution
+    /// from t = 10 ms, sampled at h = 1e-4 s (the largest step), 0.13 s (the first two windows close);
+    /// matches the committed `MemsAccelerometer_ref.csv` (`UPDATE_REF=1` rewrites it). Its `accel_m_s2`
+    /// and `speed_m_s` columns are the inputs, so another master can replay it.
+    #[test]
+    fn reference_result() {
+        use railfmu::input::units::STANDARD_GRAVITY_M_S2 as G;
+        use railfmu_fmi3::Slave;
+        use std::f64::consts::PI;
+        let (speed, h, steps) = (35.0, 1e-4, 1300);
+        let rev = 2.0 * PI * 0.475 / speed;
+        let accel = |t: f64| {
+            let s = (t - 0.01).rem_euclid(rev);
+            if s < 1e-3 {
+                50.0 * G * (PI * s / 1e-3).sin()
+            } else {
+                0.0
+            }
+        };
+        let mut m = <super::Mems as Slave>::new();
+        m.set_f64(8, speed).unwrap();
+        m.initialize(0.0).unwrap();
+        let cols = [
+            ("accel_m_s2", 2),
+            ("speed_m_s", 8),
+            ("output_v", 6),
+            ("peak_accel_g", 12),
+            ("velocity_change_m_s", 15),
+            ("flat_length_estimate_mm", 13),
+        ];
+        let names: Vec<&str> = cols.iter().map(|c| c.0).collect();
+        let mut csv = format!("time,{},flat_length_estimate_status\n", names.join(","));
+        for k in 0..=steps {
+            let t = k as f64 * h;
+            if k > 0 {
+                m.step(t - h, h).unwrap();
+            }
+            // The input at this communication point, as a master sets it before the next step.
+            m.set_f64(2, accel(t)).unwrap();
+            csv += &format!("{t:.4}");
+            for (_, vr) in cols {
+                csv += &format!(",{:.6e}", m.get_f64(vr).unwrap());
+            }
+            csv += &format!(",{}\n", m.get_i64(16).unwrap());
+        }
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("MemsAccelerometer_ref.csv");
+        if std::env::var_os("UPDATE_REF").is_some() {
+            std::fs::write(&path, &csv).unwrap();
+        }
+        let committed = std::fs::read_to_string(&path)
+            .expect("MemsAccelerometer_ref.csv (UPDATE_REF=1 writes it)");
+        assert_eq!(committed.lines().count(), csv.lines().count());
+        for (a, b) in committed.lines().zip(csv.lines()).skip(1) {
+            for (x, y) in a.split(',').zip(b.split(',')) {
+                let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+                assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-9), "{a}\n{b}");
+            }
+        }
+        let last: Vec<f64> = csv
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(last[7], 4.0, "an estimate: {last:?}");
+    }
 }
 
 /// The exported C functions called through their C signatures, as a master would.

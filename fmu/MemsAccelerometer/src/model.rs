@@ -60,8 +60,8 @@ const NONE: (Option<f64>, Option<f64>) = (None, None);
 /// The variable table: drives get/set and `modelDescription/MemsAccelerometer.xml`.
 pub static VARIABLES: [Var; 17] = [
     f64v("time", 0, Independent, Continuous, "Time", None, NONE, "simulation time"),
-    f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), (Some(0.1), Some(10.0)), "half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.23 mV/g per volt)"),
-    f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), (Some(-1e6), Some(1e6)), "axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 810 g"),
+    f64v("supply_v", 1, Parameter, Fixed, "Voltage", Some(5.0), (Some(0.1), Some(10.0)), "half-bridge bias V_s (eq. 7.11); the sensitivity is proportional to it (eq. 7.17: 1.245 mV/g per volt)"),
+    f64v("accel_m_s2", 2, Input, Continuous, "Acceleration", Some(0.0), (Some(-1e6), Some(1e6)), "axle-box acceleration along the sense axis at the communication point, taken as linear between points; the mechanical stop is at about 803 g"),
     f64v("displacement_m", 3, Output, Continuous, "Length", None, NONE, "proof-mass displacement relative to the frame, positive for positive acceleration (one communication step behind the input)"),
     f64v("c1_f", 4, Output, Continuous, "Capacitance", None, NONE, "sense capacitance C1 (gap closing)"),
     f64v("c2_f", 5, Output, Continuous, "Capacitance", None, NONE, "sense capacitance C2 (gap opening)"),
@@ -274,8 +274,9 @@ impl Slave for Mems {
     /// Advances the sensor over the interval that ends at this communication point (the input is
     /// known at both its ends), then starts the next one of `h_s`.
     fn step(&mut self, _t_s: f64, h_s: f64) -> Result<()> {
+        // A relative 1e-9 of slack: masters compute steps as differences of communication points.
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN step is refused too
-        if !(h_s <= MAX_STEP_S) {
+        if !(h_s <= MAX_STEP_S * (1.0 + 1e-9)) {
             return Err(Error::StepRefused(format!(
                 "communication step {h_s} s is above {MAX_STEP_S} s, the largest step for which the \
                  outputs meet their documented accuracy (documentation/index.html)"
