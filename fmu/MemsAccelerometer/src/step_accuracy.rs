@@ -7,6 +7,9 @@ use railfmu::input::units::STANDARD_GRAVITY_M_S2 as G;
 use railfmu_fmi3::{Error, Slave};
 use std::f64::consts::PI;
 
+/// An input signal a(t) (m/s²).
+type Signal = Box<dyn Fn(f64) -> f64>;
+
 /// The documented tolerances at h <= MAX_STEP_S: peak acceleration and velocity change (%, relative)
 /// and estimate (mm), for strikes of at least 10 communication steps (1 ms at 1e-4 s) …
 const TOL_LONG: (f64, f64, f64) = (3.0, 1.0, 0.5);
@@ -84,7 +87,7 @@ fn section_4_3_strike() -> impl Fn(f64) -> f64 {
 #[test]
 fn outputs_do_not_depend_on_the_communication_step() {
     let strike = section_4_3_strike();
-    let signals: [(&str, Box<dyn Fn(f64) -> f64>, (f64, f64, f64)); 4] = [
+    let signals: [(&str, Signal, (f64, f64, f64)); 4] = [
         (
             "half-sine 10 g 1 ms",
             Box::new(half_sine(10.0, 1e-3)),
