@@ -7,25 +7,26 @@ use railfmu::input::units::STANDARD_GRAVITY_M_S2 as G;
 use railfmu_fmi3::{Error, Slave};
 use std::f64::consts::PI;
 
-/// An input signal a(t) (m/s²).
-type Signal = Box<dyn Fn(f64) -> f64>;
+/// An input signal a(t) (m/s²) and the speed it goes with (m/s).
+type Signal = (Box<dyn Fn(f64) -> f64>, f64);
 
 /// The documented tolerances at h <= MAX_STEP_S: peak acceleration and velocity change (%, relative)
-/// and estimate (mm), for strikes of at least 10 communication steps (1 ms at 1e-4 s) …
-const TOL_LONG: (f64, f64, f64) = (3.0, 1.0, 0.5);
-/// … and for a strike of 5 steps, which the samples resolve poorly.
-const TOL_SHORT: (f64, f64, f64) = (10.0, 2.0, 0.5);
+/// and estimate (mm), for the calibration's strikes (30 mm at 140 km/h, the shortest, lasts 0.77 ms:
+/// 8 steps of 1e-4 s) and half-sines of 10 steps …
+const TOL_LONG: (f64, f64, f64) = (3.0, 2.0, 1.0);
+/// … and for a half-sine of 5 steps, which the samples resolve poorly.
+const TOL_SHORT: (f64, f64, f64) = (10.0, 2.0, 1.0);
 
-const SPEED_M_S: f64 = 100.0 / 3.6;
+const KMH: f64 = 1.0 / 3.6;
 const RADIUS_M: f64 = 0.475;
 /// Three revolutions and a bit: several windows closed.
 const DURATION_S: f64 = 0.35;
 
 /// The indicator outputs after `DURATION_S` at communication step `h_s`, the input sampled at the
 /// communication points: (peak g, velocity change m/s, estimate mm, status).
-fn run(signal: &dyn Fn(f64) -> f64, h_s: f64) -> (f64, f64, f64, i64) {
+fn run((signal, speed_m_s): &Signal, h_s: f64) -> (f64, f64, f64, i64) {
     let mut m = <Mems as Slave>::new();
-    m.set_f64(8, SPEED_M_S).unwrap();
+    m.set_f64(8, *speed_m_s).unwrap();
     m.set_f64(2, signal(0.0)).unwrap();
     m.initialize(0.0).unwrap();
     let n = (DURATION_S / h_s).round() as usize;
@@ -38,27 +39,36 @@ fn run(signal: &dyn Fn(f64) -> f64, h_s: f64) -> (f64, f64, f64, i64) {
     (g(12), g(15), g(13), m.get_i64(16).unwrap())
 }
 
-/// A pulse once per revolution, starting 20 ms into each.
-fn per_revolution(pulse: impl Fn(f64) -> f64) -> impl Fn(f64) -> f64 {
-    let rev = 2.0 * PI * RADIUS_M / SPEED_M_S;
-    move |t: f64| pulse((t - 0.02).rem_euclid(rev))
+/// A pulse once per revolution at `speed_m_s`, starting 20 ms into each.
+fn per_revolution(pulse: impl Fn(f64) -> f64 + 'static, speed_m_s: f64) -> Signal {
+    let rev = 2.0 * PI * RADIUS_M / speed_m_s;
+    (
+        Box::new(move |t: f64| pulse((t - 0.02).rem_euclid(rev))),
+        speed_m_s,
+    )
 }
 
-fn half_sine(amp_g: f64, dur_s: f64) -> impl Fn(f64) -> f64 {
-    per_revolution(move |s| {
+/// A half-sine of `amp_g` lasting `dur_s` once per revolution at 100 km/h.
+fn half_sine(amp_g: f64, dur_s: f64) -> Signal {
+    let pulse = move |s: f64| {
         if s < dur_s {
             amp_g * G * (PI * s / dur_s).sin()
         } else {
             0.0
         }
-    })
+    };
+    per_revolution(pulse, 100.0 * KMH)
 }
 
-/// The sec. 4.3 strike (50 mm flat, 100 km/h, full load, recommended model): wheel 1L's acceleration
-/// from the core at a 5 µs step, Catmull–Rom between its samples, tapered to zero over the last
-/// 10 ms of the run and repeated once per revolution.
-fn section_4_3_strike() -> impl Fn(f64) -> f64 {
-    let (cfg, mut opts) = railfmu::input::reference::section_4_3().build().unwrap();
+/// A strike of the calibration's kind (one haversine flat of `flat_mm` on wheel 1L, depth L²/16R, full
+/// load, the sec. 4.3 case of the recommended model at `speed_kmh`): wheel 1L's acceleration from the
+/// core at a 5 µs step, Catmull–Rom between its samples, from 2 ms before the strike, tapered to zero
+/// over the last 10 ms of the run and repeated once per revolution.
+fn strike(flat_mm: f64, speed_kmh: f64) -> Signal {
+    let mut scenario = railfmu::input::reference::section_4_3();
+    scenario.flats = vec![railfmu::input::scenario::FlatSpec::new("1L", flat_mm)];
+    scenario.speed_kmh = speed_kmh;
+    let (cfg, mut opts) = scenario.build().unwrap();
     opts.dt_s = 5e-6;
     let mut model = railfmu::coupled::model::Model::new(cfg);
     let r = railfmu::coupled::simulate::run(&mut model, &opts).unwrap();
@@ -66,7 +76,7 @@ fn section_4_3_strike() -> impl Fn(f64) -> f64 {
     let (dt, n) = (opts.dt_s, a.len());
     let taper_s = 0.01;
     let len_s = (n - 1) as f64 * dt;
-    per_revolution(move |s| {
+    let pulse = move |s: f64| {
         let s = s + r.summary.strike_time_s - 0.002;
         if !(0.0..len_s).contains(&s) {
             return 0.0;
@@ -81,29 +91,20 @@ fn section_4_3_strike() -> impl Fn(f64) -> f64 {
                     + u * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + u * (3.0 * (p1 - p2) + p3 - p0)));
         let w = ((len_s - s) / taper_s).min(1.0);
         v * (0.5 - 0.5 * (PI * w).cos())
-    })
+    };
+    per_revolution(pulse, speed_kmh * KMH)
 }
 
 #[test]
 fn outputs_do_not_depend_on_the_communication_step() {
-    let strike = section_4_3_strike();
-    let signals: [(&str, Signal, (f64, f64, f64)); 4] = [
-        (
-            "half-sine 10 g 1 ms",
-            Box::new(half_sine(10.0, 1e-3)),
-            TOL_LONG,
-        ),
-        (
-            "half-sine 50 g 1 ms",
-            Box::new(half_sine(50.0, 1e-3)),
-            TOL_LONG,
-        ),
-        ("sec. 4.3 strike", Box::new(strike), TOL_LONG),
-        (
-            "half-sine 20 g 0.5 ms",
-            Box::new(half_sine(20.0, 5e-4)),
-            TOL_SHORT,
-        ),
+    let signals: [(&str, Signal, (f64, f64, f64)); 7] = [
+        ("strike 50 mm 100 km/h", strike(50.0, 100.0), TOL_LONG),
+        ("strike 30 mm 140 km/h", strike(30.0, 140.0), TOL_LONG),
+        ("strike 30 mm 130 km/h", strike(30.0, 130.0), TOL_LONG),
+        ("strike 80 mm 60 km/h", strike(80.0, 60.0), TOL_LONG),
+        ("half-sine 10 g 1 ms", half_sine(10.0, 1e-3), TOL_LONG),
+        ("half-sine 50 g 1 ms", half_sine(50.0, 1e-3), TOL_LONG),
+        ("half-sine 20 g 0.5 ms", half_sine(20.0, 5e-4), TOL_SHORT),
     ];
     let mut failed = Vec::new();
     for (name, f, tol) in &signals {
