@@ -4,7 +4,7 @@
 //! between samples, mechanical stop, output saturation).
 use crate::error::{positive, InputError, Result};
 use crate::input::units::STANDARD_GRAVITY_M_S2;
-use nalgebra::Matrix2;
+use nalgebra::{Matrix2x4, Matrix4, Vector4};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -297,7 +297,8 @@ pub struct MemsSensor {
     supply_v: f64,
     x: f64,
     v: f64,
-    phi: Option<(f64, Matrix2<f64>)>,
+    /// The step's transition (rows x, ẋ of e^{M dt}, see [`MemsSensor::step`]) and its dt.
+    transition: Option<(f64, Matrix2x4<f64>)>,
 }
 
 impl MemsSensor {
@@ -315,7 +316,7 @@ impl MemsSensor {
             supply_v: p.supply_v,
             x: 0.0,
             v: 0.0,
-            phi: None,
+            transition: None,
         })
     }
 
@@ -339,33 +340,32 @@ impl MemsSensor {
     }
 
     /// Advances by `dt_s` with the input acceleration going linearly from `a_start_m_s2` to
-    /// `a_end_m_s2` over the step. Exact: the ramp a₀ + s t (s = slope) has the particular solution
-    /// x_p = (a₀ + s t − 2ζ s/ω₀)/ω₀², ẋ_p = s/ω₀², and the deviation from it decays with e^{A dt}.
+    /// `a_end_m_s2` over the step. Exact, the standard first-order-hold discretisation: the input
+    /// a = a₀ + Δa τ/dt joins the state, z = (x, ẋ, a, Δa), ż = M z with ẍ = a − 2ζω₀ẋ − ω₀²x,
+    /// ȧ = Δa/dt, and z(dt) = e^{M dt} z(0). Every entry of M dt stays bounded as dt → 0, so the
+    /// update has no cancellation at any step.
     pub fn step(&mut self, a_start_m_s2: f64, a_end_m_s2: f64, dt_s: f64) -> Result<Reading> {
         crate::error::finite("acceleration_m_s2", a_start_m_s2)?;
         crate::error::finite("acceleration_m_s2", a_end_m_s2)?;
         positive("dt_s", dt_s)?;
-        let phi = match self.phi {
-            Some((h, p)) if h == dt_s => p,
+        let t = match self.transition {
+            Some((h, t)) if h == dt_s => t,
             _ => {
-                let a = Matrix2::new(
-                    0.0,
-                    1.0,
-                    -self.omega0 * self.omega0,
-                    -2.0 * self.zeta * self.omega0,
+                let (w, z) = (self.omega0, self.zeta);
+                #[rustfmt::skip]
+                let m = Matrix4::new(
+                    0.0,          dt_s,                 0.0,  0.0,
+                    -w * w * dt_s, -2.0 * z * w * dt_s, dt_s, 0.0,
+                    0.0,          0.0,                  0.0,  1.0,
+                    0.0,          0.0,                  0.0,  0.0,
                 );
-                let p = (a * dt_s).exp();
-                self.phi = Some((dt_s, p));
-                p
+                let t = m.exp().fixed_rows::<2>(0).into_owned();
+                self.transition = Some((dt_s, t));
+                t
             }
         };
-        let w2 = self.omega0 * self.omega0;
-        let slope = (a_end_m_s2 - a_start_m_s2) / dt_s;
-        let lag = 2.0 * self.zeta * slope / self.omega0;
-        let v_p = slope / w2;
-        let e = phi * nalgebra::Vector2::new(self.x - (a_start_m_s2 - lag) / w2, self.v - v_p);
-        self.x = e[0] + (a_end_m_s2 - lag) / w2;
-        self.v = e[1] + v_p;
+        let next = t * Vector4::new(self.x, self.v, a_start_m_s2, a_end_m_s2 - a_start_m_s2);
+        (self.x, self.v) = (next[0], next[1]);
         Ok(self.hold_on_stop())
     }
 
@@ -505,6 +505,33 @@ mod tests {
         let settled = s.settle(a1).unwrap();
         let later = s.step(a1, a1, 1e-4).unwrap();
         assert!((later.displacement_m / settled.displacement_m - 1.0).abs() < 1e-12);
+        // A step of 1e-300 s moves nothing, whatever the input does over it.
+        let tiny = s.step(a1, -a1, 1e-300).unwrap();
+        assert!((tiny.displacement_m / later.displacement_m - 1.0).abs() < 1e-15);
+    }
+
+    /// After many decay times on a ramp of slope ȧ the sensor follows the ramp's particular solution
+    /// x = (a − 2ζȧ/ω₀)/ω₀², ẋ = ȧ/ω₀² (the analytic oracle), stepped in 1e-5 s pieces.
+    #[test]
+    fn a_long_ramp_is_followed_with_the_analytic_lag() {
+        let p = MemsParams::default();
+        let mut s = MemsSensor::new(&p).unwrap();
+        s.settle(0.0).unwrap();
+        let (slope, dt, n) = (1e5, 1e-5, 3000); // 30 ms, 300 m/s² at the end
+        let mut r = s.step(0.0, 0.0, dt).unwrap();
+        for k in 0..n {
+            r = s
+                .step(slope * k as f64 * dt, slope * (k + 1) as f64 * dt, dt)
+                .unwrap();
+        }
+        let (w, z) = (s.omega0, s.zeta);
+        let x = (slope * n as f64 * dt - 2.0 * z * slope / w) / (w * w);
+        assert!(
+            (r.displacement_m / x - 1.0).abs() < 1e-9,
+            "{} vs {x}",
+            r.displacement_m
+        );
+        assert!((s.state().1 / (slope / (w * w)) - 1.0).abs() < 1e-9);
     }
 
     #[test]
