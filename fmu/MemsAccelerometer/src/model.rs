@@ -132,16 +132,15 @@ impl Mems {
                 .estimate(f.get(feature), self.speed * 3.6)
                 .ok()
         });
-        self.status = match est.as_ref().map(|e| e.bound) {
-            None => 1,
-            Some(Some(Bound::AtMost)) => 2,
-            Some(Some(Bound::AtLeast)) => 3,
-            Some(None) => 4,
-        };
-        let est = est.map(|e| e.flat_length_mm);
-        self.estimate_mm = est.unwrap_or(-1.0);
         // "At most 30 mm" never alarms (the limit is at least 30 mm); "at least 80 mm" always does.
-        self.alarm = self.status != 2 && est.is_some_and(|l| l >= self.limit_mm);
+        (self.status, self.estimate_mm, self.alarm) = match est {
+            None => (1, -1.0, false),
+            Some(e) => match e.bound {
+                Some(Bound::AtMost) => (2, e.flat_length_mm, false),
+                Some(Bound::AtLeast) => (3, e.flat_length_mm, true),
+                None => (4, e.flat_length_mm, e.flat_length_mm >= self.limit_mm),
+            },
+        };
     }
 }
 
@@ -345,6 +344,13 @@ impl Slave for Mems {
         self.accel = r.f64()?;
         self.last_accel = r.f64()?;
         self.pending_s = r.f64()?;
+        let interval_ok = (0.0..=MAX_STEP_S * (1.0 + 1e-9)).contains(&self.pending_s);
+        if !(interval_ok && self.last_accel.is_finite() && self.last_accel.abs() <= 1e6) {
+            return Err(Error::State(format!(
+                "pending interval {} s from input {} m/s2",
+                self.pending_s, self.last_accel
+            )));
+        }
         self.out = r.f64_array()?;
         self.on_stop = r.bool()?;
         self.speed = r.f64()?;

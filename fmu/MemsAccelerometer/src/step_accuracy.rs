@@ -1,7 +1,7 @@
 //! How the outputs depend on the communication step: the FMU driven by a master that sets the input
 //! at each communication point, at h = 1e-5 … 1e-4 s, against the same FMU at h = 1e-6 s (the h → 0
 //! limit: 5e-7 s changes nothing printed). Prints the measured errors; fails above the tolerances
-//! that documentation/index.html states.
+//! that documentation/index.html states. Beside it: the step limit, the initial state, the alarm.
 use crate::model::{Mems, MAX_STEP_S};
 use railfmu::input::units::STANDARD_GRAVITY_M_S2 as G;
 use railfmu_fmi3::{Error, Slave};
@@ -152,4 +152,47 @@ fn a_step_above_the_accurate_one_is_refused() {
         "{e}"
     );
     m.step(0.0, MAX_STEP_S).unwrap();
+}
+
+/// Started under a nonzero input, the sensor is at rest there: no start transient.
+#[test]
+fn a_nonzero_initial_input_starts_at_rest() {
+    let a = 100.0 * G;
+    let mut m = <Mems as Slave>::new();
+    m.set_f64(2, a).unwrap();
+    m.initialize(0.0).unwrap();
+    let v0 = m.get_f64(6).unwrap();
+    let volts_per_g = railfmu::mems::MemsParams::default()
+        .design()
+        .unwrap()
+        .sensitivity_v_per_g;
+    assert!((v0 / (100.0 * volts_per_g) - 1.0).abs() < 1e-12, "{v0}");
+    for k in 0..100 {
+        m.step(k as f64 * 1e-5, 1e-5).unwrap();
+        assert!((m.get_f64(6).unwrap() / v0 - 1.0).abs() < 1e-12);
+    }
+}
+
+/// "At most 30 mm" does not raise the alarm even at the lowest limit; a strike beyond the calibrated
+/// lengths does.
+#[test]
+fn the_alarm_follows_the_status() {
+    for (signal, limit, status, alarm) in [
+        (half_sine(10.0, 1e-3), 30.0, 2, false),
+        (half_sine(200.0, 1e-3), 80.0, 3, true),
+    ] {
+        let mut m = <Mems as Slave>::new();
+        m.set_f64(11, limit).unwrap();
+        m.set_f64(8, signal.1).unwrap();
+        m.initialize(0.0).unwrap();
+        for k in 0..(DURATION_S / 1e-4) as usize {
+            let t = k as f64 * 1e-4;
+            m.set_f64(2, (signal.0)(t)).unwrap();
+            m.step(t, 1e-4).unwrap();
+        }
+        assert_eq!(
+            (m.get_i64(16).unwrap(), m.get_bool(14).unwrap()),
+            (status, alarm)
+        );
+    }
 }
