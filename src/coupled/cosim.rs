@@ -177,24 +177,36 @@ pub fn free_acceleration(
 /// through its last three communication points. Holding f instead errs by +1.4 % (Sun–Dhanasekar) at
 /// h = 1e-4 s, as its suspension part moves within the step; the vehicle's own acceleration under
 /// the step-averaged force low-passes the peak by −4 %. 0 for a vehicle that gives no mobility data.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelAcceleration {
-    /// (t, f) at the last three communication points, newest first.
-    history: Vec<(f64, [f64; NWHEELS])>,
+    /// (t, f) at the last communication points, newest first; the first `len` are recorded.
+    points: [(f64, [f64; NWHEELS]); 3],
+    len: usize,
 }
 
 impl WheelAcceleration {
     /// Records the free wheel acceleration of the step starting at `t_s`.
     pub fn begin_step(&mut self, t_s: f64, input: &WheelInput) {
         let f = std::array::from_fn(|i| input.a_free_m_s2[i] + input.profile_accel_m_s2[i]);
-        self.history.retain(|(t, _)| *t < t_s); // a repeated step replaces its own point
-        self.history.insert(0, (t_s, f));
-        self.history.truncate(3);
+        // A repeated step (after an FMU state was restored) replaces its own and later points.
+        let kept = self.points[..self.len]
+            .iter()
+            .take_while(|(t, _)| *t >= t_s)
+            .count();
+        self.points.copy_within(kept..self.len, 0);
+        self.len -= kept;
+        self.points.copy_within(0..self.len.min(2), 1);
+        self.points[0] = (t_s, f);
+        self.len = (self.len + 1).min(3);
     }
 
-    /// The accelerations at `t_s` within the step under the contact forces `p_n`.
+    /// The accelerations at `t_s` within the step under the contact forces `p_n`; 0 for a wheel
+    /// without mobility data (W_ii = 0).
     pub fn at(&self, input: &WheelInput, t_s: f64, p_n: &[f64; NWHEELS]) -> [f64; NWHEELS] {
         std::array::from_fn(|i| {
+            if input.mobility_1_kg[i][i] == 0.0 {
+                return 0.0;
+            }
             let wp: f64 = (0..NWHEELS)
                 .map(|j| input.mobility_1_kg[i][j] * p_n[j])
                 .sum();
@@ -204,7 +216,7 @@ impl WheelAcceleration {
 
     /// f_i at `t_s`: the Lagrange polynomial through the recorded points.
     fn free(&self, i: usize, t_s: f64) -> f64 {
-        let h = &self.history;
+        let h = self.history();
         (0..h.len())
             .map(|a| {
                 let l: f64 = (0..h.len())
@@ -216,14 +228,53 @@ impl WheelAcceleration {
             .sum()
     }
 
-    /// The recorded points, for an FMU state.
+    /// The recorded points, newest first, for an FMU state.
     pub fn history(&self) -> &[(f64, [f64; NWHEELS])] {
-        &self.history
+        &self.points[..self.len]
     }
 
-    /// Restores [`WheelAcceleration::history`].
-    pub fn from_history(history: Vec<(f64, [f64; NWHEELS])>) -> Self {
-        Self { history }
+    /// Restores [`WheelAcceleration::history`] (at most three points, newest first).
+    pub fn from_history(history: &[(f64, [f64; NWHEELS])]) -> Self {
+        let mut w = Self::default();
+        w.len = history.len().min(3);
+        w.points[..w.len].copy_from_slice(&history[..w.len]);
+        w
+    }
+}
+
+#[cfg(test)]
+mod wheel_acceleration_tests {
+    use super::*;
+
+    fn input(f: f64) -> WheelInput {
+        WheelInput {
+            x_m: [0.0; 4],
+            speed_m_s: 0.0,
+            z_m: [0.0; NWHEELS],
+            zdot_m_s: [0.0; NWHEELS],
+            a_free_m_s2: [f; NWHEELS],
+            profile_accel_m_s2: [0.0; NWHEELS],
+            mobility_1_kg: std::array::from_fn(|i| {
+                std::array::from_fn(|j| if i == j { 1e-3 } else { 0.0 })
+            }),
+        }
+    }
+
+    /// The extrapolation reproduces a quadratic free acceleration exactly, and a repeated step
+    /// replaces its point instead of adding one.
+    #[test]
+    fn quadratic_extrapolation_and_repeated_steps() {
+        let f = |t: f64| 3.0 + 2.0 * t + 5.0 * t * t;
+        let mut w = WheelAcceleration::default();
+        for t in [0.0, 0.1, 0.2] {
+            w.begin_step(t, &input(f(t)));
+        }
+        w.begin_step(0.2, &input(f(0.2))); // the same step again
+        assert_eq!(w.history().len(), 3);
+        let a = w.at(&input(f(0.2)), 0.25, &[0.0; NWHEELS])[0];
+        assert!((a - f(0.25)).abs() < 1e-12, "{a} vs {}", f(0.25));
+        w.begin_step(0.1, &input(f(0.1))); // back to an earlier state
+        assert_eq!(w.history().len(), 2);
     }
 }
 

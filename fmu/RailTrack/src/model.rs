@@ -12,6 +12,13 @@ use railfmu::vehicle::{VehicleParams, NWHEELS, WHEEL_NAMES};
 use railfmu_fmi3::{Error, Result};
 use railfmu_fmu_table::rail::{RailModel, RailSetup};
 
+/// Longest communication step (s): the track extrapolates the contact points across a step.
+pub const MAX_COMMUNICATION_STEP_S: f64 = 1e-3;
+
+/// Largest contact force a step may give (N): about 100 wheel loads, far beyond the elastic Hertz
+/// contact; a step that gives more is refused.
+pub const MAX_CONTACT_FORCE_N: f64 = 1e7;
+
 /// A position inactive wheels are parked at (m above the rail): never in contact.
 const LIFTED_M: f64 = -1.0;
 
@@ -57,6 +64,7 @@ pub struct Track {
     statics: Option<TrackStatic>,
     flats: Option<TrackFlats>,
     y: Vec<f64>,
+    y_before: Vec<f64>,
     rk: Option<Rk4>,
     scratch: Vec<f64>,
     shape: Vec<f64>,
@@ -102,6 +110,7 @@ impl Track {
             statics: None,
             flats: None,
             y: Vec::new(),
+            y_before: Vec::new(),
             rk: None,
             scratch: Vec::new(),
             shape: Vec::new(),
@@ -139,6 +148,44 @@ impl Track {
             };
         }
         Ok(x)
+    }
+
+    /// Two wheelsets cannot stand closer than their wheels' radii allow. Checked from the first
+    /// doStep on: a master may send every x as 0 during initialisation (fmu-manipulation-toolbox
+    /// cuts the loop there) and the real positions before the first step.
+    fn check_axle_spacing(&self) -> Result<()> {
+        let x = self.axle_x()?;
+        let active = |a: usize| self.wheels[2 * a].active || self.wheels[2 * a + 1].active;
+        let radius = |a: usize| {
+            self.wheels[2 * a]
+                .wheel_radius_m
+                .max(self.wheels[2 * a + 1].wheel_radius_m)
+        };
+        for a in (0..4).filter(|&a| active(a)) {
+            for b in (a + 1..4).filter(|&b| active(b)) {
+                if (x[a] - x[b]).abs() < radius(a) + radius(b) {
+                    return Err(Error::StepRefused(format!(
+                            "axles {} and {} stand {:.3} m apart, closer than their wheels' radii allow ({:.3} m): wheelsets cannot overlap",
+                            a + 1,
+                            b + 1,
+                            (x[a] - x[b]).abs(),
+                            radius(a) + radius(b)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets wheel `wheel`'s position: before the first doStep it places the wheel (the static state
+    /// follows); after it the track moves the wheel itself and the value, checked by
+    /// [`Track::check_position`], is not taken (so a drifting master cannot move the wheel).
+    pub fn set_position(&mut self, wheel: usize, x_m: f64) {
+        if !self.started {
+            self.wheels[wheel].x_m = x_m;
+            self.stale = true;
+        }
     }
 
     /// After the first doStep the track moves each wheel at `speed_m_s` itself: a set position may
@@ -275,6 +322,7 @@ impl Track {
         self.y.clear();
         self.y.extend_from_slice(&st.initial.y);
         self.y.extend([0.0; PROXY_STATES]);
+        self.y_before = self.y.clone();
         self.rk = Some(Rk4::new(self.y.len()));
         self.scratch = vec![0.0; st.initial.y.len()];
         self.shape = vec![0.0; m.layout.modes];
@@ -402,6 +450,7 @@ impl Track {
             // Wheel positions or loads changed after initialisation, before the first step.
             self.ensure_static()?;
         }
+        self.check_axle_spacing()?;
         self.started = true;
         let len = self.model.as_ref().expect("built").cfg.track.length_m;
         self.check_on_rail(len, h_s)?;
@@ -411,6 +460,14 @@ impl Track {
             self.model.as_mut().expect("built"),
             self.rk.as_mut().expect("built"),
         );
+        if h_s > MAX_COMMUNICATION_STEP_S * (1.0 + 1e-9) {
+            return Err(Error::StepRefused(format!(
+                "communication step {h_s:e} s is longer than {MAX_COMMUNICATION_STEP_S:e} s: across it the track extrapolates the contact points (fmu/INTERFACE.md, the exchange)"
+            )));
+        }
+        // Kept to undo a refused step.
+        self.y_before.copy_from_slice(&self.y);
+        let accel_before = self.wheel_accel;
         let mut peak = [0.0_f64; NWHEELS];
         let mut peak_accel = [0.0_f64; NWHEELS];
         let rebuild = &mut self.wheel_accel;
@@ -435,23 +492,31 @@ impl Track {
                 }
             },
         );
-        if !avg
+        let finite = avg
             .iter()
             .chain(&peak)
             .chain(&peak_accel)
             .all(|p| p.is_finite())
-            || !self.y.iter().all(|v| v.is_finite())
-        {
-            return Err(Error::model(format!(
-                "the track state became non-finite at t = {} s",
-                t_s + h_s
+            && self.y.iter().all(|v| v.is_finite());
+        let worst = peak.iter().fold(0.0_f64, |a, &b| a.max(b));
+        if !finite || worst > MAX_CONTACT_FORCE_N {
+            self.y.copy_from_slice(&self.y_before);
+            self.wheel_accel = accel_before;
+            return Err(Error::StepRefused(format!(
+                "the step to t = {} s gives {}: check the z, zdot, a_free and profile_accel inputs and the step size (state kept at t = {t_s} s)",
+                t_s + h_s,
+                if finite {
+                    format!("a contact force of {worst:.3e} N, beyond the Hertz law's range ({MAX_CONTACT_FORCE_N:e} N)")
+                } else {
+                    "a non-finite state".into()
+                }
             )));
         }
         self.force_n = avg;
         self.peak_n = peak;
         self.peak_accel_m_s2 = peak_accel;
         for w in self.wheels.iter_mut() {
-            w.x_m += self.speed_m_s * h_s; // until the master sets the next position
+            w.x_m += self.speed_m_s * h_s; // the track moves the wheels itself
         }
         self.outputs(t_s + h_s, false)
     }
@@ -523,7 +588,7 @@ impl Track {
         self.started = started;
         [self.force_n, self.peak_n, self.peak_accel_m_s2, self.rail_m] = outs;
         self.obs = obs;
-        self.wheel_accel = WheelAcceleration::from_history(history);
+        self.wheel_accel = WheelAcceleration::from_history(&history);
         Ok(())
     }
 }

@@ -204,3 +204,46 @@ fn reference_result() {
     }
     assert_eq!(committed.lines().count(), csv.lines().count());
 }
+
+/// A master whose x drifts (0.8 mm a step) cannot move the wheel: the drift is refused once it
+/// exceeds 1 mm of the track's own position; a
+/// communication step beyond the limit and a step whose contact force is beyond the Hertz range
+/// are refused with the state kept, and the next valid step runs.
+#[test]
+fn drifting_x_and_absurd_steps_are_refused_not_integrated() {
+    let i = instance();
+    enter(i);
+    assert_eq!(unsafe { fmi3ExitInitializationMode(i) }, fmi3Status_fmi3OK);
+    let (h, v) = (1e-4, get(i, "speed_m_s"));
+    let x0 = get(i, "x_1L_m");
+    assert_eq!(do_step(i, 0.0, h), fmi3Status_fmi3OK);
+    let mut t = h;
+    // Drifting 0.8 mm a step: the first set is within 1 mm of the track's own position and not
+    // taken, the second (1.6 mm off) is refused.
+    for (k, expected) in [(1, fmi3Status_fmi3OK), (2, fmi3Status_fmi3Error)] {
+        let x = x0 + v * t + 0.8e-3 * k as f64;
+        assert_eq!(set(i, "x_1L_m", x), expected, "drift {k}");
+        assert_eq!(do_step(i, t, h), fmi3Status_fmi3OK);
+        t += h;
+    }
+    assert!(
+        (get(i, "x_1L_m") - (x0 + v * t)).abs() < 1e-9,
+        "the wheel drifted"
+    );
+    let p = get(i, "contact_force_1L_n");
+    assert_eq!(
+        do_step(i, t, 2e-3),
+        fmi3Status_fmi3Error,
+        "a step beyond 1e-3 s"
+    );
+    assert_eq!(set(i, "z_1L_m", 0.05), fmi3Status_fmi3OK);
+    assert_eq!(do_step(i, t, h), fmi3Status_fmi3Error, "a 5 cm overlap");
+    assert_eq!(
+        get(i, "contact_force_1L_n"),
+        p,
+        "the refused steps kept the state"
+    );
+    assert_eq!(set(i, "z_1L_m", get(i, "rest_z_1L_m")), fmi3Status_fmi3OK);
+    assert_eq!(do_step(i, t, h), fmi3Status_fmi3OK);
+    unsafe { fmi3FreeInstance(i) };
+}

@@ -169,13 +169,10 @@ fn build() -> Rows<Track> {
             format!("x_{w}_m"),
             "Length",
             dw.x_m,
-            "wheel position on the rail; until the first doStep it places the wheel (the initial state follows it), after it the track moves the wheel at speed_m_s itself and a set x must agree within 1 mm",
+            "wheel position on the rail; until the first doStep it places the wheel (the initial state follows it), after it the track moves the wheel at speed_m_s itself: a set x must agree with that position within 1 mm and is not taken",
             i,
             |m, i| m.wheels[i].x_m,
-            |m, i, v| {
-                m.wheels[i].x_m = v;
-                m.stale = true;
-            },
+            |m, i, v| m.set_position(i, v),
         );
         // Contact-point motions far beyond any wheel on a rail (flats are < 3 mm deep, deflections a
         // few mm, impact rates ~1 m/s) are input errors, not states to integrate.
@@ -199,16 +196,17 @@ fn build() -> Rows<Track> {
             |m, i, v| m.wheels[i].zdot_m_s = v,
         );
         t.bound(zdot, -50.0, 50.0);
-        t.input(
+        let a_free = t.input(
             format!("a_free_{w}_m_s2"),
             "Acceleration",
             0.0,
-            "free contact-point acceleration (all contact forces zero, minus the flat's second time derivative); 0 = not given",
+            "free contact-point acceleration (all contact forces zero, minus the flat's second time derivative), held over the step: the track's proxy of the contact point accelerates at a_free - W P",
             i,
             |m, i| m.wheels[i].a_free_m_s2,
             |m, i, v| m.wheels[i].a_free_m_s2 = v,
         );
-        t.input(
+        t.bound(a_free, -1e8, 1e8);
+        let profile_accel = t.input(
             format!("profile_accel_{w}_m_s2"),
             "Acceleration",
             0.0,
@@ -217,11 +215,12 @@ fn build() -> Rows<Track> {
             |m, i| m.wheels[i].profile_accel_m_s2,
             |m, i, v| m.wheels[i].profile_accel_m_s2 = v,
         );
+        t.bound(profile_accel, -1e8, 1e8);
         let w_ii = t.input(
             format!("mobility_{w}_1_kg"),
             "",
             0.0,
-            "interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 = not given",
+            "interface self-mobility W_ii: contact-point acceleration per newton of its own contact force (1/kg); 0 (its start): no mobility data, the proxy ignores the force and peak_wheel_accel is 0",
             i,
             |m, i| m.wheels[i].mobility_1_kg,
             |m, i, v| m.wheels[i].mobility_1_kg = v,
