@@ -464,11 +464,15 @@ fn axpy_block<const V: usize, const B: usize, const FMA: bool>(
     step: usize,
     out: &mut [&mut [f64]; V],
 ) {
+    // Checked once here, so the row loop runs without per-element bounds checks.
+    assert!(c0 + B * LANES <= stride && mat.len() >= rows * stride);
+    assert!(rows == 0 || coef.iter().all(|c| c.len() > (rows - 1) * step));
     let mut acc = [[[0.0; LANES]; B]; V];
     for r in 0..rows {
-        let row = &mat[r * stride + c0..][..B * LANES];
+        // SAFETY: r·stride + c0 + B·LANES ≤ rows·stride ≤ mat.len() and r·step < coef[v].len() (asserted).
+        let row = unsafe { mat.get_unchecked(r * stride + c0..r * stride + c0 + B * LANES) };
         for v in 0..V {
-            let a = coef[v][r * step];
+            let a = unsafe { *coef[v].get_unchecked(r * step) };
             for b in 0..B {
                 for l in 0..LANES {
                     acc[v][b][l] = madd::<FMA>(row[b * LANES + l], a, acc[v][b][l]);
