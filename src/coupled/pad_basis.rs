@@ -157,6 +157,8 @@ impl PadBasis {
     }
 
     /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for four mode vectors (displacement and velocity of both rails).
+    /// Inlined into the right-hand side, so the folds run in its AVX2 build too.
+    #[inline(always)]
     pub fn gather4(&mut self, x: [&[f64]; 4], out: [&mut [f64]; 4]) {
         if !self.identity {
             for (f, xc) in self.folded.iter_mut().zip(x) {
@@ -204,28 +206,38 @@ impl PadBasis {
                 continue;
             }
             // Block 0 holds the odd (mirror-symmetric) modes, block 1 the even ones.
-            for i in 0..n / 2 {
-                o[i] = odd[i] + even[i];
-                o[n - 1 - i] = odd[i] - even[i];
+            let (lo, hi) = o[..n].split_at_mut(n / 2);
+            let (mid, hi) = hi.split_at_mut(n % 2);
+            for (((lo, hi), &a), &b) in lo.iter_mut().zip(hi.iter_mut().rev()).zip(odd).zip(even) {
+                *lo = a + b;
+                *hi = a - b;
             }
-            if n % 2 == 1 {
-                o[n / 2] = odd[n / 2];
+            if let Some(m) = mid.first_mut() {
+                *m = odd[n / 2];
             }
         }
     }
 
     /// `out_c[k] = Σ_i sin(α_k x_i) f_c[i]` for two pad-force vectors (left and right rail).
+    #[inline(always)]
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
         let n = self.pads;
         for c in 0..2 {
             let [sym, anti] = &mut self.sums[c];
             if self.mirrored {
-                for i in 0..n / 2 {
-                    sym[i] = f[c][i] + f[c][n - 1 - i];
-                    anti[i] = f[c][i] - f[c][n - 1 - i];
+                let (lo, hi) = f[c][..n].split_at(n / 2);
+                let (mid, hi) = hi.split_at(n % 2);
+                for (((s, d), &a), &b) in sym
+                    .iter_mut()
+                    .zip(anti.iter_mut())
+                    .zip(lo)
+                    .zip(hi.iter().rev())
+                {
+                    *s = a + b;
+                    *d = a - b;
                 }
-                if n % 2 == 1 {
-                    sym[n / 2] = f[c][n / 2];
+                if let Some(&m) = mid.first() {
+                    sym[n / 2] = m;
                     anti[n / 2] = 0.0;
                 }
             } else {

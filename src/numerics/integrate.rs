@@ -24,6 +24,8 @@ impl System for crate::coupled::model::Model {
 pub struct Rk4 {
     k: [Vec<f64>; 4],
     tmp: Vec<f64>,
+    /// Whether the stage loops run on AVX2 (same results, twice the lanes of SSE2).
+    avx2: bool,
 }
 
 impl Rk4 {
@@ -31,6 +33,10 @@ impl Rk4 {
         Self {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::arch::is_x86_feature_detected!("avx2"),
+            #[cfg(not(target_arch = "x86_64"))]
+            avx2: false,
         }
     }
 
@@ -46,24 +52,64 @@ impl Rk4 {
     ) {
         let [k1, k2, k3, k4] = &mut self.k;
         let tmp = &mut self.tmp;
+        let avx2 = self.avx2;
         sys.rhs(t, y, k1);
         first_stage(sys, y, k1);
-        for i in 0..y.len() {
-            tmp[i] = y[i] + 0.5 * dt * k1[i];
-        }
+        stage(avx2, tmp, y, k1, 0.5 * dt);
         sys.rhs(t + 0.5 * dt, tmp, k2);
-        for i in 0..y.len() {
-            tmp[i] = y[i] + 0.5 * dt * k2[i];
-        }
+        stage(avx2, tmp, y, k2, 0.5 * dt);
         sys.rhs(t + 0.5 * dt, tmp, k3);
-        for i in 0..y.len() {
-            tmp[i] = y[i] + dt * k3[i];
-        }
+        stage(avx2, tmp, y, k3, dt);
         sys.rhs(t + dt, tmp, k4);
-        let h6 = dt / 6.0;
-        for i in 0..y.len() {
-            y[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-        }
+        update(avx2, y, [k1, k2, k3, k4], dt / 6.0);
+    }
+}
+
+/// Stage input `tmp = y + h k`.
+fn stage(avx2: bool, tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: AVX2 was detected in `Rk4::new`.
+        return unsafe { stage_avx2(tmp, y, k, h) };
+    }
+    let _ = avx2;
+    stage_inline(tmp, y, k, h)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn stage_avx2(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
+    stage_inline(tmp, y, k, h)
+}
+
+#[inline(always)]
+fn stage_inline(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
+    for ((t, y), k) in tmp.iter_mut().zip(y).zip(k) {
+        *t = y + h * k;
+    }
+}
+
+/// The step `y += h6 (k1 + 2 (k2 + k3) + k4)`.
+fn update(avx2: bool, y: &mut [f64], k: [&[f64]; 4], h6: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: AVX2 was detected in `Rk4::new`.
+        return unsafe { update_avx2(y, k, h6) };
+    }
+    let _ = avx2;
+    update_inline(y, k, h6)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn update_avx2(y: &mut [f64], k: [&[f64]; 4], h6: f64) {
+    update_inline(y, k, h6)
+}
+
+#[inline(always)]
+fn update_inline(y: &mut [f64], [k1, k2, k3, k4]: [&[f64]; 4], h6: f64) {
+    for ((((y, k1), k2), k3), k4) in y.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
+        *y += h6 * (k1 + 2.0 * (k2 + k3) + k4);
     }
 }
 
