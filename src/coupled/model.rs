@@ -14,7 +14,7 @@
 //! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
 use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
-use crate::coupled::pad_basis::{dots, PadBasis};
+use crate::coupled::pad_basis::{dots, Kernels, PadBasis};
 use crate::coupled::residual::{hertz_force_in_series, pad_in_series};
 use crate::track::laws::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
@@ -536,13 +536,15 @@ impl Model {
         w2.sqrt()
     }
 
-    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA too and chosen at run
-    /// time (the results differ only in rounding).
+    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA and AVX-512 too and
+    /// chosen at run time (the fused builds give the same results, the portable one differs in rounding).
     pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        // SAFETY: the basis detected the features at construction.
         #[cfg(target_arch = "x86_64")]
-        if self.basis.fma() {
-            // SAFETY: the basis detected the features at construction.
-            return unsafe { self.rhs_fma(t_s, y, dy) };
+        match self.basis.kernels() {
+            Kernels::Avx512 => return unsafe { self.rhs_avx512(t_s, y, dy) },
+            Kernels::Fma => return unsafe { self.rhs_fma(t_s, y, dy) },
+            Kernels::Portable => {}
         }
         self.rhs_inline(t_s, y, dy)
     }
@@ -550,6 +552,12 @@ impl Model {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_inline(t_s, y, dy)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn rhs_avx512(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs_inline(t_s, y, dy)
     }
 

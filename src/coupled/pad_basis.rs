@@ -26,7 +26,7 @@ pub struct PadBasis {
     slot_of_row: Vec<usize>,
     /// One block (all rows) or two (odd modes, even modes) when mirrored.
     blocks: Vec<Block>,
-    fma: bool,
+    kernels: Kernels,
     // Work buffers: folded mode vectors (4 × rows), block fields (4 × blocks × cols),
     // symmetric/antisymmetric pad forces (2 × 2 × distinct columns), block loads (2 × slots).
     folded: [Vec<f64>; 4],
@@ -59,15 +59,15 @@ const LANES: usize = 4;
 impl PadBasis {
     /// Basis for the modes with wavenumbers `alpha` (rad/m) at pads `x` (m) on a span of `length_m`.
     pub fn new(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, fma_available())
+        Self::with_kernels(alpha, x, length_m, Kernels::detect())
     }
 
     /// As [`PadBasis::new`] with the portable kernels only (for reproducibility checks).
     pub fn portable(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, false)
+        Self::with_kernels(alpha, x, length_m, Kernels::Portable)
     }
 
-    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, fma: bool) -> Self {
+    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, kernels: Kernels) -> Self {
         let n = x.len();
         let tol = 1e-9 * length_m;
         let mirrored = (0..n).all(|i| (x[i] + x[n - 1 - i] - length_m).abs() < tol);
@@ -137,7 +137,7 @@ impl PadBasis {
             identity,
             slot_of_row,
             blocks,
-            fma,
+            kernels,
             folded: std::array::from_fn(|_| v(nrows)),
             field: std::array::from_fn(|_| [v(cols_pad), v(cols_pad)]),
             sums: std::array::from_fn(|_| [v(cols), v(cols)]),
@@ -146,9 +146,9 @@ impl PadBasis {
         }
     }
 
-    /// Whether the AVX2 + FMA kernels are in use.
-    pub fn fma(&self) -> bool {
-        self.fma
+    /// Which build of the kernels is in use.
+    pub fn kernels(&self) -> Kernels {
+        self.kernels
     }
 
     /// Number of distinct mode rows the products run over.
@@ -191,7 +191,7 @@ impl PadBasis {
             let coef = src.map(|s| &s[b..]);
             let [f0, f1, f2, f3] = &mut self.field;
             axpy_multi::<4>(
-                self.fma,
+                self.kernels,
                 &blk.mat,
                 blk.rows,
                 coef,
@@ -249,7 +249,7 @@ impl PadBasis {
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
             axpy_multi::<2>(
-                self.fma,
+                self.kernels,
                 &blk.tmat,
                 s0[b].len(),
                 [&s0[b], &s1[b]],
@@ -388,19 +388,41 @@ fn alias(k: usize, n: usize) -> (usize, f64) {
     }
 }
 
-fn fma_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2")
-        && std::arch::is_x86_feature_detected!("fma");
-    #[cfg(not(target_arch = "x86_64"))]
-    false
+/// Which build of the right-hand side and the product kernels runs, chosen once from the CPU's
+/// features. Every build accumulates each element in the same order, so the fused builds give the
+/// same results at any SIMD width and differ from the portable one (separate multiply and add) only
+/// in rounding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kernels {
+    Portable,
+    /// AVX2 + FMA: 4 lanes.
+    Fma,
+    /// AVX-512F: 8 lanes in the products (two 512-bit FMA units), 32 vector registers elsewhere.
+    Avx512,
+}
+
+impl Kernels {
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                return if has!("avx512f") {
+                    Kernels::Avx512
+                } else {
+                    Kernels::Fma
+                };
+            }
+        }
+        Kernels::Portable
+    }
 }
 
 /// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
 /// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
 /// are `out_v.len()` long, a multiple of 4.
 fn axpy_multi<const V: usize>(
-    fma: bool,
+    kernels: Kernels,
     mat: &[f64],
     rows: usize,
     coef: [&[f64]; V],
@@ -408,13 +430,15 @@ fn axpy_multi<const V: usize>(
     out: [&mut [f64]; V],
 ) {
     let coef = coef.map(|c| &c[..(rows * step).saturating_sub(step - 1)]);
+    // SAFETY: the features were detected at construction.
     #[cfg(target_arch = "x86_64")]
-    if fma {
-        // SAFETY: the features were detected at construction.
-        return unsafe { axpy_multi_fma(mat, rows, coef, step, out) };
+    match kernels {
+        Kernels::Avx512 => return unsafe { axpy_multi_avx512(mat, rows, coef, step, out) },
+        Kernels::Fma => return unsafe { axpy_multi_fma(mat, rows, coef, step, out) },
+        Kernels::Portable => {}
     }
-    let _ = fma;
-    axpy_multi_generic::<V, false>(mat, rows, coef, step, out)
+    let _ = kernels;
+    axpy_multi_generic::<V, LANES, false>(mat, rows, coef, step, out)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -426,7 +450,19 @@ unsafe fn axpy_multi_fma<const V: usize>(
     step: usize,
     out: [&mut [f64]; V],
 ) {
-    axpy_multi_generic::<V, true>(mat, rows, coef, step, out)
+    axpy_multi_generic::<V, LANES, true>(mat, rows, coef, step, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx2,fma")]
+unsafe fn axpy_multi_avx512<const V: usize>(
+    mat: &[f64],
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    out: [&mut [f64]; V],
+) {
+    axpy_multi_generic::<V, { 2 * LANES }, true>(mat, rows, coef, step, out)
 }
 
 #[inline(always)]
@@ -438,8 +474,9 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
+/// Column blocks of `L`-lane vectors (L = 4 or 8), then a 4-lane remainder.
 #[inline(always)]
-fn axpy_multi_generic<const V: usize, const FMA: bool>(
+fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     mat: &[f64],
     rows: usize,
     coef: [&[f64]; V],
@@ -447,27 +484,31 @@ fn axpy_multi_generic<const V: usize, const FMA: bool>(
     mut out: [&mut [f64]; V],
 ) {
     let stride = out[0].len();
-    debug_assert!(stride % LANES == 0 && out.iter().all(|o| o.len() == stride));
+    debug_assert!(stride.is_multiple_of(LANES) && out.iter().all(|o| o.len() == stride));
     // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
     let mut c0 = 0;
     if V <= 2 {
-        while c0 + 4 * LANES <= stride {
-            axpy_block::<V, 4, FMA>(mat, stride, c0, rows, coef, step, &mut out);
-            c0 += 4 * LANES;
+        while c0 + 4 * L <= stride {
+            axpy_block::<V, 4, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+            c0 += 4 * L;
         }
     }
-    while c0 + 2 * LANES <= stride {
-        axpy_block::<V, 2, FMA>(mat, stride, c0, rows, coef, step, &mut out);
-        c0 += 2 * LANES;
+    while c0 + 2 * L <= stride {
+        axpy_block::<V, 2, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        c0 += 2 * L;
+    }
+    while c0 + L <= stride {
+        axpy_block::<V, 1, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        c0 += L;
     }
     while c0 < stride {
-        axpy_block::<V, 1, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        axpy_block::<V, 1, LANES, FMA>(mat, stride, c0, rows, coef, step, &mut out);
         c0 += LANES;
     }
 }
 
 #[inline(always)]
-fn axpy_block<const V: usize, const B: usize, const FMA: bool>(
+fn axpy_block<const V: usize, const B: usize, const L: usize, const FMA: bool>(
     mat: &[f64],
     stride: usize,
     c0: usize,
@@ -477,24 +518,24 @@ fn axpy_block<const V: usize, const B: usize, const FMA: bool>(
     out: &mut [&mut [f64]; V],
 ) {
     // Checked once here, so the row loop runs without per-element bounds checks.
-    assert!(c0 + B * LANES <= stride && mat.len() >= rows * stride);
+    assert!(c0 + B * L <= stride && mat.len() >= rows * stride);
     assert!(rows == 0 || coef.iter().all(|c| c.len() > (rows - 1) * step));
-    let mut acc = [[[0.0; LANES]; B]; V];
+    let mut acc = [[[0.0; L]; B]; V];
     for r in 0..rows {
-        // SAFETY: r·stride + c0 + B·LANES ≤ rows·stride ≤ mat.len() and r·step < coef[v].len() (asserted).
-        let row = unsafe { mat.get_unchecked(r * stride + c0..r * stride + c0 + B * LANES) };
+        // SAFETY: r·stride + c0 + B·L ≤ rows·stride ≤ mat.len() and r·step < coef[v].len() (asserted).
+        let row = unsafe { mat.get_unchecked(r * stride + c0..r * stride + c0 + B * L) };
         for v in 0..V {
             let a = unsafe { *coef[v].get_unchecked(r * step) };
             for b in 0..B {
-                for l in 0..LANES {
-                    acc[v][b][l] = madd::<FMA>(row[b * LANES + l], a, acc[v][b][l]);
+                for l in 0..L {
+                    acc[v][b][l] = madd::<FMA>(row[b * L + l], a, acc[v][b][l]);
                 }
             }
         }
     }
     for v in 0..V {
         for b in 0..B {
-            out[v][c0 + b * LANES..][..LANES].copy_from_slice(&acc[v][b]);
+            out[v][c0 + b * L..][..L].copy_from_slice(&acc[v][b]);
         }
     }
 }

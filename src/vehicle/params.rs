@@ -78,7 +78,7 @@ pub fn wheel_index(name: &str) -> Result<usize, InputError> {
 
 /// Lateral sign of a wheel: −1 left, +1 right (eq. 3.62, 3.68).
 pub fn side_sign(wheel: usize) -> f64 {
-    if wheel % 2 == 0 {
+    if wheel.is_multiple_of(2) {
         -1.0
     } else {
         1.0
@@ -202,7 +202,7 @@ impl VehicleParams {
         } else {
             -self.half_bogie_spacing_m
         };
-        let axle = if w % 2 == 0 {
+        let axle = if w.is_multiple_of(2) {
             self.half_wheelbase_m
         } else {
             -self.half_wheelbase_m
