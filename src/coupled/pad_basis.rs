@@ -43,10 +43,10 @@ struct Block {
     /// First slot of the block in the coefficient space.
     offset: usize,
     rows: usize,
-    /// rows × `cols_pad`, row-major.
-    mat: Vec<f64>,
-    /// cols × `rows_pad`, row-major (the transpose).
-    tmat: Vec<f64>,
+    /// rows × `cols_pad`, in [`Panels`].
+    mat: Aligned,
+    /// cols × `rows_pad` (the transpose), in [`Panels`].
+    tmat: Aligned,
 }
 
 /// Padded length: a multiple of the 4 SIMD lanes.
@@ -114,8 +114,8 @@ impl PadBasis {
             blocks.push(Block {
                 offset,
                 rows,
-                mat,
-                tmat,
+                mat: Panels::layout(&mat, rows, cols_pad),
+                tmat: Panels::layout(&tmat, cols, rows_pad),
             });
             offset += rows_pad;
         }
@@ -192,7 +192,7 @@ impl PadBasis {
             let [f0, f1, f2, f3] = &mut self.field;
             axpy_multi::<4>(
                 self.kernels,
-                &blk.mat,
+                blk.mat.as_slice(),
                 blk.rows,
                 coef,
                 step,
@@ -250,7 +250,7 @@ impl PadBasis {
             let range = blk.offset..blk.offset + padded(blk.rows);
             axpy_multi::<2>(
                 self.kernels,
-                &blk.tmat,
+                blk.tmat.as_slice(),
                 s0[b].len(),
                 [&s0[b], &s1[b]],
                 1,
@@ -485,50 +485,121 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
 ) {
     let stride = out[0].len();
     debug_assert!(stride.is_multiple_of(LANES) && out.iter().all(|o| o.len() == stride));
+    let panels = Panels { rows, stride };
     // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
     let mut c0 = 0;
     if V <= 2 {
         while c0 + 4 * L <= stride {
-            axpy_block::<V, 4, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+            axpy_block::<V, 4, L, FMA>(mat, panels, c0, coef, step, &mut out);
             c0 += 4 * L;
         }
     }
     while c0 + 2 * L <= stride {
-        axpy_block::<V, 2, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        axpy_block::<V, 2, L, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += 2 * L;
     }
     while c0 + L <= stride {
-        axpy_block::<V, 1, L, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += L;
     }
     while c0 < stride {
-        axpy_block::<V, 1, LANES, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        axpy_block::<V, 1, LANES, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += LANES;
+    }
+}
+
+/// Matrix storage in column panels of `PANEL` columns (the last one 4 wide when the row length is not a
+/// multiple of 8), each panel row-major and contiguous: the kernels walk every panel front to back,
+/// so the rows they load are consecutive in memory.
+#[derive(Debug, Clone, Copy)]
+struct Panels {
+    rows: usize,
+    /// Row length (a multiple of 4).
+    stride: usize,
+}
+
+const PANEL: usize = 2 * LANES;
+
+impl Panels {
+    /// Start and width of the panel holding column `c`.
+    fn panel(&self, c: usize) -> (usize, usize) {
+        let first = c - c % PANEL;
+        (first * self.rows, PANEL.min(self.stride - first))
+    }
+
+    /// A rows × stride row-major matrix rearranged into panels.
+    fn layout(dense: &[f64], rows: usize, stride: usize) -> Aligned {
+        let p = Panels { rows, stride };
+        let mut out = Aligned(vec![Line([0.0; PANEL]); (rows * stride).div_ceil(PANEL)]);
+        let flat = out.as_mut_slice();
+        for r in 0..rows {
+            for c in 0..stride {
+                let (start, width) = p.panel(c);
+                flat[start + r * width + c % PANEL] = dense[r * stride + c];
+            }
+        }
+        out
+    }
+}
+
+/// One cache line of f64s.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Line([f64; PANEL]);
+
+/// f64 storage starting on a cache line, so the panel rows (64 or 32 bytes) never straddle two lines.
+#[derive(Debug, Clone)]
+struct Aligned(Vec<Line>);
+
+impl Aligned {
+    fn as_slice(&self) -> &[f64] {
+        // SAFETY: `Line` is repr(C) around [f64; PANEL] with no padding (size 64 = 8 f64), so the
+        // vector's lines are `len · PANEL` contiguous, initialised f64s.
+        unsafe { std::slice::from_raw_parts(self.0.as_ptr().cast::<f64>(), self.0.len() * PANEL) }
+    }
+
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        // SAFETY: as in `as_slice`, borrowed mutably.
+        unsafe {
+            std::slice::from_raw_parts_mut(self.0.as_mut_ptr().cast::<f64>(), self.0.len() * PANEL)
+        }
     }
 }
 
 #[inline(always)]
 fn axpy_block<const V: usize, const B: usize, const L: usize, const FMA: bool>(
     mat: &[f64],
-    stride: usize,
+    panels: Panels,
     c0: usize,
-    rows: usize,
     coef: [&[f64]; V],
     step: usize,
     out: &mut [&mut [f64]; V],
 ) {
+    let rows = panels.rows;
+    // Lane group b: its first element in row 0 and the distance between rows.
+    let groups: [(usize, usize); B] = std::array::from_fn(|b| {
+        let c = c0 + b * L;
+        let (start, width) = panels.panel(c);
+        (start + c % PANEL, width)
+    });
     // Checked once here, so the row loop runs without per-element bounds checks.
-    assert!(c0 + B * L <= stride && mat.len() >= rows * stride);
+    assert!(c0 + B * L <= panels.stride && mat.len() >= rows * panels.stride);
+    assert!(groups.iter().all(|&(first, width)| {
+        first % PANEL + L <= width && (rows == 0 || first + (rows - 1) * width + L <= mat.len())
+    }));
     assert!(rows == 0 || coef.iter().all(|c| c.len() > (rows - 1) * step));
     let mut acc = [[[0.0; L]; B]; V];
     for r in 0..rows {
-        // SAFETY: r·stride + c0 + B·L ≤ rows·stride ≤ mat.len() and r·step < coef[v].len() (asserted).
-        let row = unsafe { mat.get_unchecked(r * stride + c0..r * stride + c0 + B * L) };
+        // SAFETY: every group's row r lies inside `mat` and r·step < coef[v].len() (asserted above).
+        let row: [&[f64]; B] = std::array::from_fn(|b| {
+            let (first, width) = groups[b];
+            unsafe { mat.get_unchecked(first + r * width..first + r * width + L) }
+        });
         for v in 0..V {
             let a = unsafe { *coef[v].get_unchecked(r * step) };
             for b in 0..B {
                 for l in 0..L {
-                    acc[v][b][l] = madd::<FMA>(row[b * L + l], a, acc[v][b][l]);
+                    acc[v][b][l] = madd::<FMA>(row[b][l], a, acc[v][b][l]);
                 }
             }
         }
