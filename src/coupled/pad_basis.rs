@@ -206,14 +206,17 @@ impl PadBasis {
                 continue;
             }
             // Block 0 holds the odd (mirror-symmetric) modes, block 1 the even ones.
-            let (lo, hi) = o[..n].split_at_mut(n / 2);
+            // Indexed over slices of one length h, so the loop vectorises (no bounds checks).
+            let h = n / 2;
+            let (lo, hi) = o[..n].split_at_mut(h);
             let (mid, hi) = hi.split_at_mut(n % 2);
-            for (((lo, hi), &a), &b) in lo.iter_mut().zip(hi.iter_mut().rev()).zip(odd).zip(even) {
-                *lo = a + b;
-                *hi = a - b;
+            let (lo, hi, a, b) = (&mut lo[..h], &mut hi[..h], &odd[..h], &even[..h]);
+            for i in 0..h {
+                lo[i] = a[i] + b[i];
+                hi[h - 1 - i] = a[i] - b[i];
             }
             if let Some(m) = mid.first_mut() {
-                *m = odd[n / 2];
+                *m = odd[h];
             }
         }
     }
@@ -225,20 +228,17 @@ impl PadBasis {
         for c in 0..2 {
             let [sym, anti] = &mut self.sums[c];
             if self.mirrored {
-                let (lo, hi) = f[c][..n].split_at(n / 2);
+                let h = n / 2;
+                let (lo, hi) = f[c][..n].split_at(h);
                 let (mid, hi) = hi.split_at(n % 2);
-                for (((s, d), &a), &b) in sym
-                    .iter_mut()
-                    .zip(anti.iter_mut())
-                    .zip(lo)
-                    .zip(hi.iter().rev())
-                {
-                    *s = a + b;
-                    *d = a - b;
+                let (s, d, a, b) = (&mut sym[..h], &mut anti[..h], &lo[..h], &hi[..h]);
+                for i in 0..h {
+                    s[i] = a[i] + b[h - 1 - i];
+                    d[i] = a[i] - b[h - 1 - i];
                 }
                 if let Some(&m) = mid.first() {
-                    sym[n / 2] = m;
-                    anti[n / 2] = 0.0;
+                    sym[h] = m;
+                    anti[h] = 0.0;
                 }
             } else {
                 sym.copy_from_slice(&f[c][..n]);
