@@ -16,6 +16,7 @@
 use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
 use crate::coupled::pad_basis::{dots, Kernels, PadBasis};
 use crate::coupled::residual::{hertz_force_in_series, pad_in_series};
+use crate::numerics::integrate::Stage;
 use crate::track::laws::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
@@ -347,6 +348,10 @@ pub struct Model {
     // Work buffers.
     z: [Vec<f64>; 2],
     zd: [Vec<f64>; 2],
+    /// Rail displacement at the pads at the current RK4 step's first stage (see [`Model::rhs_stage`]),
+    /// valid while `z_first_valid`: every call since then was a later stage of that step.
+    z_first: [Vec<f64>; 2],
+    z_first_valid: bool,
     f: [Vec<f64>; 2],
     g: [Vec<f64>; 2],
     shape: [Vec<f64>; 4],
@@ -412,6 +417,8 @@ impl Model {
             basis,
             z: [vec![0.0; n], vec![0.0; n]],
             zd: [vec![0.0; n], vec![0.0; n]],
+            z_first: [vec![0.0; n], vec![0.0; n]],
+            z_first_valid: false,
             f: [vec![0.0; n], vec![0.0; n]],
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
@@ -539,30 +546,42 @@ impl Model {
     /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA and AVX-512 too and
     /// chosen at run time (the fused builds give the same results, the portable one differs in rounding).
     pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_dispatch(t_s, y, dy, None)
+    }
+
+    /// [`Model::rhs`] at an RK4 stage. The rail displacement at the pads is linear in the state and
+    /// ẋ = v, so at a later stage, y = y₀ + h·k with k_x the velocity of the previous stage's input,
+    /// it is z(y₀) + h·(the pad rates of the previous call): the pad products then run over the two
+    /// velocity vectors only (equal to the direct products up to rounding).
+    pub fn rhs_stage(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Stage) {
+        self.rhs_dispatch(t_s, y, dy, Some(stage))
+    }
+
+    fn rhs_dispatch(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
         // SAFETY: the basis detected the features at construction.
         #[cfg(target_arch = "x86_64")]
         match self.basis.kernels() {
-            Kernels::Avx512 => return unsafe { self.rhs_avx512(t_s, y, dy) },
-            Kernels::Fma => return unsafe { self.rhs_fma(t_s, y, dy) },
+            Kernels::Avx512 => return unsafe { self.rhs_avx512(t_s, y, dy, stage) },
+            Kernels::Fma => return unsafe { self.rhs_fma(t_s, y, dy, stage) },
             Kernels::Portable => {}
         }
-        self.rhs_inline(t_s, y, dy)
+        self.rhs_inline(t_s, y, dy, stage)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
-        self.rhs_inline(t_s, y, dy)
+    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        self.rhs_inline(t_s, y, dy, stage)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx2,fma")]
-    unsafe fn rhs_avx512(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
-        self.rhs_inline(t_s, y, dy)
+    unsafe fn rhs_avx512(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        self.rhs_inline(t_s, y, dy, stage)
     }
 
     #[inline(always)]
-    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
         let l = self.layout;
         let np = l.npos();
         let (x, v) = y.split_at(np);
@@ -571,6 +590,7 @@ impl Model {
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
         if let Drive::Forces(p) = self.drive {
+            self.z_first_valid = false; // the track is frozen: ẋ ≠ v there
             self.iface.contact_force_n = p;
             dx[NDOF..].fill(0.0); // the track block stays frozen
             dv[NDOF..].fill(0.0);
@@ -582,15 +602,29 @@ impl Model {
         {
             let [z0, z1] = &mut self.z;
             let [zd0, zd1] = &mut self.zd;
-            self.basis.gather4(
-                [
-                    &x[l.q(0)..l.q(0) + k],
-                    &x[l.q(1)..l.q(1) + k],
-                    &v[l.q(0)..l.q(0) + k],
-                    &v[l.q(1)..l.q(1) + k],
-                ],
-                [z0, z1, zd0, zd1],
-            );
+            let (vq0, vq1) = (&v[l.q(0)..l.q(0) + k], &v[l.q(1)..l.q(1) + k]);
+            match stage {
+                Some(Stage::Next { h }) if self.z_first_valid => {
+                    for (z, (z_first, zd)) in [z0, z1]
+                        .into_iter()
+                        .zip(self.z_first.iter().zip([&*zd0, &*zd1]))
+                    {
+                        for ((z, &a), &b) in z.iter_mut().zip(z_first).zip(zd) {
+                            *z = a + h * b;
+                        }
+                    }
+                    self.basis.gather([vq0, vq1], [zd0, zd1]);
+                }
+                _ => {
+                    let (xq0, xq1) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
+                    self.basis.gather([xq0, xq1, vq0, vq1], [z0, z1, zd0, zd1]);
+                    self.z_first_valid = stage == Some(Stage::First);
+                    if self.z_first_valid {
+                        self.z_first[0].copy_from_slice(z0);
+                        self.z_first[1].copy_from_slice(z1);
+                    }
+                }
+            }
         }
 
         // Pads, ballast and sleepers, compiled per law pair.

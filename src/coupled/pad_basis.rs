@@ -156,10 +156,11 @@ impl PadBasis {
         self.blocks.iter().map(|b| b.rows).sum()
     }
 
-    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for four mode vectors (displacement and velocity of both rails).
+    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for V ≤ 4 mode vectors (displacement and velocity of both
+    /// rails, or the velocities only).
     /// Inlined into the right-hand side, so the folds run in its AVX2 build too.
     #[inline(always)]
-    pub fn gather4(&mut self, x: [&[f64]; 4], out: [&mut [f64]; 4]) {
+    pub fn gather<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
         if !self.identity {
             for (f, xc) in self.folded.iter_mut().zip(x) {
                 f.fill(0.0);
@@ -183,21 +184,16 @@ impl PadBasis {
         // Basis row r sits in block r mod B at index r div B: the coefficients are read with stride B.
         let step = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
-            let src: [&[f64]; 4] = if self.identity {
+            let src: [&[f64]; V] = if self.identity {
                 x
             } else {
                 std::array::from_fn(|c| &self.folded[c][..])
             };
             let coef = src.map(|s| &s[b..]);
-            let [f0, f1, f2, f3] = &mut self.field;
-            axpy_multi::<4>(
-                self.kernels,
-                blk.mat.as_slice(),
-                blk.rows,
-                coef,
-                step,
-                [&mut f0[b], &mut f1[b], &mut f2[b], &mut f3[b]],
-            );
+            let mut fields = self.field.iter_mut();
+            let out: [&mut [f64]; V] =
+                std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
+            axpy_multi::<V>(self.kernels, blk.mat.as_slice(), blk.rows, coef, step, out);
         }
         let n = self.pads;
         for (o, [odd, even]) in out.into_iter().zip(&self.field) {
@@ -652,7 +648,13 @@ mod tests {
                     let [z0, z1, z2, z3] = &mut z[..] else {
                         unreachable!()
                     };
-                    b.gather4([&q[0], &q[1], &q[2], &q[3]], [z0, z1, z2, z3]);
+                    b.gather([&q[0], &q[1], &q[2], &q[3]], [z0, z1, z2, z3]);
+                    let mut z2 = vec![vec![9.0; x.len()]; 2];
+                    let [y0, y1] = &mut z2[..] else {
+                        unreachable!()
+                    };
+                    b.gather([&q[2], &q[3]], [y0, y1]);
+                    assert_eq!(z2[..], z[2..], "two vectors as with four");
                     for c in 0..4 {
                         for (i, xi) in x.iter().enumerate() {
                             let want: f64 =

@@ -11,11 +11,29 @@ pub const RK4_IMAG_LIMIT: f64 = 2.828_427_124_746_19;
 /// A first-order system ẏ = f(t, y).
 pub trait System {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+
+    /// [`System::rhs`] at an RK4 stage, told how the stage input was formed, so a system may carry
+    /// linear maps of the state over from the step's first stage instead of recomputing them.
+    fn rhs_stage(&mut self, t: f64, y: &[f64], dy: &mut [f64], _stage: Stage) {
+        self.rhs(t, y, dy)
+    }
+}
+
+/// How the input of an RK4 stage was formed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stage {
+    /// The state at the start of the step, y₀.
+    First,
+    /// y₀ + h·k, with k the derivative the previous call of this step returned.
+    Next { h: f64 },
 }
 
 impl System for crate::coupled::model::Model {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         crate::coupled::model::Model::rhs(self, t, y, dy)
+    }
+    fn rhs_stage(&mut self, t: f64, y: &[f64], dy: &mut [f64], stage: Stage) {
+        crate::coupled::model::Model::rhs_stage(self, t, y, dy, stage)
     }
 }
 
@@ -53,14 +71,15 @@ impl Rk4 {
         let [k1, k2, k3, k4] = &mut self.k;
         let tmp = &mut self.tmp;
         let avx2 = self.avx2;
-        sys.rhs(t, y, k1);
+        let half = Stage::Next { h: 0.5 * dt };
+        sys.rhs_stage(t, y, k1, Stage::First);
         first_stage(sys, y, k1);
         stage(avx2, tmp, y, k1, 0.5 * dt);
-        sys.rhs(t + 0.5 * dt, tmp, k2);
+        sys.rhs_stage(t + 0.5 * dt, tmp, k2, half);
         stage(avx2, tmp, y, k2, 0.5 * dt);
-        sys.rhs(t + 0.5 * dt, tmp, k3);
+        sys.rhs_stage(t + 0.5 * dt, tmp, k3, half);
         stage(avx2, tmp, y, k3, dt);
-        sys.rhs(t + dt, tmp, k4);
+        sys.rhs_stage(t + dt, tmp, k4, Stage::Next { h: dt });
         update(avx2, y, [k1, k2, k3, k4], dt / 6.0);
     }
 }
