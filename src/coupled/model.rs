@@ -240,7 +240,10 @@ impl Sleepers {
     }
 
     /// SERIES: each pad in series with the residual compliance of the truncated modes
-    /// ([`crate::coupled::residual::pad_in_series`]).
+    /// ([`crate::coupled::residual::pad_in_series`]). Its three law evaluations per pad are long; the
+    /// compiler leaves the sleepers beyond the last whole SIMD block to a scalar loop, so these run as
+    /// one more whole block overlapping the one before (the overlap recomputes the same values), about
+    /// 5 % of a recommended step. The plain laws keep the one loop (the extra block costs more there).
     #[inline(always)]
     fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
         &self,
@@ -249,27 +252,51 @@ impl Sleepers {
         s: &SleeperState,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
+        const BLOCK: usize = 8;
         let n = s.bounce.len();
+        let main = if SERIES { n - n % BLOCK } else { n };
+        let out = (&mut *f_l, &mut *f_r, &mut *a_bounce, &mut *a_roll);
+        self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, 0, main);
+        if main < n {
+            // Its length is hidden from the optimiser, which would unroll this call into scalar code.
+            let len = std::hint::black_box(BLOCK.min(n));
+            let out = (f_l, f_r, a_bounce, a_roll);
+            self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, n - len, len);
+        }
+    }
+
+    /// Sleepers `first..first + len` of [`Sleepers::forces_with`].
+    #[inline(always)]
+    fn sleeper_block<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+        first: usize,
+        len: usize,
+    ) {
+        let r = first..first + len;
         let (f_l, f_r, a_bounce, a_roll) = (
-            &mut f_l[..n],
-            &mut f_r[..n],
-            &mut a_bounce[..n],
-            &mut a_roll[..n],
+            &mut f_l[r.clone()],
+            &mut f_r[r.clone()],
+            &mut a_bounce[r.clone()],
+            &mut a_roll[r.clone()],
         );
         let (zl, zr, zld, zrd) = (
-            &s.rail[0][..n],
-            &s.rail[1][..n],
-            &s.rail_rate[0][..n],
-            &s.rail_rate[1][..n],
+            &s.rail[0][r.clone()],
+            &s.rail[1][r.clone()],
+            &s.rail_rate[0][r.clone()],
+            &s.rail_rate[1][r.clone()],
         );
         let (zs, ph, zsd, phd) = (
-            &s.bounce[..n],
-            &s.roll[..n],
-            &s.bounce_rate[..n],
-            &s.roll_rate[..n],
+            &s.bounce[r.clone()],
+            &s.roll[r.clone()],
+            &s.bounce_rate[r.clone()],
+            &s.roll_rate[r],
         );
         let ls = self.half_gauge_m;
-        for i in 0..n {
+        for i in 0..len {
             let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
             let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
             let (dl, dr) = (zl[i] - seat_l, zr[i] - seat_r);
