@@ -22,8 +22,6 @@ pub struct PadBasis {
     runs: Vec<Run>,
     /// Whether `row_of` is the identity (no more modes than rows): gather reads the modes directly.
     identity: bool,
-    /// Per basis row: its slot in the block-major load space.
-    slot_of_row: Vec<usize>,
     /// One block (all rows) or two (odd modes, even modes) when mirrored.
     blocks: Vec<Block>,
     kernels: Kernels,
@@ -119,12 +117,6 @@ impl PadBasis {
             });
             offset += rows_pad;
         }
-        let slot_of_row = (0..nrows)
-            .map(|r| {
-                let (b, j) = place(r);
-                blocks[b].offset + j
-            })
-            .collect();
         let identity = row_of
             .iter()
             .enumerate()
@@ -135,7 +127,6 @@ impl PadBasis {
             mirrored,
             runs: runs(&row_of),
             identity,
-            slot_of_row,
             blocks,
             kernels,
             folded: std::array::from_fn(|_| v(nrows)),
@@ -258,8 +249,19 @@ impl PadBasis {
             .zip(&self.block_load)
             .zip(&mut self.row_load)
         {
-            for (rl, &slot) in rows.iter_mut().zip(&self.slot_of_row) {
-                *rl = load[slot];
+            // Basis row r is row r div B of block r mod B: interleave the blocks' loads.
+            if let [b0, b1] = &self.blocks[..] {
+                let (l0, l1) = (&load[b0.offset..][..b0.rows], &load[b1.offset..][..b1.rows]);
+                for ((pair, &a), &b) in rows.chunks_exact_mut(2).zip(l0).zip(l1) {
+                    pair[0] = a;
+                    pair[1] = b;
+                }
+                if b0.rows > b1.rows {
+                    rows[2 * b1.rows] = l0[b1.rows];
+                }
+            } else {
+                let b0 = &self.blocks[0];
+                rows.copy_from_slice(&load[b0.offset..][..b0.rows]);
             }
             o.fill(0.0); // modes that vanish at every pad
             for run in &self.runs {
