@@ -11,7 +11,7 @@
 //!   little more than 100 at the pads.
 //!
 //! Both hold to rounding; without them the products fall back to the dense form. The inner loops are
-//! compiled twice, portable and with AVX2 + FMA chosen at run time.
+//! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
 
 /// Sampled sine modes at the pads, folded by the identities above, with its work buffers.
 #[derive(Debug, Clone)]
