@@ -14,8 +14,9 @@
 //! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
 use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
-use crate::coupled::pad_basis::{dots, PadBasis};
+use crate::coupled::pad_basis::{dots, Kernels, PadBasis};
 use crate::coupled::residual::{hertz_force_in_series, pad_in_series};
+use crate::numerics::integrate::Stage;
 use crate::track::laws::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
@@ -239,7 +240,10 @@ impl Sleepers {
     }
 
     /// SERIES: each pad in series with the residual compliance of the truncated modes
-    /// ([`crate::coupled::residual::pad_in_series`]).
+    /// ([`crate::coupled::residual::pad_in_series`]). Its three law evaluations per pad are long; the
+    /// compiler leaves the sleepers beyond the last whole SIMD block to a scalar loop, so these run as
+    /// one more whole block overlapping the one before (the overlap recomputes the same values), about
+    /// 5 % of a recommended step. The plain laws keep the one loop (the extra block costs more there).
     #[inline(always)]
     fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
         &self,
@@ -248,27 +252,51 @@ impl Sleepers {
         s: &SleeperState,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
+        const BLOCK: usize = 8;
         let n = s.bounce.len();
+        let main = if SERIES { n - n % BLOCK } else { n };
+        let out = (&mut *f_l, &mut *f_r, &mut *a_bounce, &mut *a_roll);
+        self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, 0, main);
+        if main < n {
+            // Its length is hidden from the optimiser, which would unroll this call into scalar code.
+            let len = std::hint::black_box(BLOCK.min(n));
+            let out = (f_l, f_r, a_bounce, a_roll);
+            self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, n - len, len);
+        }
+    }
+
+    /// Sleepers `first..first + len` of [`Sleepers::forces_with`].
+    #[inline(always)]
+    fn sleeper_block<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+        first: usize,
+        len: usize,
+    ) {
+        let r = first..first + len;
         let (f_l, f_r, a_bounce, a_roll) = (
-            &mut f_l[..n],
-            &mut f_r[..n],
-            &mut a_bounce[..n],
-            &mut a_roll[..n],
+            &mut f_l[r.clone()],
+            &mut f_r[r.clone()],
+            &mut a_bounce[r.clone()],
+            &mut a_roll[r.clone()],
         );
         let (zl, zr, zld, zrd) = (
-            &s.rail[0][..n],
-            &s.rail[1][..n],
-            &s.rail_rate[0][..n],
-            &s.rail_rate[1][..n],
+            &s.rail[0][r.clone()],
+            &s.rail[1][r.clone()],
+            &s.rail_rate[0][r.clone()],
+            &s.rail_rate[1][r.clone()],
         );
         let (zs, ph, zsd, phd) = (
-            &s.bounce[..n],
-            &s.roll[..n],
-            &s.bounce_rate[..n],
-            &s.roll_rate[..n],
+            &s.bounce[r.clone()],
+            &s.roll[r.clone()],
+            &s.bounce_rate[r.clone()],
+            &s.roll_rate[r],
         );
         let ls = self.half_gauge_m;
-        for i in 0..n {
+        for i in 0..len {
             let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
             let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
             let (dl, dr) = (zl[i] - seat_l, zr[i] - seat_r);
@@ -347,6 +375,10 @@ pub struct Model {
     // Work buffers.
     z: [Vec<f64>; 2],
     zd: [Vec<f64>; 2],
+    /// Rail displacement at the pads at the current RK4 step's first stage (see [`Model::rhs_stage`]),
+    /// valid while `z_first_valid`: every call since then was a later stage of that step.
+    z_first: [Vec<f64>; 2],
+    z_first_valid: bool,
     f: [Vec<f64>; 2],
     g: [Vec<f64>; 2],
     shape: [Vec<f64>; 4],
@@ -412,6 +444,8 @@ impl Model {
             basis,
             z: [vec![0.0; n], vec![0.0; n]],
             zd: [vec![0.0; n], vec![0.0; n]],
+            z_first: [vec![0.0; n], vec![0.0; n]],
+            z_first_valid: false,
             f: [vec![0.0; n], vec![0.0; n]],
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
@@ -536,25 +570,45 @@ impl Model {
         w2.sqrt()
     }
 
-    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA too and chosen at run
-    /// time (the results differ only in rounding).
+    /// The right-hand side ẏ = f(t, y). Allocation-free; compiled for AVX2 + FMA and AVX-512 too and
+    /// chosen at run time (the fused builds give the same results, the portable one differs in rounding).
     pub fn rhs(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_dispatch(t_s, y, dy, None)
+    }
+
+    /// [`Model::rhs`] at an RK4 stage. The rail displacement at the pads is linear in the state and
+    /// ẋ = v, so at a later stage, y = y₀ + h·k with k_x the velocity of the previous stage's input,
+    /// it is z(y₀) + h·(the pad rates of the previous call): the pad products then run over the two
+    /// velocity vectors only (equal to the direct products up to rounding).
+    pub fn rhs_stage(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Stage) {
+        self.rhs_dispatch(t_s, y, dy, Some(stage))
+    }
+
+    fn rhs_dispatch(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        // SAFETY: the basis detected the features at construction.
         #[cfg(target_arch = "x86_64")]
-        if self.basis.fma() {
-            // SAFETY: the basis detected the features at construction.
-            return unsafe { self.rhs_fma(t_s, y, dy) };
+        match self.basis.kernels() {
+            Kernels::Avx512 => return unsafe { self.rhs_avx512(t_s, y, dy, stage) },
+            Kernels::Fma => return unsafe { self.rhs_fma(t_s, y, dy, stage) },
+            Kernels::Portable => {}
         }
-        self.rhs_inline(t_s, y, dy)
+        self.rhs_inline(t_s, y, dy, stage)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
-        self.rhs_inline(t_s, y, dy)
+    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        self.rhs_inline(t_s, y, dy, stage)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn rhs_avx512(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        self.rhs_inline(t_s, y, dy, stage)
     }
 
     #[inline(always)]
-    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64]) {
+    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
         let l = self.layout;
         let np = l.npos();
         let (x, v) = y.split_at(np);
@@ -563,6 +617,7 @@ impl Model {
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
         if let Drive::Forces(p) = self.drive {
+            self.z_first_valid = false; // the track is frozen: ẋ ≠ v there
             self.iface.contact_force_n = p;
             dx[NDOF..].fill(0.0); // the track block stays frozen
             dv[NDOF..].fill(0.0);
@@ -574,15 +629,29 @@ impl Model {
         {
             let [z0, z1] = &mut self.z;
             let [zd0, zd1] = &mut self.zd;
-            self.basis.gather4(
-                [
-                    &x[l.q(0)..l.q(0) + k],
-                    &x[l.q(1)..l.q(1) + k],
-                    &v[l.q(0)..l.q(0) + k],
-                    &v[l.q(1)..l.q(1) + k],
-                ],
-                [z0, z1, zd0, zd1],
-            );
+            let (vq0, vq1) = (&v[l.q(0)..l.q(0) + k], &v[l.q(1)..l.q(1) + k]);
+            match stage {
+                Some(Stage::Next { h }) if self.z_first_valid => {
+                    for (z, (z_first, zd)) in [z0, z1]
+                        .into_iter()
+                        .zip(self.z_first.iter().zip([&*zd0, &*zd1]))
+                    {
+                        for ((z, &a), &b) in z.iter_mut().zip(z_first).zip(zd) {
+                            *z = a + h * b;
+                        }
+                    }
+                    self.basis.gather([vq0, vq1], [zd0, zd1]);
+                }
+                _ => {
+                    let (xq0, xq1) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
+                    self.basis.gather([xq0, xq1, vq0, vq1], [z0, z1, zd0, zd1]);
+                    self.z_first_valid = stage == Some(Stage::First);
+                    if self.z_first_valid {
+                        self.z_first[0].copy_from_slice(z0);
+                        self.z_first[1].copy_from_slice(z1);
+                    }
+                }
+            }
         }
 
         // Pads, ballast and sleepers, compiled per law pair.

@@ -11,7 +11,7 @@
 //!   little more than 100 at the pads.
 //!
 //! Both hold to rounding; without them the products fall back to the dense form. The inner loops are
-//! compiled twice, portable and with AVX2 + FMA chosen at run time.
+//! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
 
 /// Sampled sine modes at the pads, folded by the identities above, with its work buffers.
 #[derive(Debug, Clone)]
@@ -22,11 +22,9 @@ pub struct PadBasis {
     runs: Vec<Run>,
     /// Whether `row_of` is the identity (no more modes than rows): gather reads the modes directly.
     identity: bool,
-    /// Per basis row: its slot in the block-major load space.
-    slot_of_row: Vec<usize>,
     /// One block (all rows) or two (odd modes, even modes) when mirrored.
     blocks: Vec<Block>,
-    fma: bool,
+    kernels: Kernels,
     // Work buffers: folded mode vectors (4 × rows), block fields (4 × blocks × cols),
     // symmetric/antisymmetric pad forces (2 × 2 × distinct columns), block loads (2 × slots).
     folded: [Vec<f64>; 4],
@@ -43,10 +41,10 @@ struct Block {
     /// First slot of the block in the coefficient space.
     offset: usize,
     rows: usize,
-    /// rows × `cols_pad`, row-major.
-    mat: Vec<f64>,
-    /// cols × `rows_pad`, row-major (the transpose).
-    tmat: Vec<f64>,
+    /// rows × `cols_pad`, in [`Panels`].
+    mat: Aligned,
+    /// cols × `rows_pad` (the transpose), in [`Panels`].
+    tmat: Aligned,
 }
 
 /// Padded length: a multiple of the 4 SIMD lanes.
@@ -59,15 +57,15 @@ const LANES: usize = 4;
 impl PadBasis {
     /// Basis for the modes with wavenumbers `alpha` (rad/m) at pads `x` (m) on a span of `length_m`.
     pub fn new(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, fma_available())
+        Self::with_kernels(alpha, x, length_m, Kernels::detect())
     }
 
     /// As [`PadBasis::new`] with the portable kernels only (for reproducibility checks).
     pub fn portable(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, false)
+        Self::with_kernels(alpha, x, length_m, Kernels::Portable)
     }
 
-    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, fma: bool) -> Self {
+    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, kernels: Kernels) -> Self {
         let n = x.len();
         let tol = 1e-9 * length_m;
         let mirrored = (0..n).all(|i| (x[i] + x[n - 1 - i] - length_m).abs() < tol);
@@ -114,17 +112,11 @@ impl PadBasis {
             blocks.push(Block {
                 offset,
                 rows,
-                mat,
-                tmat,
+                mat: Panels::layout(&mat, rows, cols_pad),
+                tmat: Panels::layout(&tmat, cols, rows_pad),
             });
             offset += rows_pad;
         }
-        let slot_of_row = (0..nrows)
-            .map(|r| {
-                let (b, j) = place(r);
-                blocks[b].offset + j
-            })
-            .collect();
         let identity = row_of
             .iter()
             .enumerate()
@@ -135,9 +127,8 @@ impl PadBasis {
             mirrored,
             runs: runs(&row_of),
             identity,
-            slot_of_row,
             blocks,
-            fma,
+            kernels,
             folded: std::array::from_fn(|_| v(nrows)),
             field: std::array::from_fn(|_| [v(cols_pad), v(cols_pad)]),
             sums: std::array::from_fn(|_| [v(cols), v(cols)]),
@@ -146,9 +137,9 @@ impl PadBasis {
         }
     }
 
-    /// Whether the AVX2 + FMA kernels are in use.
-    pub fn fma(&self) -> bool {
-        self.fma
+    /// Which build of the kernels is in use.
+    pub fn kernels(&self) -> Kernels {
+        self.kernels
     }
 
     /// Number of distinct mode rows the products run over.
@@ -156,8 +147,11 @@ impl PadBasis {
         self.blocks.iter().map(|b| b.rows).sum()
     }
 
-    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for four mode vectors (displacement and velocity of both rails).
-    pub fn gather4(&mut self, x: [&[f64]; 4], out: [&mut [f64]; 4]) {
+    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for V ≤ 4 mode vectors (displacement and velocity of both
+    /// rails, or the velocities only).
+    /// Inlined into the right-hand side, so the folds run in its AVX2 build too.
+    #[inline(always)]
+    pub fn gather<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
         if !self.identity {
             for (f, xc) in self.folded.iter_mut().zip(x) {
                 f.fill(0.0);
@@ -181,21 +175,16 @@ impl PadBasis {
         // Basis row r sits in block r mod B at index r div B: the coefficients are read with stride B.
         let step = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
-            let src: [&[f64]; 4] = if self.identity {
+            let src: [&[f64]; V] = if self.identity {
                 x
             } else {
                 std::array::from_fn(|c| &self.folded[c][..])
             };
             let coef = src.map(|s| &s[b..]);
-            let [f0, f1, f2, f3] = &mut self.field;
-            axpy_multi::<4>(
-                self.fma,
-                &blk.mat,
-                blk.rows,
-                coef,
-                step,
-                [&mut f0[b], &mut f1[b], &mut f2[b], &mut f3[b]],
-            );
+            let mut fields = self.field.iter_mut();
+            let out: [&mut [f64]; V] =
+                std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
+            axpy_multi::<V>(self.kernels, blk.mat.as_slice(), blk.rows, coef, step, out);
         }
         let n = self.pads;
         for (o, [odd, even]) in out.into_iter().zip(&self.field) {
@@ -204,29 +193,39 @@ impl PadBasis {
                 continue;
             }
             // Block 0 holds the odd (mirror-symmetric) modes, block 1 the even ones.
-            for i in 0..n / 2 {
-                o[i] = odd[i] + even[i];
-                o[n - 1 - i] = odd[i] - even[i];
+            // Indexed over slices of one length h, so the loop vectorises (no bounds checks).
+            let h = n / 2;
+            let (lo, hi) = o[..n].split_at_mut(h);
+            let (mid, hi) = hi.split_at_mut(n % 2);
+            let (lo, hi, a, b) = (&mut lo[..h], &mut hi[..h], &odd[..h], &even[..h]);
+            for i in 0..h {
+                lo[i] = a[i] + b[i];
+                hi[h - 1 - i] = a[i] - b[i];
             }
-            if n % 2 == 1 {
-                o[n / 2] = odd[n / 2];
+            if let Some(m) = mid.first_mut() {
+                *m = odd[h];
             }
         }
     }
 
     /// `out_c[k] = Σ_i sin(α_k x_i) f_c[i]` for two pad-force vectors (left and right rail).
+    #[inline(always)]
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
         let n = self.pads;
         for c in 0..2 {
             let [sym, anti] = &mut self.sums[c];
             if self.mirrored {
-                for i in 0..n / 2 {
-                    sym[i] = f[c][i] + f[c][n - 1 - i];
-                    anti[i] = f[c][i] - f[c][n - 1 - i];
+                let h = n / 2;
+                let (lo, hi) = f[c][..n].split_at(h);
+                let (mid, hi) = hi.split_at(n % 2);
+                let (s, d, a, b) = (&mut sym[..h], &mut anti[..h], &lo[..h], &hi[..h]);
+                for i in 0..h {
+                    s[i] = a[i] + b[h - 1 - i];
+                    d[i] = a[i] - b[h - 1 - i];
                 }
-                if n % 2 == 1 {
-                    sym[n / 2] = f[c][n / 2];
-                    anti[n / 2] = 0.0;
+                if let Some(&m) = mid.first() {
+                    sym[h] = m;
+                    anti[h] = 0.0;
                 }
             } else {
                 sym.copy_from_slice(&f[c][..n]);
@@ -237,8 +236,8 @@ impl PadBasis {
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
             axpy_multi::<2>(
-                self.fma,
-                &blk.tmat,
+                self.kernels,
+                blk.tmat.as_slice(),
                 s0[b].len(),
                 [&s0[b], &s1[b]],
                 1,
@@ -250,8 +249,19 @@ impl PadBasis {
             .zip(&self.block_load)
             .zip(&mut self.row_load)
         {
-            for (rl, &slot) in rows.iter_mut().zip(&self.slot_of_row) {
-                *rl = load[slot];
+            // Basis row r is row r div B of block r mod B: interleave the blocks' loads.
+            if let [b0, b1] = &self.blocks[..] {
+                let (l0, l1) = (&load[b0.offset..][..b0.rows], &load[b1.offset..][..b1.rows]);
+                for ((pair, &a), &b) in rows.chunks_exact_mut(2).zip(l0).zip(l1) {
+                    pair[0] = a;
+                    pair[1] = b;
+                }
+                if b0.rows > b1.rows {
+                    rows[2 * b1.rows] = l0[b1.rows];
+                }
+            } else {
+                let b0 = &self.blocks[0];
+                rows.copy_from_slice(&load[b0.offset..][..b0.rows]);
             }
             o.fill(0.0); // modes that vanish at every pad
             for run in &self.runs {
@@ -376,19 +386,41 @@ fn alias(k: usize, n: usize) -> (usize, f64) {
     }
 }
 
-fn fma_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2")
-        && std::arch::is_x86_feature_detected!("fma");
-    #[cfg(not(target_arch = "x86_64"))]
-    false
+/// Which build of the right-hand side and the product kernels runs, chosen once from the CPU's
+/// features. Every build accumulates each element in the same order, so the fused builds give the
+/// same results at any SIMD width and differ from the portable one (separate multiply and add) only
+/// in rounding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kernels {
+    Portable,
+    /// AVX2 + FMA: 4 lanes.
+    Fma,
+    /// AVX-512F: 8 lanes in the products (two 512-bit FMA units), 32 vector registers elsewhere.
+    Avx512,
+}
+
+impl Kernels {
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                return if has!("avx512f") {
+                    Kernels::Avx512
+                } else {
+                    Kernels::Fma
+                };
+            }
+        }
+        Kernels::Portable
+    }
 }
 
 /// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
 /// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
 /// are `out_v.len()` long, a multiple of 4.
 fn axpy_multi<const V: usize>(
-    fma: bool,
+    kernels: Kernels,
     mat: &[f64],
     rows: usize,
     coef: [&[f64]; V],
@@ -396,13 +428,15 @@ fn axpy_multi<const V: usize>(
     out: [&mut [f64]; V],
 ) {
     let coef = coef.map(|c| &c[..(rows * step).saturating_sub(step - 1)]);
+    // SAFETY: the features were detected at construction.
     #[cfg(target_arch = "x86_64")]
-    if fma {
-        // SAFETY: the features were detected at construction.
-        return unsafe { axpy_multi_fma(mat, rows, coef, step, out) };
+    match kernels {
+        Kernels::Avx512 => return unsafe { axpy_multi_avx512(mat, rows, coef, step, out) },
+        Kernels::Fma => return unsafe { axpy_multi_fma(mat, rows, coef, step, out) },
+        Kernels::Portable => {}
     }
-    let _ = fma;
-    axpy_multi_generic::<V, false>(mat, rows, coef, step, out)
+    let _ = kernels;
+    axpy_multi_generic::<V, LANES, false>(mat, rows, coef, step, out)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -414,7 +448,19 @@ unsafe fn axpy_multi_fma<const V: usize>(
     step: usize,
     out: [&mut [f64]; V],
 ) {
-    axpy_multi_generic::<V, true>(mat, rows, coef, step, out)
+    axpy_multi_generic::<V, LANES, true>(mat, rows, coef, step, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx2,fma")]
+unsafe fn axpy_multi_avx512<const V: usize>(
+    mat: &[f64],
+    rows: usize,
+    coef: [&[f64]; V],
+    step: usize,
+    out: [&mut [f64]; V],
+) {
+    axpy_multi_generic::<V, { 2 * LANES }, true>(mat, rows, coef, step, out)
 }
 
 #[inline(always)]
@@ -426,8 +472,9 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
+/// Column blocks of `L`-lane vectors (L = 4 or 8), then a 4-lane remainder.
 #[inline(always)]
-fn axpy_multi_generic<const V: usize, const FMA: bool>(
+fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     mat: &[f64],
     rows: usize,
     coef: [&[f64]; V],
@@ -435,50 +482,129 @@ fn axpy_multi_generic<const V: usize, const FMA: bool>(
     mut out: [&mut [f64]; V],
 ) {
     let stride = out[0].len();
-    debug_assert!(stride % LANES == 0 && out.iter().all(|o| o.len() == stride));
+    debug_assert!(stride.is_multiple_of(LANES) && out.iter().all(|o| o.len() == stride));
+    let panels = Panels { rows, stride };
     // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
     let mut c0 = 0;
     if V <= 2 {
-        while c0 + 4 * LANES <= stride {
-            axpy_block::<V, 4, FMA>(mat, stride, c0, rows, coef, step, &mut out);
-            c0 += 4 * LANES;
+        while c0 + 4 * L <= stride {
+            axpy_block::<V, 4, L, FMA>(mat, panels, c0, coef, step, &mut out);
+            c0 += 4 * L;
         }
     }
-    while c0 + 2 * LANES <= stride {
-        axpy_block::<V, 2, FMA>(mat, stride, c0, rows, coef, step, &mut out);
-        c0 += 2 * LANES;
+    while c0 + 2 * L <= stride {
+        axpy_block::<V, 2, L, FMA>(mat, panels, c0, coef, step, &mut out);
+        c0 += 2 * L;
+    }
+    while c0 + L <= stride {
+        axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out);
+        c0 += L;
     }
     while c0 < stride {
-        axpy_block::<V, 1, FMA>(mat, stride, c0, rows, coef, step, &mut out);
+        axpy_block::<V, 1, LANES, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += LANES;
     }
 }
 
-#[inline(always)]
-fn axpy_block<const V: usize, const B: usize, const FMA: bool>(
-    mat: &[f64],
-    stride: usize,
-    c0: usize,
+/// Matrix storage in column panels of `PANEL` columns (the last one 4 wide when the row length is not a
+/// multiple of 8), each panel row-major and contiguous: the kernels walk every panel front to back,
+/// so the rows they load are consecutive in memory.
+#[derive(Debug, Clone, Copy)]
+struct Panels {
     rows: usize,
+    /// Row length (a multiple of 4).
+    stride: usize,
+}
+
+const PANEL: usize = 2 * LANES;
+
+impl Panels {
+    /// Start and width of the panel holding column `c`.
+    fn panel(&self, c: usize) -> (usize, usize) {
+        let first = c - c % PANEL;
+        (first * self.rows, PANEL.min(self.stride - first))
+    }
+
+    /// A rows × stride row-major matrix rearranged into panels.
+    fn layout(dense: &[f64], rows: usize, stride: usize) -> Aligned {
+        let p = Panels { rows, stride };
+        let mut out = Aligned(vec![Line([0.0; PANEL]); (rows * stride).div_ceil(PANEL)]);
+        let flat = out.as_mut_slice();
+        for r in 0..rows {
+            for c in 0..stride {
+                let (start, width) = p.panel(c);
+                flat[start + r * width + c % PANEL] = dense[r * stride + c];
+            }
+        }
+        out
+    }
+}
+
+/// One cache line of f64s.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Line([f64; PANEL]);
+
+/// f64 storage starting on a cache line, so the panel rows (64 or 32 bytes) never straddle two lines.
+#[derive(Debug, Clone)]
+struct Aligned(Vec<Line>);
+
+impl Aligned {
+    fn as_slice(&self) -> &[f64] {
+        // SAFETY: `Line` is repr(C) around [f64; PANEL] with no padding (size 64 = 8 f64), so the
+        // vector's lines are `len · PANEL` contiguous, initialised f64s.
+        unsafe { std::slice::from_raw_parts(self.0.as_ptr().cast::<f64>(), self.0.len() * PANEL) }
+    }
+
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        // SAFETY: as in `as_slice`, borrowed mutably.
+        unsafe {
+            std::slice::from_raw_parts_mut(self.0.as_mut_ptr().cast::<f64>(), self.0.len() * PANEL)
+        }
+    }
+}
+
+#[inline(always)]
+fn axpy_block<const V: usize, const B: usize, const L: usize, const FMA: bool>(
+    mat: &[f64],
+    panels: Panels,
+    c0: usize,
     coef: [&[f64]; V],
     step: usize,
     out: &mut [&mut [f64]; V],
 ) {
-    let mut acc = [[[0.0; LANES]; B]; V];
+    let rows = panels.rows;
+    // Lane group b: its first element in row 0 and the distance between rows.
+    let groups: [(usize, usize); B] = std::array::from_fn(|b| {
+        let c = c0 + b * L;
+        let (start, width) = panels.panel(c);
+        (start + c % PANEL, width)
+    });
+    // Checked once here, so the row loop runs without per-element bounds checks.
+    assert!(c0 + B * L <= panels.stride && mat.len() >= rows * panels.stride);
+    assert!(groups.iter().all(|&(first, width)| {
+        first % PANEL + L <= width && (rows == 0 || first + (rows - 1) * width + L <= mat.len())
+    }));
+    assert!(rows == 0 || coef.iter().all(|c| c.len() > (rows - 1) * step));
+    let mut acc = [[[0.0; L]; B]; V];
     for r in 0..rows {
-        let row = &mat[r * stride + c0..][..B * LANES];
+        // SAFETY: every group's row r lies inside `mat` and r·step < coef[v].len() (asserted above).
+        let row: [&[f64]; B] = std::array::from_fn(|b| {
+            let (first, width) = groups[b];
+            unsafe { mat.get_unchecked(first + r * width..first + r * width + L) }
+        });
         for v in 0..V {
-            let a = coef[v][r * step];
+            let a = unsafe { *coef[v].get_unchecked(r * step) };
             for b in 0..B {
-                for l in 0..LANES {
-                    acc[v][b][l] = madd::<FMA>(row[b * LANES + l], a, acc[v][b][l]);
+                for l in 0..L {
+                    acc[v][b][l] = madd::<FMA>(row[b][l], a, acc[v][b][l]);
                 }
             }
         }
     }
     for v in 0..V {
         for b in 0..B {
-            out[v][c0 + b * LANES..][..LANES].copy_from_slice(&acc[v][b]);
+            out[v][c0 + b * L..][..L].copy_from_slice(&acc[v][b]);
         }
     }
 }
@@ -524,7 +650,13 @@ mod tests {
                     let [z0, z1, z2, z3] = &mut z[..] else {
                         unreachable!()
                     };
-                    b.gather4([&q[0], &q[1], &q[2], &q[3]], [z0, z1, z2, z3]);
+                    b.gather([&q[0], &q[1], &q[2], &q[3]], [z0, z1, z2, z3]);
+                    let mut z2 = vec![vec![9.0; x.len()]; 2];
+                    let [y0, y1] = &mut z2[..] else {
+                        unreachable!()
+                    };
+                    b.gather([&q[2], &q[3]], [y0, y1]);
+                    assert_eq!(z2[..], z[2..], "two vectors as with four");
                     for c in 0..4 {
                         for (i, xi) in x.iter().enumerate() {
                             let want: f64 =
