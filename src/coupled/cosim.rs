@@ -235,10 +235,10 @@ impl WheelAcceleration {
 
     /// Restores [`WheelAcceleration::history`] (at most three points, newest first).
     pub fn from_history(history: &[(f64, [f64; NWHEELS])]) -> Self {
-        let mut w = Self::default();
-        w.len = history.len().min(3);
-        w.points[..w.len].copy_from_slice(&history[..w.len]);
-        w
+        let len = history.len().min(3);
+        let mut points = [(0.0, [0.0; NWHEELS]); 3];
+        points[..len].copy_from_slice(&history[..len]);
+        Self { points, len }
     }
 }
 
