@@ -102,9 +102,21 @@ fn outputs_do_not_depend_on_the_communication_step() {
         ("strike 30 mm 140 km/h", strike(30.0, 140.0), TOL_LONG),
         ("strike 30 mm 130 km/h", strike(30.0, 130.0), TOL_LONG),
         ("strike 80 mm 60 km/h", strike(80.0, 60.0), TOL_LONG),
-        ("half-sine 10 g 1 ms, 100 km/h", half_sine(10.0, 1e-3), TOL_LONG),
-        ("half-sine 50 g 1 ms, 100 km/h", half_sine(50.0, 1e-3), TOL_LONG),
-        ("half-sine 20 g 0.5 ms, 100 km/h", half_sine(20.0, 5e-4), TOL_SHORT),
+        (
+            "half-sine 10 g 1 ms, 100 km/h",
+            half_sine(10.0, 1e-3),
+            TOL_LONG,
+        ),
+        (
+            "half-sine 50 g 1 ms, 100 km/h",
+            half_sine(50.0, 1e-3),
+            TOL_LONG,
+        ),
+        (
+            "half-sine 20 g 0.5 ms, 100 km/h",
+            half_sine(20.0, 5e-4),
+            TOL_SHORT,
+        ),
     ];
     let mut failed = Vec::new();
     for (name, f, tol) in &signals {

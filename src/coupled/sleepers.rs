@@ -1,0 +1,124 @@
+//! Railpads, sleepers and ballast: the pad forces and the sleepers' bounce and roll accelerations
+//! (eq. 3.39–3.46), one loop per law pair.
+use crate::coupled::residual::pad_in_series;
+use crate::track::laws::SupportLaw;
+
+/// Sleeper constants for the pad/ballast loop.
+pub(super) struct Sleepers {
+    /// Half distance between the railpads L_s (m).
+    pub(super) half_gauge_m: f64,
+    pub(super) inv_mass: f64,
+    /// L_s / J_s.
+    pub(super) half_gauge_over_inertia: f64,
+    /// Residual compliance of the truncated rail modes under a pad (m/N), in series with the pad.
+    pub(super) residual_m_n: f64,
+}
+
+/// What the pad/ballast loop reads: rail deflection and rate at the pads, sleeper bounce and roll.
+pub(super) struct SleeperState<'a> {
+    pub(super) rail: [&'a [f64]; 2],
+    pub(super) rail_rate: [&'a [f64]; 2],
+    pub(super) bounce: &'a [f64],
+    pub(super) roll: &'a [f64],
+    pub(super) bounce_rate: &'a [f64],
+    pub(super) roll_rate: &'a [f64],
+}
+
+impl Sleepers {
+    /// Pad forces per rail and sleeper bounce/roll accelerations (eq. 3.39, 3.46), for one law pair:
+    /// monomorphised, branch-free, so it runs on SIMD lanes.
+    #[inline(always)]
+    pub(super) fn forces<P: SupportLaw, B: SupportLaw>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        out: (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        if self.residual_m_n > 0.0 {
+            self.forces_with::<P, B, true>(pad, ballast, s, out)
+        } else {
+            self.forces_with::<P, B, false>(pad, ballast, s, out)
+        }
+    }
+
+    /// SERIES: each pad in series with the residual compliance of the truncated modes
+    /// ([`crate::coupled::residual::pad_in_series`]). Its three law evaluations per pad are long; the
+    /// compiler leaves the sleepers beyond the last whole SIMD block to a scalar loop, so these run as
+    /// one more whole block overlapping the one before (the overlap recomputes the same values), about
+    /// 5 % of a recommended step. The plain laws keep the one loop (the extra block costs more there).
+    #[inline(always)]
+    pub(super) fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        const BLOCK: usize = 8;
+        let n = s.bounce.len();
+        let main = if SERIES { n - n % BLOCK } else { n };
+        let out = (&mut *f_l, &mut *f_r, &mut *a_bounce, &mut *a_roll);
+        self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, 0, main);
+        if main < n {
+            // Its length is hidden from the optimiser, which would unroll this call into scalar code.
+            let len = std::hint::black_box(BLOCK.min(n));
+            let out = (f_l, f_r, a_bounce, a_roll);
+            self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, n - len, len);
+        }
+    }
+
+    /// Sleepers `first..first + len` of [`Sleepers::forces_with`].
+    #[inline(always)]
+    pub(super) fn sleeper_block<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
+        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+        first: usize,
+        len: usize,
+    ) {
+        let r = first..first + len;
+        let (f_l, f_r, a_bounce, a_roll) = (
+            &mut f_l[r.clone()],
+            &mut f_r[r.clone()],
+            &mut a_bounce[r.clone()],
+            &mut a_roll[r.clone()],
+        );
+        let (zl, zr, zld, zrd) = (
+            &s.rail[0][r.clone()],
+            &s.rail[1][r.clone()],
+            &s.rail_rate[0][r.clone()],
+            &s.rail_rate[1][r.clone()],
+        );
+        let (zs, ph, zsd, phd) = (
+            &s.bounce[r.clone()],
+            &s.roll[r.clone()],
+            &s.bounce_rate[r.clone()],
+            &s.roll_rate[r],
+        );
+        let ls = self.half_gauge_m;
+        for i in 0..len {
+            let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
+            let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
+            let (dl, dr) = (zl[i] - seat_l, zr[i] - seat_r);
+            let (rl, rr) = (zld[i] - seat_ld, zrd[i] - seat_rd);
+            let (fl, fr) = if SERIES {
+                let c = self.residual_m_n;
+                (
+                    pad_in_series(&pad, dl, rl, c),
+                    pad_in_series(&pad, dr, rr, c),
+                )
+            } else {
+                (pad.force(dl, rl), pad.force(dr, rr))
+            };
+            let bl = ballast.force(seat_l, seat_ld);
+            let br = ballast.force(seat_r, seat_rd);
+            f_l[i] = fl;
+            f_r[i] = fr;
+            a_bounce[i] = (fl + fr - bl - br) * self.inv_mass; // eq. 3.39
+            a_roll[i] = (fr - fl + bl - br) * self.half_gauge_over_inertia; // eq. 3.46
+        }
+    }
+}
