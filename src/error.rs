@@ -32,48 +32,28 @@ pub enum InputError {
 }
 
 impl InputError {
-    /// The same error with the field's leading `from` replaced by `to` (e.g. `flat.` → `flat[2].`).
-    pub fn with_field_prefix(self, from: &str, to: &str) -> Self {
-        let fix = |f: String| match f.strip_prefix(from) {
-            Some(rest) => format!("{to}{rest}"),
-            None => f,
-        };
+    /// The same error in a face's own names and units: a field named `from` (SI) becomes `to`, its
+    /// value multiplied by `scale` (e.g. `flat.length_m` → `flat[2].length_mm`, × 1e3).
+    pub fn renamed(self, from: &str, to: &str, scale: f64) -> Self {
+        let own = |f: &str| f == from;
         match self {
-            InputError::NotFinite { field, value } => InputError::NotFinite {
-                field: fix(field),
-                value,
+            InputError::NotFinite { field, value } if own(&field) => InputError::NotFinite {
+                field: to.into(),
+                value: value * scale,
             },
-            InputError::NotPositive { field, value } => InputError::NotPositive {
-                field: fix(field),
-                value,
+            InputError::NotPositive { field, value } if own(&field) => InputError::NotPositive {
+                field: to.into(),
+                value: value * scale,
             },
-            InputError::Negative { field, value } => InputError::Negative {
-                field: fix(field),
-                value,
+            InputError::Negative { field, value } if own(&field) => InputError::Negative {
+                field: to.into(),
+                value: value * scale,
             },
-            InputError::Invalid { field, reason } => InputError::Invalid {
-                field: fix(field),
+            InputError::Invalid { field, reason } if own(&field) => InputError::Invalid {
+                field: to.into(),
                 reason,
             },
-            InputError::OutOfRange {
-                field,
-                value,
-                min,
-                max,
-                unit,
-            } => InputError::OutOfRange {
-                field: fix(field),
-                value,
-                min,
-                max,
-                unit,
-            },
-            InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset {
-                field: fix(field),
-                name,
-                known,
-            },
-            e @ InputError::UnknownWheel(_) => e,
+            e => e,
         }
     }
 }

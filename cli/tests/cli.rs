@@ -51,6 +51,12 @@ fn bad_scenarios_fail_with_the_field_named() {
         "[[flat]]\nwheel = \"1L\"\nlength_mm = nan\n",
         "flat[0].length_mm",
     );
+    // In the user's units: -50 mm, not the core's -0.05 m.
+    fails_naming(
+        "negative.toml",
+        "[[flat]]\nwheel = \"1L\"\nlength_mm = -50\n",
+        "`flat[0].length_mm` must be > 0, got -50",
+    );
     fails_naming("key.toml", "colour = \"red\"\n", "colour");
     let p = scenario(
         "neg.toml",

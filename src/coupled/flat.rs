@@ -55,12 +55,12 @@ impl Flat {
         shape: FlatShape,
         wheel_radius_m: f64,
     ) -> Result<Self, InputError> {
-        positive("flat.length_mm", length_m)?;
-        crate::error::finite("flat.phase_deg", phase_rad)?;
+        positive("flat.length_m", length_m)?;
+        crate::error::finite("flat.phase_rad", phase_rad)?;
         let circumference = 2.0 * PI * wheel_radius_m;
         if length_m >= 2.0 * wheel_radius_m || length_m >= circumference / 2.0 {
             return Err(InputError::Invalid {
-                field: "flat.length_mm".into(),
+                field: "flat.length_m".into(),
                 reason: format!(
                     "{:.1} mm is longer than the wheel can carry (diameter {:.1} mm)",
                     length_m * 1e3,
@@ -72,15 +72,15 @@ impl Flat {
             wheel_radius_m * (1.0 - (1.0 - (length_m / (2.0 * wheel_radius_m)).powi(2)).sqrt());
         let depth_m = match (shape, depth_m) {
             (FlatShape::Haversine, None) => length_m * length_m / (16.0 * wheel_radius_m),
-            (FlatShape::Haversine, Some(d)) => positive("flat.depth_mm", d)?,
+            (FlatShape::Haversine, Some(d)) => positive("flat.depth_m", d)?,
             (FlatShape::Chord, None) => chord_depth,
             (FlatShape::Chord, Some(d)) => {
-                non_negative("flat.depth_mm", d)?;
+                non_negative("flat.depth_m", d)?;
                 if (d - chord_depth).abs() > 0.01 * chord_depth {
                     return Err(InputError::Invalid {
-                        field: "flat.depth_mm".into(),
+                        field: "flat.depth_m".into(),
                         reason: format!(
-                            "a chord flat of {:.1} mm has depth {:.4} mm; omit depth_mm for a chord flat",
+                            "a chord flat of {:.1} mm has depth {:.4} mm; give a chord flat no depth",
                             length_m * 1e3,
                             chord_depth * 1e3
                         ),
@@ -91,7 +91,7 @@ impl Flat {
         };
         if depth_m >= wheel_radius_m {
             return Err(InputError::Invalid {
-                field: "flat.depth_mm".into(),
+                field: "flat.depth_m".into(),
                 reason: "deeper than the wheel radius".into(),
             });
         }

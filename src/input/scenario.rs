@@ -349,7 +349,15 @@ impl Scenario {
                 f.shape,
                 r,
             )
-            .map_err(|e| e.with_field_prefix("flat.", &format!("flat[{i}].")))?;
+            .map_err(|e| {
+                e.renamed("flat.length_m", &format!("flat[{i}].length_mm"), 1e3)
+                    .renamed("flat.depth_m", &format!("flat[{i}].depth_mm"), 1e3)
+                    .renamed(
+                        "flat.phase_rad",
+                        &format!("flat[{i}].phase_deg"),
+                        1f64.to_degrees(),
+                    )
+            })?;
             flats.push(flat);
         }
         let reference_wheel = flats.first().map_or(0, |f| f.wheel);

@@ -490,16 +490,15 @@ pub fn model_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
 }
 
 /// A flat the core refuses, named by the FMU variables of its slot (`what`, e.g.
-/// "flat_length_1L_m / flat_depth_1L_m"), without the scenario keys the core's message names.
+/// "flat_length_1L_m / flat_depth_1L_m"); the core's own field names (SI, as the FMUs') are dropped.
 pub fn flat_error(what: &str, e: impl std::fmt::Display) -> railfmu_fmi3::Error {
     let mut m = e.to_string();
-    for key in ["length_mm", "depth_mm", "phase_deg"] {
-        m = m.replace(&format!("`flat.{key}`: "), "");
+    for key in ["length_m", "depth_m", "phase_rad"] {
+        m = m
+            .replace(&format!("`flat.{key}`: "), "")
+            .replace(&format!("`flat.{key}` "), "");
     }
-    let m = m.replace(
-        "omit depth_mm for a chord flat",
-        "give a chord flat depth 0",
-    );
+    let m = m.replace("give a chord flat no depth", "give a chord flat depth 0");
     railfmu_fmi3::Error::invalid("flat", format!("{what}: {m}"))
 }
 
