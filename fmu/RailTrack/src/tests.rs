@@ -190,19 +190,11 @@ fn reference_result() {
         csv.push('\n');
     }
     unsafe { fmi3FreeInstance(i) };
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("RailTrack_ref.csv");
-    if std::env::var_os("UPDATE_REF").is_some() {
-        std::fs::write(&path, &csv).unwrap();
-    }
-    let committed =
-        std::fs::read_to_string(&path).expect("RailTrack_ref.csv (UPDATE_REF=1 writes it)");
-    for (a, b) in committed.lines().zip(csv.lines()).skip(1) {
-        for (x, y) in a.split(',').zip(b.split(',')) {
-            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
-            assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-9), "{a}\n{b}");
-        }
-    }
-    assert_eq!(committed.lines().count(), csv.lines().count());
+    railfmu_fmi3::conformance::check_reference_csv(
+        env!("CARGO_MANIFEST_DIR"),
+        "RailTrack_ref.csv",
+        &csv,
+    );
 }
 
 /// A master whose x drifts (0.8 mm a step) cannot move the wheel: the drift is refused once it

@@ -90,18 +90,10 @@ mod tests {
             }
             csv.push('\n');
         }
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("RailVehicle_ref.csv");
-        if std::env::var_os("UPDATE_REF").is_some() {
-            std::fs::write(&path, &csv).unwrap();
-        }
-        let committed =
-            std::fs::read_to_string(&path).expect("RailVehicle_ref.csv (UPDATE_REF=1 writes it)");
-        assert_eq!(committed.lines().count(), csv.lines().count());
-        for (a, b) in committed.lines().zip(csv.lines()).skip(1) {
-            for (x, y) in a.split(',').zip(b.split(',')) {
-                let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
-                assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-9), "{a}\n{b}");
-            }
-        }
+        railfmu_fmi3::conformance::check_reference_csv(
+            env!("CARGO_MANIFEST_DIR"),
+            "RailVehicle_ref.csv",
+            &csv,
+        );
     }
 }

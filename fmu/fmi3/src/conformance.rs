@@ -284,3 +284,25 @@ pub fn check<M: Slave>(prepare: &dyn Fn(fmi3Instance), h: f64) {
         free_instance::<M>(b);
     }
 }
+
+/// Checks an FMU's reference result: `csv` (a header line, then numbers) matches the committed
+/// `dir/file` to a relative 1e-5, line by line; with `UPDATE_REF` set it rewrites the file first.
+pub fn check_reference_csv(dir: &str, file: &str, csv: &str) {
+    let path = std::path::Path::new(dir).join(file);
+    if std::env::var_os("UPDATE_REF").is_some() {
+        std::fs::write(&path, csv).unwrap();
+    }
+    let committed = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{file}: {e} (UPDATE_REF=1 writes it)"));
+    assert_eq!(
+        committed.lines().count(),
+        csv.lines().count(),
+        "{file}: line count"
+    );
+    for (a, b) in committed.lines().zip(csv.lines()).skip(1) {
+        for (x, y) in a.split(',').zip(b.split(',')) {
+            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+            assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-9), "{a}\n{b}");
+        }
+    }
+}
