@@ -1,6 +1,6 @@
 //! Chapter 2 cases: the infinite beam (exact, residues) and the finite modal beam under a moving load
 //! and a moving mass (Table 2.1 parameters).
-use super::{Case, Compute, Quantity, Read};
+use super::{Case, Compute, Quantity};
 use crate::face::Face;
 use railfmu::beam::modal::{Mover, Traverse};
 use railfmu::beam::{dmf, static_maxima, BeamParams};
@@ -34,27 +34,11 @@ pub fn cases() -> Vec<Case> {
     ]
 }
 
-fn q(
-    name: &'static str,
-    unit: &'static str,
-    thesis: f64,
-    i: usize,
-    note: &'static str,
-) -> Quantity {
-    Quantity {
-        name,
-        unit,
-        thesis,
-        read: Read::Value(i),
-        note,
-    }
-}
-
 fn infinite_q() -> Vec<Quantity> {
     vec![
-        q("critical speed v_cr", "km/h", 44.12 / 0.025, 0, "implied by 44.12 km/h = 0.025 v_cr (sec. 2.6.2); ours √((b + c₁)/a)"),
-        q("Winkler vs Pasternak peak moment, v/v_cr = 0.99, undamped", "%", 6.0, 1, "Fig 2.9 'around 6 %'; absolute peaks, each model at v/v_cr of its own v_cr (normalised by its own static maximum the difference is 0: B5)"),
-        q("Winkler vs Pasternak peak deflection, v/v_cr = 1, ζ = 0.3", "%", 3.0, 2, "Fig 2.10 'around 3 %'; as above (B5)"),
+        Quantity::value("critical speed v_cr", "km/h", 44.12 / 0.025, 0, "implied by 44.12 km/h = 0.025 v_cr (sec. 2.6.2); ours √((b + c₁)/a)"),
+        Quantity::value("Winkler vs Pasternak peak moment, v/v_cr = 0.99, undamped", "%", 6.0, 1, "Fig 2.9 'around 6 %'; absolute peaks, each model at v/v_cr of its own v_cr (normalised by its own static maximum the difference is 0: B5)"),
+        Quantity::value("Winkler vs Pasternak peak deflection, v/v_cr = 1, ζ = 0.3", "%", 3.0, 2, "Fig 2.10 'around 3 %'; as above (B5)"),
     ]
 }
 
@@ -83,52 +67,52 @@ fn modal_q() -> Vec<Quantity> {
     const F: &str = "Fig 2.22-2.23 at 88.25 km/h, normalised by the nominal beam's static max (B4)";
     const S: &str = "Fig 2.24-2.25 at 88.25 km/h: increase of the peak when k₁ goes from 3.0 to 0.1 × nominal (B4)";
     vec![
-        q("moving mass max w, 44.12 km/h", "-", 1.248, 0, N),
-        q("moving mass max w, 88.25 km/h", "-", 1.582, 1, N),
-        q("moving mass max w, 132.38 km/h", "-", 1.656, 2, N),
-        q("moving mass max w, 176.50 km/h", "-", 1.725, 3, N),
-        q("moving load max w, 44.12 km/h", "-", 1.002, 4, N),
-        q("moving load max w, 88.25 km/h", "-", 1.003, 5, N),
-        q("moving load max w, 132.38 km/h", "-", 1.005, 6, N),
-        q("moving load max w, 176.50 km/h", "-", 1.007, 7, N),
-        q("moving mass max M, 44.12 km/h", "-", 0.8767, 8, N),
-        q("moving mass max M, 88.25 km/h", "-", 1.104, 9, N),
-        q("moving mass max M, 132.38 km/h", "-", 1.211, 10, N),
-        q("moving mass max M, 176.50 km/h", "-", 1.326, 11, N),
-        q("moving load max M, 44.12 km/h", "-", 0.7063, 12, N),
-        q("moving load max M, 88.25 km/h", "-", 0.7096, 13, N),
-        q("moving load max M, 132.38 km/h", "-", 0.7127, 14, N),
-        q("moving load max M, 176.50 km/h", "-", 0.7157, 15, N),
-        q("moving load max w, 2.0 k_f", "-", 0.607, 16, F),
-        q("moving load max w, 0.5 k_f", "-", 1.667, 17, F),
-        q("moving mass max w, 2.0 k_f", "-", 0.9298, 18, F),
-        q("moving mass max w, 0.5 k_f", "-", 2.493, 19, F),
-        q("moving load max M, 2.0 k_f", "-", 0.5541, 20, F),
-        q("moving load max M, 0.5 k_f", "-", 0.8907, 21, F),
-        q("moving mass max M, 2.0 k_f", "-", 0.8545, 22, F),
-        q("moving mass max M, 0.5 k_f", "-", 1.362, 23, F),
-        q(
+        Quantity::value("moving mass max w, 44.12 km/h", "-", 1.248, 0, N),
+        Quantity::value("moving mass max w, 88.25 km/h", "-", 1.582, 1, N),
+        Quantity::value("moving mass max w, 132.38 km/h", "-", 1.656, 2, N),
+        Quantity::value("moving mass max w, 176.50 km/h", "-", 1.725, 3, N),
+        Quantity::value("moving load max w, 44.12 km/h", "-", 1.002, 4, N),
+        Quantity::value("moving load max w, 88.25 km/h", "-", 1.003, 5, N),
+        Quantity::value("moving load max w, 132.38 km/h", "-", 1.005, 6, N),
+        Quantity::value("moving load max w, 176.50 km/h", "-", 1.007, 7, N),
+        Quantity::value("moving mass max M, 44.12 km/h", "-", 0.8767, 8, N),
+        Quantity::value("moving mass max M, 88.25 km/h", "-", 1.104, 9, N),
+        Quantity::value("moving mass max M, 132.38 km/h", "-", 1.211, 10, N),
+        Quantity::value("moving mass max M, 176.50 km/h", "-", 1.326, 11, N),
+        Quantity::value("moving load max M, 44.12 km/h", "-", 0.7063, 12, N),
+        Quantity::value("moving load max M, 88.25 km/h", "-", 0.7096, 13, N),
+        Quantity::value("moving load max M, 132.38 km/h", "-", 0.7127, 14, N),
+        Quantity::value("moving load max M, 176.50 km/h", "-", 0.7157, 15, N),
+        Quantity::value("moving load max w, 2.0 k_f", "-", 0.607, 16, F),
+        Quantity::value("moving load max w, 0.5 k_f", "-", 1.667, 17, F),
+        Quantity::value("moving mass max w, 2.0 k_f", "-", 0.9298, 18, F),
+        Quantity::value("moving mass max w, 0.5 k_f", "-", 2.493, 19, F),
+        Quantity::value("moving load max M, 2.0 k_f", "-", 0.5541, 20, F),
+        Quantity::value("moving load max M, 0.5 k_f", "-", 0.8907, 21, F),
+        Quantity::value("moving mass max M, 2.0 k_f", "-", 0.8545, 22, F),
+        Quantity::value("moving mass max M, 0.5 k_f", "-", 1.362, 23, F),
+        Quantity::value(
             "moving load max w increase, k₁ 3.0 → 0.1",
             "%",
             17.71,
             24,
             S,
         ),
-        q(
+        Quantity::value(
             "moving mass max w increase, k₁ 3.0 → 0.1",
             "%",
             15.22,
             25,
             S,
         ),
-        q(
+        Quantity::value(
             "moving load max M increase, k₁ 3.0 → 0.1",
             "%",
             26.44,
             26,
             S,
         ),
-        q(
+        Quantity::value(
             "moving mass max M increase, k₁ 3.0 → 0.1",
             "%",
             25.40,

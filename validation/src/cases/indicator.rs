@@ -1,6 +1,6 @@
 //! Chapter 6 cases: the thesis' indicator equations at its own worked examples, and our simulated
 //! peaks at the same points.
-use super::{Case, Compute, Quantity, Read};
+use super::{Case, Compute, Quantity};
 use crate::face::Face;
 use railfmu::coupled::model::Model;
 use railfmu::coupled::simulate::run;
@@ -9,13 +9,7 @@ use railfmu::indicator::thesis;
 use railfmu::input::scenario::{FlatSpec, Scenario};
 
 pub fn case() -> Case {
-    let q = |name, unit, thesis, i, note| Quantity {
-        name,
-        unit,
-        thesis,
-        read: Read::Value(i),
-        note,
-    };
+    let q = Quantity::value;
     Case {
         name: "indicator",
         source: "Sec. 6.2-6.4, eq. 6.1-6.7",

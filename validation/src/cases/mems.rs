@@ -1,17 +1,11 @@
 //! Chapter 7 cases: the accelerometer design numbers.
-use super::{Case, Compute, Quantity, Read};
+use super::{Case, Compute, Quantity};
 use crate::face::Face;
 use railfmu::error::Result;
 use railfmu::mems::MemsParams;
 
 pub fn case() -> Case {
-    let q = |name, unit, thesis, i, note| Quantity {
-        name,
-        unit,
-        thesis,
-        read: Read::Value(i),
-        note,
-    };
+    let q = Quantity::value;
     Case {
         name: "mems-design",
         source: "Sec. 7.4-7.6, Table 7.3, eq. 7.4-7.17",

@@ -80,6 +80,25 @@ pub struct Quantity {
     pub note: &'static str,
 }
 
+impl Quantity {
+    /// The `i`-th value of a case that computes a list of values ([`Read::Value`]).
+    pub fn value(
+        name: &'static str,
+        unit: &'static str,
+        thesis: f64,
+        i: usize,
+        note: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            unit,
+            thesis,
+            read: Read::Value(i),
+            note,
+        }
+    }
+}
+
 /// One built-in case.
 pub struct Case {
     pub name: &'static str,

@@ -164,13 +164,7 @@ fn fig_3_6() -> Vec<Quantity> {
         .iter()
         .zip(NAMES)
         .enumerate()
-        .map(|(i, (hz, name))| Quantity {
-            name,
-            unit: "Hz",
-            thesis: *hz,
-            read: Read::Value(i),
-            note: NOTE,
-        })
+        .map(|(i, (hz, name))| Quantity::value(name, "Hz", *hz, i, NOTE))
         .collect()
 }
 
