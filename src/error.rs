@@ -32,6 +32,48 @@ pub enum InputError {
 }
 
 impl InputError {
+    /// The same error with its field renamed by `f` (a face's own names, e.g. `track.sleepers` →
+    /// `track_sleepers`).
+    pub fn map_field(self, f: impl Fn(&str) -> String) -> Self {
+        match self {
+            InputError::NotFinite { field, value } => InputError::NotFinite {
+                field: f(&field),
+                value,
+            },
+            InputError::NotPositive { field, value } => InputError::NotPositive {
+                field: f(&field),
+                value,
+            },
+            InputError::Negative { field, value } => InputError::Negative {
+                field: f(&field),
+                value,
+            },
+            InputError::Invalid { field, reason } => InputError::Invalid {
+                field: f(&field),
+                reason,
+            },
+            InputError::OutOfRange {
+                field,
+                value,
+                min,
+                max,
+                unit,
+            } => InputError::OutOfRange {
+                field: f(&field),
+                value,
+                min,
+                max,
+                unit,
+            },
+            InputError::UnknownPreset { field, name, known } => InputError::UnknownPreset {
+                field: f(&field),
+                name,
+                known,
+            },
+            e @ InputError::UnknownWheel(_) => e,
+        }
+    }
+
     /// The same error in a face's own names and units: a field named `from` (SI) becomes `to`, its
     /// value multiplied by `scale` (e.g. `flat.length_m` → `flat[2].length_mm`, × 1e3).
     pub fn renamed(self, from: &str, to: &str, scale: f64) -> Self {
@@ -49,11 +91,7 @@ impl InputError {
                 field: to.into(),
                 value: value * scale,
             },
-            InputError::Invalid { field, reason } if own(&field) => InputError::Invalid {
-                field: to.into(),
-                reason,
-            },
-            e => e,
+            e => e.map_field(|f| if f == from { to.into() } else { f.into() }),
         }
     }
 }
@@ -74,7 +112,7 @@ pub enum Error {
         limit: f64,
         dt_max_s: f64,
     },
-    #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N): the track does not carry the wheel loads with these support laws; check the static wheel load and the pad and ballast laws and constants (`pad`, `ballast`, `track.pad_*`, `track.ballast_*`)")]
+    #[error("static equilibrium did not converge after {iterations} Newton iterations (residual {residual_n:.3e} N): the track does not carry the wheel loads with these support laws; check the static wheel load and the pad and ballast laws and their constants")]
     StaticNotConverged { iterations: usize, residual_n: f64 },
     #[error(
         "the state became non-finite at t = {time_s:.6} s (step too large or input out of range)"

@@ -80,7 +80,7 @@ impl Flat {
                     return Err(InputError::Invalid {
                         field: "flat.depth_m".into(),
                         reason: format!(
-                            "a chord flat of {:.1} mm has depth {:.4} mm; give a chord flat no depth",
+                            "a chord flat of {:.1} mm has depth {:.4} mm; a chord flat takes its own depth (leave the depth unset)",
                             length_m * 1e3,
                             chord_depth * 1e3
                         ),

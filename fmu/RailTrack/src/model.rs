@@ -318,7 +318,7 @@ impl Track {
                 0.0
             }
         });
-        let st = track_initial_state(&mut m, loads).map_err(railfmu_fmu_table::model_error)?;
+        let st = track_initial_state(&mut m, loads).map_err(Error::model)?;
         self.y.clear();
         self.y.extend_from_slice(&st.initial.y);
         self.y.extend([0.0; PROXY_STATES]);

@@ -176,9 +176,7 @@ impl Vehicle {
         }
         let (cfg, dt) = self.config()?;
         let mut m = Model::new(cfg);
-        self.y = initial_state(&mut m)
-            .map_err(railfmu_fmu_table::model_error)?
-            .y;
+        self.y = initial_state(&mut m).map_err(Error::model)?.y;
         self.dy = vec![0.0; self.y.len()];
         self.rk = Some(Rk4::new(self.y.len()));
         self.mobility_1_kg = mobility(&m);

@@ -472,34 +472,15 @@ impl<T: 'static> Default for Rows<T> {
 
 /// A core configuration error in the FMUs' variable names: the core names a track-table row
 /// `track.<row>` (the scenario's key), the FMUs `track_<row>`.
-pub fn config_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
-    railfmu_fmi3::Error::invalid("configuration", fmu_names(&e.to_string()))
-}
-
-/// The scenario's keys in a core message, as the FMUs name them.
-fn fmu_names(message: &str) -> String {
-    message
-        .replace("`track.", "`track_")
-        .replace("`pad`", "`pad_law`")
-        .replace("`ballast`", "`ballast_law`")
-}
-
-/// A core model error (e.g. a static state that does not converge) in the FMUs' variable names.
-pub fn model_error(e: impl std::fmt::Display) -> railfmu_fmi3::Error {
-    railfmu_fmi3::Error::model(fmu_names(&e.to_string()))
+pub fn config_error(e: railfmu::InputError) -> railfmu_fmi3::Error {
+    let e = e.map_field(|f| f.replacen("track.", "track_", 1));
+    railfmu_fmi3::Error::invalid("configuration", e.to_string())
 }
 
 /// A flat the core refuses, named by the FMU variables of its slot (`what`, e.g.
-/// "flat_length_1L_m / flat_depth_1L_m"); the core's own field names (SI, as the FMUs') are dropped.
-pub fn flat_error(what: &str, e: impl std::fmt::Display) -> railfmu_fmi3::Error {
-    let mut m = e.to_string();
-    for key in ["length_m", "depth_m", "phase_rad"] {
-        m = m
-            .replace(&format!("`flat.{key}`: "), "")
-            .replace(&format!("`flat.{key}` "), "");
-    }
-    let m = m.replace("give a chord flat no depth", "give a chord flat depth 0");
-    railfmu_fmi3::Error::invalid("flat", format!("{what}: {m}"))
+/// "flat_length_1L_m / flat_depth_1L_m").
+pub fn flat_error(what: &str, e: railfmu::InputError) -> railfmu_fmi3::Error {
+    railfmu_fmi3::Error::invalid("flat", e.map_field(|_| what.into()).to_string())
 }
 
 /// The row of a core table parameter (for accessors).
