@@ -153,8 +153,7 @@ impl Track {
     /// Two wheelsets cannot stand closer than their wheels' radii allow. Checked from the first
     /// doStep on: a master may send every x as 0 during initialisation (fmu-manipulation-toolbox
     /// cuts the loop there) and the real positions before the first step.
-    fn check_axle_spacing(&self) -> Result<()> {
-        let x = self.axle_x()?;
+    fn check_axle_spacing(&self, x: &[f64; 4]) -> Result<()> {
         let active = |a: usize| self.wheels[2 * a].active || self.wheels[2 * a + 1].active;
         let radius = |a: usize| {
             self.wheels[2 * a]
@@ -450,12 +449,12 @@ impl Track {
             // Wheel positions or loads changed after initialisation, before the first step.
             self.ensure_static()?;
         }
-        self.check_axle_spacing()?;
+        let input = self.input()?;
+        self.check_axle_spacing(&input.x_m)?;
         self.started = true;
         let len = self.model.as_ref().expect("built").cfg.track.length_m;
         self.check_on_rail(len, h_s)?;
         let k = railfmu_fmu_table::rail::substeps(h_s, self.dt_s)?;
-        let input = self.input()?;
         let (m, rk) = (
             self.model.as_mut().expect("built"),
             self.rk.as_mut().expect("built"),
