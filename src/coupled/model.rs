@@ -512,18 +512,17 @@ impl Model {
             let pw = [0, 1, 2, 3].map(|w| scale * self.iface.contact_force_n[2 * w + rail]);
             let g = &self.g[rail][..k];
             let (s0, s1, s2, s3) = (&s0[..k], &s1[..k], &s2[..k], &s3[..k]);
-            let load = |m: usize| {
-                pw[0] * s0[m] + pw[1] * s1[m] + pw[2] * s2[m] + pw[3] * s3[m] - scale * g[m]
-            };
             let (q, p) = (&x[q0..q0 + k], &x[p0..p0 + l.rot]);
             let (dv_q, dv_rest) = dv[q0..].split_at_mut(k);
             let dv_p = &mut dv_rest[p0 - q0 - k..][..l.rot];
             for m in 0..l.rot {
                 dv_p[m] = mc.b_pq[m] * q[m] - mc.b_pp[m] * p[m];
-                dv_q[m] = mc.a_qp[m] * p[m] - mc.a_qq[m] * q[m] + load(m);
+                let load = modal_load(&pw, [s0[m], s1[m], s2[m], s3[m]], scale * g[m]);
+                dv_q[m] = mc.a_qp[m] * p[m] - mc.a_qq[m] * q[m] + load;
             }
             for m in l.rot..k {
-                dv_q[m] = load(m) - mc.a_eff[m] * q[m];
+                let load = modal_load(&pw, [s0[m], s1[m], s2[m], s3[m]], scale * g[m]);
+                dv_q[m] = load - mc.a_eff[m] * q[m];
             }
         }
 
@@ -577,6 +576,13 @@ impl Model {
     pub fn wheelset_shape(&self, w: usize) -> &[f64] {
         &self.shape[w]
     }
+}
+
+/// Modal load of one rail mode: the wheel loads `pw` (scaled) through the mode's shapes `s` under the
+/// wheelsets, minus the scaled pad load. A function, not a closure, so it is always inlined.
+#[inline(always)]
+fn modal_load(pw: &[f64; 4], s: [f64; 4], pads: f64) -> f64 {
+    pw[0] * s[0] + pw[1] * s[1] + pw[2] * s[2] + pw[3] * s[3] - pads
 }
 
 #[cfg(test)]

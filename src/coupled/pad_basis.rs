@@ -1,55 +1,71 @@
 //! Mode-shape products of the right-hand side: rail displacement and velocity at the railpads
 //! (`z_i = Σ_k q_k sin(α_k x_i)`) and the modal load of the pad forces (`g_k = Σ_i sin(α_k x_i) F_i`).
-//! They dominate the cost of a step, so two exact identities of the sine modes cut the work:
+//! They dominate the cost of a step, so exact identities of the sine modes cut the work:
 //!
 //! - **Mirror symmetry.** If the pads are placed symmetrically about mid-span (x_i + x_{N−1−i} = L),
 //!   sin(α_k (L − x)) = (−1)^{k+1} sin(α_k x): odd modes see the symmetric part of the field, even modes
 //!   the antisymmetric part, so each product runs over half the pads (half the work).
+//! - **Second mirror.** If the pads of each half are symmetric about its middle too (x_c + x_{N/2−1−c}
+//!   = L/2, as for uniform pads), the even modes split the same way about L/4: sin(α_k (L/2 − x)) =
+//!   (−1)^{k/2+1} sin(α_k x), so modes k ≡ 2 and k ≡ 0 (mod 4) each run over a quarter of the pads.
+//!   The products then cost 3/8 of the dense ones instead of 1/2 (the odd modes do not split again).
 //! - **Aliasing.** If the pads are uniform with a half-spacing offset (x_i = (i + ½) L/N, the thesis
 //!   layout 0.3 + 0.6 i on 60 m), the sampled modes repeat: mode k and 2N − k coincide at the pads and
 //!   k + 2N flips sign. Any number of modes folds onto N distinct columns, so 800 or 1600 modes cost
-//!   little more than 100 at the pads.
+//!   little more than 100 at the pads. The sampled basis is then sin(π m / 2N) for the integer
+//!   m = k (2i + 1), evaluated from m reduced mod 4N: exact to the last bit, and the square blocks of
+//!   the odd modes and of the modes k ≡ 2 (mod 4) come out symmetric, so each is stored once for both
+//!   products.
 //!
-//! Both hold to rounding; without them the products fall back to the dense form. The inner loops are
+//! All hold to rounding; without them the products fall back to the dense form. The inner loops are
 //! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
 
-/// Sampled sine modes at the pads, folded by the identities above, with its work buffers.
+/// Sampled sine modes at the pads, split by the identities above, with its work buffers.
 #[derive(Debug, Clone)]
 pub struct PadBasis {
     pads: usize,
-    mirrored: bool,
+    /// Mirror levels used: 0 (dense), 1 (about mid-span), 2 (the even modes about L/4 and 3L/4 too).
+    levels: usize,
     /// Runs of modes on consecutive basis rows (the fold and unfold run over them).
     runs: Vec<Run>,
     /// Whether `row_of` is the identity (no more modes than rows): gather reads the modes directly.
     identity: bool,
-    /// One block (all rows) or two (odd modes, even modes) when mirrored.
+    /// One block per mode class of the mirror levels: all rows; odd and even modes; or odd modes,
+    /// modes ≡ 2 and modes ≡ 0 (mod 4).
     blocks: Vec<Block>,
     kernels: Kernels,
-    // Work buffers: folded mode vectors (4 × rows), block fields (4 × blocks × cols),
-    // symmetric/antisymmetric pad forces (2 × 2 × distinct columns), block loads (2 × slots).
+    // Work buffers: folded mode vectors (4 × rows); block fields (4 × blocks × padded cols); the even
+    // modes' half-span field at level 2 (4 × N/2); split pad forces (2 × blocks × cols) and the
+    // half-span antisymmetric forces at level 2 (2 × N/2); block loads (2 × slots).
     folded: [Vec<f64>; 4],
-    field: [[Vec<f64>; 2]; 4],
-    sums: [[Vec<f64>; 2]; 2],
+    field: [Vec<Vec<f64>>; 4],
+    half: [Vec<f64>; 4],
+    sums: [Vec<Vec<f64>>; 2],
+    half_anti: [Vec<f64>; 2],
     block_load: [Vec<f64>; 2],
     /// Row-ordered loads (2 × rows).
     row_load: [Vec<f64>; 2],
 }
 
-/// The basis rows of one mode class, stored both ways so both products run as row-axpys.
+/// The basis rows of one mode class: rows `first_row + j · row_step`, over the block's pads; stored
+/// both ways so both products run as row-axpys (once when it is symmetric).
 #[derive(Debug, Clone)]
 struct Block {
-    /// First slot of the block in the coefficient space.
+    first_row: usize,
+    row_step: usize,
+    /// First slot of the block in the load buffer.
     offset: usize,
     rows: usize,
-    /// rows × `cols_pad`, in [`Panels`].
+    cols: usize,
+    /// rows × `padded(cols)`, in [`Panels`].
     mat: Aligned,
-    /// cols × `rows_pad` (the transpose), in [`Panels`].
-    tmat: Aligned,
+    /// cols × `padded(rows)` (the transpose), in [`Panels`]; `None` when it equals `mat`.
+    tmat: Option<Aligned>,
 }
 
-/// Padded length: a multiple of the 4 SIMD lanes.
+/// Padded length: a multiple of a panel (8 lanes), so the 8-lane kernels need no 4-lane remainder.
 fn padded(n: usize) -> usize {
-    n.div_ceil(LANES) * LANES
+    n.div_ceil(PANEL) * PANEL
 }
 
 const LANES: usize = 4;
@@ -68,7 +84,7 @@ impl PadBasis {
     fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, kernels: Kernels) -> Self {
         let n = x.len();
         let tol = 1e-9 * length_m;
-        let mirrored = (0..n).all(|i| (x[i] + x[n - 1 - i] - length_m).abs() < tol);
+        let mirror = |m: usize, span: f64| (0..m).all(|i| (x[i] + x[m - 1 - i] - span).abs() < tol);
         let uniform =
             n > 0 && (0..n).all(|i| (x[i] - (i as f64 + 0.5) * length_m / n as f64).abs() < tol);
         let sine_series = alpha
@@ -86,34 +102,47 @@ impl PadBasis {
             .max()
             .unwrap_or(0)
             .min(alpha.len());
-        let (mirrored, cols) = if mirrored && sine_series {
-            (true, n.div_ceil(2))
-        } else {
-            (false, n)
+        let levels = match (sine_series && mirror(n, length_m), n.is_multiple_of(2)) {
+            (false, _) => 0,
+            (true, true) if mirror(n / 2, 0.5 * length_m) => 2,
+            (true, _) => 1,
         };
-        // Block of basis row r and its index inside the block.
-        let nblocks = if mirrored { 2 } else { 1 };
-        let place = |r: usize| (r % nblocks, r / nblocks);
-        let cols_pad = padded(cols);
+        // Mode classes (first basis row, row step, pads spanned) of each level.
+        let classes: &[(usize, usize, usize)] = match levels {
+            0 => &[(0, 1, n)],
+            1 => &[(0, 2, n.div_ceil(2)), (1, 2, n.div_ceil(2))],
+            _ => &[(0, 2, n / 2), (1, 4, n.div_ceil(4)), (3, 4, n.div_ceil(4))],
+        };
+        let sample = |r: usize, c: usize| {
+            if uniform && sine_series {
+                let m = ((r + 1) * (2 * c + 1)) % (4 * n);
+                (std::f64::consts::PI * m as f64 / (2 * n) as f64).sin()
+            } else {
+                (alpha[r] * x[c]).sin()
+            }
+        };
         let mut blocks: Vec<Block> = Vec::new();
         let mut offset = 0;
-        for b in 0..nblocks {
-            let rows = (0..nrows).filter(|&r| place(r).0 == b).count();
-            let rows_pad = padded(rows);
+        for &(first_row, row_step, cols) in classes {
+            let rows = nrows.saturating_sub(first_row).div_ceil(row_step);
+            let (cols_pad, rows_pad) = (padded(cols), padded(rows));
             let (mut mat, mut tmat) = (vec![0.0; rows * cols_pad], vec![0.0; cols * rows_pad]);
-            for r in (0..nrows).filter(|&r| place(r).0 == b) {
-                let j = place(r).1;
+            for j in 0..rows {
                 for c in 0..cols {
-                    let s = (alpha[r] * x[c]).sin();
+                    let s = sample(first_row + j * row_step, c);
                     mat[j * cols_pad + c] = s;
                     tmat[c * rows_pad + j] = s;
                 }
             }
+            let symmetric = rows == cols && mat == tmat;
             blocks.push(Block {
+                first_row,
+                row_step,
                 offset,
                 rows,
+                cols,
                 mat: Panels::layout(&mat, rows, cols_pad),
-                tmat: Panels::layout(&tmat, cols, rows_pad),
+                tmat: (!symmetric).then(|| Panels::layout(&tmat, cols, rows_pad)),
             });
             offset += rows_pad;
         }
@@ -122,18 +151,21 @@ impl PadBasis {
             .enumerate()
             .all(|(m, &(r, sgn))| r == m && sgn == 1.0);
         let v = |len| vec![0.0; len];
+        let per_block = |len: fn(&Block) -> usize| blocks.iter().map(|b| v(len(b))).collect();
         Self {
             pads: n,
-            mirrored,
+            levels,
             runs: runs(&row_of),
             identity,
-            blocks,
             kernels,
             folded: std::array::from_fn(|_| v(nrows)),
-            field: std::array::from_fn(|_| [v(cols_pad), v(cols_pad)]),
-            sums: std::array::from_fn(|_| [v(cols), v(cols)]),
+            field: std::array::from_fn(|_| per_block(|b| padded(b.cols))),
+            half: std::array::from_fn(|_| v(n / 2)),
+            sums: std::array::from_fn(|_| per_block(|b| b.cols)),
+            half_anti: [v(n / 2), v(n / 2)],
             block_load: [v(offset), v(offset)],
             row_load: [v(nrows), v(nrows)],
+            blocks,
         }
     }
 
@@ -172,38 +204,34 @@ impl PadBasis {
                 }
             }
         }
-        // Basis row r sits in block r mod B at index r div B: the coefficients are read with stride B.
-        let step = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
             let src: [&[f64]; V] = if self.identity {
                 x
             } else {
                 std::array::from_fn(|c| &self.folded[c][..])
             };
-            let coef = src.map(|s| &s[b..]);
+            let coef = src.map(|s| &s[blk.first_row..]);
             let mut fields = self.field.iter_mut();
             let out: [&mut [f64]; V] =
                 std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
-            axpy_multi::<V>(self.kernels, blk.mat.as_slice(), blk.rows, coef, step, out);
+            axpy_multi::<V>(
+                self.kernels,
+                blk.mat.as_slice(),
+                blk.rows,
+                coef,
+                blk.row_step,
+                out,
+            );
         }
         let n = self.pads;
-        for (o, [odd, even]) in out.into_iter().zip(&self.field) {
-            if !self.mirrored {
-                o[..n].copy_from_slice(&odd[..n]);
-                continue;
-            }
-            // Block 0 holds the odd (mirror-symmetric) modes, block 1 the even ones.
-            // Indexed over slices of one length h, so the loop vectorises (no bounds checks).
-            let h = n / 2;
-            let (lo, hi) = o[..n].split_at_mut(h);
-            let (mid, hi) = hi.split_at_mut(n % 2);
-            let (lo, hi, a, b) = (&mut lo[..h], &mut hi[..h], &odd[..h], &even[..h]);
-            for i in 0..h {
-                lo[i] = a[i] + b[i];
-                hi[h - 1 - i] = a[i] - b[i];
-            }
-            if let Some(m) = mid.first_mut() {
-                *m = odd[h];
+        for ((o, field), half) in out.into_iter().zip(&self.field).zip(&mut self.half) {
+            match self.levels {
+                0 => o[..n].copy_from_slice(&field[0][..n]),
+                1 => mirror_join(&field[0], &field[1], &mut o[..n]),
+                _ => {
+                    mirror_join(&field[1], &field[2], half);
+                    mirror_join(&field[0], half, &mut o[..n]);
+                }
             }
         }
     }
@@ -212,23 +240,15 @@ impl PadBasis {
     #[inline(always)]
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
         let n = self.pads;
-        for c in 0..2 {
-            let [sym, anti] = &mut self.sums[c];
-            if self.mirrored {
-                let h = n / 2;
-                let (lo, hi) = f[c][..n].split_at(h);
-                let (mid, hi) = hi.split_at(n % 2);
-                let (s, d, a, b) = (&mut sym[..h], &mut anti[..h], &lo[..h], &hi[..h]);
-                for i in 0..h {
-                    s[i] = a[i] + b[h - 1 - i];
-                    d[i] = a[i] - b[h - 1 - i];
+        for ((f, sums), anti) in f.into_iter().zip(&mut self.sums).zip(&mut self.half_anti) {
+            match (self.levels, &mut sums[..]) {
+                (0, [all]) => all.copy_from_slice(&f[..n]),
+                (1, [sym, anti]) => mirror_split(&f[..n], sym, anti),
+                (_, [sym, sym2, anti2]) => {
+                    mirror_split(&f[..n], sym, anti);
+                    mirror_split(anti, sym2, anti2);
                 }
-                if let Some(&m) = mid.first() {
-                    sym[h] = m;
-                    anti[h] = 0.0;
-                }
-            } else {
-                sym.copy_from_slice(&f[c][..n]);
+                _ => unreachable!("one sum per block"),
             }
         }
         for (b, blk) in self.blocks.iter().enumerate() {
@@ -237,8 +257,8 @@ impl PadBasis {
             let range = blk.offset..blk.offset + padded(blk.rows);
             axpy_multi::<2>(
                 self.kernels,
-                blk.tmat.as_slice(),
-                s0[b].len(),
+                blk.tmat.as_ref().unwrap_or(&blk.mat).as_slice(),
+                blk.cols,
                 [&s0[b], &s1[b]],
                 1,
                 [&mut l0[range.clone()], &mut l1[range]],
@@ -249,20 +269,12 @@ impl PadBasis {
             .zip(&self.block_load)
             .zip(&mut self.row_load)
         {
-            // Basis row r is row r div B of block r mod B: interleave the blocks' loads.
-            if let [b0, b1] = &self.blocks[..] {
-                let (l0, l1) = (&load[b0.offset..][..b0.rows], &load[b1.offset..][..b1.rows]);
-                for ((pair, &a), &b) in rows.chunks_exact_mut(2).zip(l0).zip(l1) {
-                    pair[0] = a;
-                    pair[1] = b;
-                }
-                if b0.rows > b1.rows {
-                    rows[2 * b1.rows] = l0[b1.rows];
-                }
-            } else {
-                let b0 = &self.blocks[0];
-                rows.copy_from_slice(&load[b0.offset..][..b0.rows]);
+            // The rows are the modes when `identity`.
+            if self.identity {
+                interleave(&self.blocks, load, o);
+                continue;
             }
+            interleave(&self.blocks, load, rows);
             o.fill(0.0); // modes that vanish at every pad
             for run in &self.runs {
                 let dst = &mut o[run.first_mode..run.first_mode + run.len];
@@ -279,6 +291,60 @@ impl PadBasis {
                     }
                 }
             }
+        }
+    }
+}
+
+/// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block.
+#[inline(always)]
+fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
+    for blk in blocks {
+        let src = &load[blk.offset..][..blk.rows];
+        for (r, &l) in rows[blk.first_row..]
+            .iter_mut()
+            .step_by(blk.row_step)
+            .zip(src)
+        {
+            *r = l;
+        }
+    }
+}
+
+/// The field over `out.len()` mirrored pads from its symmetric and antisymmetric parts over the
+/// first half: `out[i] = sym[i] + anti[i]`, `out[n−1−i] = sym[i] − anti[i]` (the middle pad of an odd
+/// count sees the symmetric part only). Indexed over slices of one length h, so the loop vectorises.
+#[inline(always)]
+fn mirror_join(sym: &[f64], anti: &[f64], out: &mut [f64]) {
+    let h = out.len() / 2;
+    let mid = out.len() % 2 == 1;
+    let (lo, hi) = out.split_at_mut(h);
+    let (m, hi) = hi.split_at_mut(usize::from(mid));
+    let (lo, hi, a, b) = (&mut lo[..h], &mut hi[..h], &sym[..h], &anti[..h]);
+    for i in 0..h {
+        lo[i] = a[i] + b[i];
+        hi[h - 1 - i] = a[i] - b[i];
+    }
+    if let Some(m) = m.first_mut() {
+        *m = sym[h];
+    }
+}
+
+/// The inverse of [`mirror_join`]: `sym[i] = f[i] + f[n−1−i]`, `anti[i] = f[i] − f[n−1−i]` over the
+/// first half (the middle of an odd count goes to `sym` only).
+#[inline(always)]
+fn mirror_split(f: &[f64], sym: &mut [f64], anti: &mut [f64]) {
+    let h = f.len() / 2;
+    let (lo, hi) = f.split_at(h);
+    let (m, hi) = hi.split_at(f.len() % 2);
+    let (s, d, a, b) = (&mut sym[..h], &mut anti[..h], &lo[..h], &hi[..h]);
+    for i in 0..h {
+        s[i] = a[i] + b[h - 1 - i];
+        d[i] = a[i] - b[h - 1 - i];
+    }
+    if let Some(&m) = m.first() {
+        sym[h] = m;
+        if let Some(d) = anti.get_mut(h) {
+            *d = 0.0;
         }
     }
 }
@@ -622,6 +688,10 @@ mod tests {
         let layouts: Vec<Vec<f64>> = vec![
             (0..10).map(|i| (i as f64 + 0.5) * l / 10.0).collect(),
             (0..9).map(|i| (i as f64 + 0.5) * l / 9.0).collect(),
+            (0..12).map(|i| (i as f64 + 0.5) * l / 12.0).collect(),
+            (0..20).map(|i| (i as f64 + 0.5) * l / 20.0).collect(),
+            // Mirrored twice, not uniform.
+            vec![0.2, 1.3, 1.7, 2.8, 3.2, 4.3, 4.7, 5.8],
             vec![0.4, 1.0, 2.5, 3.5, 5.0, 5.6],
             vec![0.3, 1.1, 2.0, 4.4, 5.9],
         ];
@@ -696,8 +766,16 @@ mod tests {
         let x: Vec<f64> = (0..100).map(|i| 0.3 + 0.6 * i as f64).collect();
         let b = PadBasis::new(&alpha, &x, 60.0);
         assert_eq!(b.basis_rows(), 100);
-        assert!(b.mirrored);
-        assert_eq!(b.sums[0][0].len(), 50, "distinct pad columns");
-        assert_eq!(b.blocks.len(), 2);
+        assert_eq!(b.levels, 2);
+        let shape: Vec<_> = b
+            .blocks
+            .iter()
+            .map(|b| (b.rows, b.cols, b.tmat.is_none()))
+            .collect();
+        assert_eq!(
+            shape,
+            [(50, 50, true), (25, 25, true), (25, 25, false)],
+            "odd modes and modes ≡ 2 (mod 4) symmetric, stored once"
+        );
     }
 }
