@@ -52,17 +52,21 @@ impl Measurement for CpuTime {
     }
 }
 
-fn config(settings: Settings) -> (ModelConfig, f64) {
+/// The case's model, its time step and its duration (s).
+fn config(settings: Settings) -> (ModelConfig, f64, f64) {
     let mut sc = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
     sc.settings = settings;
     let (cfg, opts) = sc.build().expect("valid settings");
-    (cfg, opts.dt_s)
+    (cfg, opts.dt_s, opts.duration_s)
 }
 
+/// One step of the case as it runs: the bench restarts from the static state at the end of the case's
+/// duration, so every step timed is one of the simulated case (not of wheels run off the track).
 fn step_bench(c: &mut Criterion<CpuTime>, name: &str, settings: Settings) {
-    let (cfg, dt) = config(settings);
+    let (cfg, dt, duration_s) = config(settings);
     let mut model = Model::new(cfg);
-    let mut y = initial_state(&mut model).expect("static equilibrium").y;
+    let y0 = initial_state(&mut model).expect("static equilibrium").y;
+    let mut y = y0.clone();
     let mut rk = Rk4::new(y.len());
     let mut t = 0.0;
     println!(
@@ -71,6 +75,10 @@ fn step_bench(c: &mut Criterion<CpuTime>, name: &str, settings: Settings) {
     );
     c.bench_function(name, |b| {
         b.iter(|| {
+            if t >= duration_s {
+                y.copy_from_slice(&y0);
+                t = 0.0;
+            }
             rk.step(&mut model, t, &mut y, dt, |_, _, _| {});
             t += dt;
         })
@@ -78,7 +86,7 @@ fn step_bench(c: &mut Criterion<CpuTime>, name: &str, settings: Settings) {
 }
 
 fn fixed_bench(c: &mut Criterion<CpuTime>, name: &str, settings: Settings) {
-    let (cfg, _) = config(settings);
+    let (cfg, ..) = config(settings);
     c.bench_function(name, |b| {
         b.iter(|| {
             let mut model = Model::new(cfg.clone());

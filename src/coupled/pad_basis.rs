@@ -300,12 +300,8 @@ impl PadBasis {
 fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
     for blk in blocks {
         let src = &load[blk.offset..][..blk.rows];
-        for (r, &l) in rows[blk.first_row..]
-            .iter_mut()
-            .step_by(blk.row_step)
-            .zip(src)
-        {
-            *r = l;
+        for (r, &l) in rows[blk.first_row..].chunks_mut(blk.row_step).zip(src) {
+            r[0] = l;
         }
     }
 }
