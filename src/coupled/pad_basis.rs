@@ -210,7 +210,8 @@ impl PadBasis {
             } else {
                 std::array::from_fn(|c| &self.folded[c][..])
             };
-            let coef = src.map(|s| &s[blk.first_row..]);
+            // A block beyond the last mode has no rows (its field stays zero).
+            let coef = src.map(|s| &s[blk.first_row.min(s.len())..]);
             let mut fields = self.field.iter_mut();
             let out: [&mut [f64]; V] =
                 std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
@@ -298,7 +299,7 @@ impl PadBasis {
 /// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block.
 #[inline(always)]
 fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
-    for blk in blocks {
+    for blk in blocks.iter().filter(|b| b.rows > 0) {
         let src = &load[blk.offset..][..blk.rows];
         for (r, &l) in rows[blk.first_row..].chunks_mut(blk.row_step).zip(src) {
             r[0] = l;
@@ -692,7 +693,7 @@ mod tests {
             vec![0.3, 1.1, 2.0, 4.4, 5.9],
         ];
         for x in &layouts {
-            for modes in [7, 10, 23, 41] {
+            for modes in [1, 2, 3, 7, 10, 23, 41] {
                 let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / l).collect();
                 let q: Vec<Vec<f64>> = (0..4)
                     .map(|c| {
