@@ -535,7 +535,7 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
-/// Column blocks of `L`-lane vectors (L = 4 or 8), then a 4-lane remainder.
+/// Column blocks of `L`-lane vectors (L = 4 or 8; the row length is a multiple of 8, [`padded`]).
 #[inline(always)]
 fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     mat: &[f64],
@@ -545,7 +545,7 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     mut out: [&mut [f64]; V],
 ) {
     let stride = out[0].len();
-    debug_assert!(stride.is_multiple_of(LANES) && out.iter().all(|o| o.len() == stride));
+    debug_assert!(stride.is_multiple_of(PANEL) && out.iter().all(|o| o.len() == stride));
     let panels = Panels { rows, stride };
     // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
     let mut c0 = 0;
@@ -559,23 +559,18 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
         axpy_block::<V, 2, L, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += 2 * L;
     }
-    while c0 + L <= stride {
+    while c0 < stride {
         axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out);
         c0 += L;
     }
-    while c0 < stride {
-        axpy_block::<V, 1, LANES, FMA>(mat, panels, c0, coef, step, &mut out);
-        c0 += LANES;
-    }
 }
 
-/// Matrix storage in column panels of `PANEL` columns (the last one 4 wide when the row length is not a
-/// multiple of 8), each panel row-major and contiguous: the kernels walk every panel front to back,
-/// so the rows they load are consecutive in memory.
+/// Matrix storage in column panels of `PANEL` columns, each panel row-major and contiguous: the kernels
+/// walk every panel front to back, so the rows they load are consecutive in memory.
 #[derive(Debug, Clone, Copy)]
 struct Panels {
     rows: usize,
-    /// Row length (a multiple of 4).
+    /// Row length (a multiple of `PANEL`).
     stride: usize,
 }
 
@@ -585,7 +580,7 @@ impl Panels {
     /// Start and width of the panel holding column `c`.
     fn panel(&self, c: usize) -> (usize, usize) {
         let first = c - c % PANEL;
-        (first * self.rows, PANEL.min(self.stride - first))
+        (first * self.rows, PANEL)
     }
 
     /// A rows × stride row-major matrix rearranged into panels.
@@ -608,7 +603,7 @@ impl Panels {
 #[repr(C, align(64))]
 struct Line([f64; PANEL]);
 
-/// f64 storage starting on a cache line, so the panel rows (64 or 32 bytes) never straddle two lines.
+/// f64 storage starting on a cache line, so the panel rows (64 bytes) never straddle two lines.
 #[derive(Debug, Clone)]
 struct Aligned(Vec<Line>);
 
