@@ -547,12 +547,17 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     let stride = out[0].len();
     debug_assert!(stride.is_multiple_of(PANEL) && out.iter().all(|o| o.len() == stride));
     let panels = Panels { rows, stride };
-    // 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors.
+    // Up to 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors; a block
+    // of 3 × 2 takes the rest of a 7-vector row in one pass (each pass waits on the FMA latency per row).
     let mut c0 = 0;
     if V <= 2 {
         while c0 + 4 * L <= stride {
             axpy_block::<V, 4, L, FMA>(mat, panels, c0, coef, step, &mut out);
             c0 += 4 * L;
+        }
+        if c0 + 3 * L <= stride {
+            axpy_block::<V, 3, L, FMA>(mat, panels, c0, coef, step, &mut out);
+            c0 += 3 * L;
         }
     }
     while c0 + 2 * L <= stride {
