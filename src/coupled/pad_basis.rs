@@ -13,9 +13,9 @@
 //!   layout 0.3 + 0.6 i on 60 m), the sampled modes repeat: mode k and 2N − k coincide at the pads and
 //!   k + 2N flips sign. Any number of modes folds onto N distinct columns, so 800 or 1600 modes cost
 //!   little more than 100 at the pads. The sampled basis is then sin(π m / 2N) for the integer
-//!   m = k (2i + 1), evaluated from m reduced mod 4N: exact to the last bit, and the square blocks of
-//!   the odd modes and of the modes k ≡ 2 (mod 4) come out symmetric, so each is stored once for both
-//!   products.
+//!   m = k (2i + 1), evaluated from m reduced mod 4N: the argument stays below 2π, so every entry is
+//!   within about an ulp (α_k x_i loses digits as k grows), and the square blocks of the odd modes and
+//!   of the modes k ≡ 2 (mod 4) come out exactly symmetric, so each is stored once for both products.
 //!
 //! All hold to rounding; without them the products fall back to the dense form. The inner loops are
 //! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
