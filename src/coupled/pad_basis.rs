@@ -241,13 +241,13 @@ impl PadBasis {
     #[inline(always)]
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
         let n = self.pads;
-        for ((f, sums), anti) in f.into_iter().zip(&mut self.sums).zip(&mut self.half_anti) {
+        for ((f, sums), half_anti) in f.into_iter().zip(&mut self.sums).zip(&mut self.half_anti) {
             match (self.levels, &mut sums[..]) {
                 (0, [all]) => all.copy_from_slice(&f[..n]),
                 (1, [sym, anti]) => mirror_split(&f[..n], sym, anti),
                 (_, [sym, sym2, anti2]) => {
-                    mirror_split(&f[..n], sym, anti);
-                    mirror_split(anti, sym2, anti2);
+                    mirror_split(&f[..n], sym, half_anti);
+                    mirror_split(half_anti, sym2, anti2);
                 }
                 _ => unreachable!("one sum per block"),
             }
