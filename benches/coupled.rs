@@ -9,7 +9,7 @@ use railfmu::coupled::simulate::highest_omega;
 use railfmu::coupled::statics::initial_state;
 use railfmu::input::reference;
 use railfmu::input::scenario::Settings;
-use railfmu::numerics::integrate::Rk4;
+use railfmu::numerics::integrate::Rk4Nystrom;
 use railfmu::track::Law;
 use std::time::{Duration, Instant};
 
@@ -67,7 +67,7 @@ fn step_bench(c: &mut Criterion<CpuTime>, name: &str, settings: Settings) {
     let mut model = Model::new(cfg);
     let y0 = initial_state(&mut model).expect("static equilibrium").y;
     let mut y = y0.clone();
-    let mut rk = Rk4::new(y.len());
+    let mut rk = Rk4Nystrom::new(model.layout.npos());
     let mut t = 0.0;
     println!(
         "{name}: dt = {dt:e} s, {:.0} steps per simulated second",

@@ -351,41 +351,98 @@ impl Model {
     }
 
     fn rhs_dispatch(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+        let np = self.layout.npos();
+        let (x, v) = y.split_at(np);
+        let (dx, dv) = dy.split_at_mut(np);
+        self.eval_dispatch(t_s, x, v, Some(dx), dv, stage)
+    }
+
+    /// The accelerations v̇ only (ẋ = v is the integrator's), for RK4 in Nyström form
+    /// ([`crate::numerics::integrate::Rk4Nystrom`]). The coupled drive only: a partitioned unit
+    /// freezes a block (ẋ = 0 ≠ v there), which only the first-order form [`Model::rhs`] expresses.
+    pub fn accelerations_stage(
+        &mut self,
+        t_s: f64,
+        x: &[f64],
+        v: &[f64],
+        dv: &mut [f64],
+        stage: Stage,
+    ) {
+        debug_assert!(self.drive == Drive::Coupled);
+        self.eval_dispatch(t_s, x, v, None, dv, Some(stage))
+    }
+
+    fn eval_dispatch(
+        &mut self,
+        t_s: f64,
+        x: &[f64],
+        v: &[f64],
+        dx: Option<&mut [f64]>,
+        dv: &mut [f64],
+        stage: Option<Stage>,
+    ) {
         // SAFETY: the basis detected the features at construction.
         #[cfg(target_arch = "x86_64")]
         match self.basis.kernels() {
-            Kernels::Avx512 => return unsafe { self.rhs_avx512(t_s, y, dy, stage) },
-            Kernels::Fma => return unsafe { self.rhs_fma(t_s, y, dy, stage) },
+            Kernels::Avx512 => return unsafe { self.eval_avx512(t_s, x, v, dx, dv, stage) },
+            Kernels::Fma => return unsafe { self.eval_fma(t_s, x, v, dx, dv, stage) },
             Kernels::Portable => {}
         }
-        self.rhs_inline(t_s, y, dy, stage)
+        self.eval_inline(t_s, x, v, dx, dv, stage)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn rhs_fma(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
-        self.rhs_inline(t_s, y, dy, stage)
+    unsafe fn eval_fma(
+        &mut self,
+        t_s: f64,
+        x: &[f64],
+        v: &[f64],
+        dx: Option<&mut [f64]>,
+        dv: &mut [f64],
+        stage: Option<Stage>,
+    ) {
+        self.eval_inline(t_s, x, v, dx, dv, stage)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx2,fma")]
-    unsafe fn rhs_avx512(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
-        self.rhs_inline(t_s, y, dy, stage)
+    unsafe fn eval_avx512(
+        &mut self,
+        t_s: f64,
+        x: &[f64],
+        v: &[f64],
+        dx: Option<&mut [f64]>,
+        dv: &mut [f64],
+        stage: Option<Stage>,
+    ) {
+        self.eval_inline(t_s, x, v, dx, dv, stage)
     }
 
+    /// The right-hand side on positions `x` and velocities `v`: ẋ = v into `dx` where given (the
+    /// Nyström integrator forms it itself), v̇ into `dv`.
     #[inline(always)]
-    fn rhs_inline(&mut self, t_s: f64, y: &[f64], dy: &mut [f64], stage: Option<Stage>) {
+    fn eval_inline(
+        &mut self,
+        t_s: f64,
+        x: &[f64],
+        v: &[f64],
+        mut dx: Option<&mut [f64]>,
+        dv: &mut [f64],
+        stage: Option<Stage>,
+    ) {
         let l = self.layout;
-        let np = l.npos();
-        let (x, v) = y.split_at(np);
-        let (dx, dv) = dy.split_at_mut(np);
-        dx.copy_from_slice(v);
+        if let Some(dx) = dx.as_deref_mut() {
+            dx.copy_from_slice(v);
+        }
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
         if let Drive::Forces(p) = self.drive {
             self.z_first_valid = false; // the track is frozen: ẋ ≠ v there
             self.iface.contact_force_n = p;
-            dx[NDOF..].fill(0.0); // the track block stays frozen
+            if let Some(dx) = dx {
+                dx[NDOF..].fill(0.0); // the track block stays frozen
+            }
             dv[NDOF..].fill(0.0);
             self.vehicle_accelerations(x, v, dv);
             return;
@@ -527,7 +584,9 @@ impl Model {
         }
 
         if matches!(self.drive, Drive::Wheels { .. }) {
-            dx[..NDOF].fill(0.0); // the vehicle block stays frozen
+            if let Some(dx) = dx {
+                dx[..NDOF].fill(0.0); // the vehicle block stays frozen
+            }
             dv[..NDOF].fill(0.0);
             return;
         }

@@ -4,7 +4,7 @@ use crate::coupled::model::Model;
 use crate::coupled::statics::initial_state;
 use crate::error::{Error, Result};
 use crate::input::units::STANDARD_GRAVITY_M_S2;
-use crate::numerics::integrate::{Rk4, RK4_IMAG_LIMIT};
+use crate::numerics::integrate::{Rk4Nystrom, RK4_IMAG_LIMIT};
 use crate::vehicle::{dof, NDOF, NWHEELS, WHEEL_NAMES};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -245,13 +245,13 @@ pub fn run_recording(
     let mut obs_shape = vec![0.0; k];
     model.fill_shape(opts.observe_x_m, &mut obs_shape);
     let mut y = init.y.clone();
-    let mut rk = Rk4::new(y.len());
-    let record = |m: &Model, t: f64, y: &[f64], dy: &[f64], row: &mut [f64]| {
+    let mut rk = Rk4Nystrom::new(np);
+    // `a`: the accelerations (the second half of ẏ).
+    let record = |m: &Model, t: f64, y: &[f64], a: &[f64], row: &mut [f64]| {
         let mut c = row.iter_mut();
         let mut push = |v: f64| *c.next().expect("channel count") = v;
         push(t);
         let (x, v) = y.split_at(np);
-        let a = &dy[np..];
         for p in m.iface.contact_force_n {
             push(p);
         }
@@ -295,9 +295,9 @@ pub fn run_recording(
     for n in 0..steps {
         let t = n as f64 * opts.dt_s;
         let rec = n % every == 0;
-        rk.step(model, t, &mut y, opts.dt_s, |m, ys, dy| {
+        rk.step(model, t, &mut y, opts.dt_s, |m, ys, a| {
             if rec {
-                record(m, t, ys, dy, &mut row);
+                record(m, t, ys, a, &mut row);
             }
         });
         if rec {
@@ -313,7 +313,7 @@ pub fn run_recording(
     let t_end = steps as f64 * opts.dt_s;
     let mut dy = vec![0.0; y.len()];
     model.rhs(t_end, &y, &mut dy);
-    record(model, t_end, &y, &dy, &mut row);
+    record(model, t_end, &y, &dy[np..], &mut row);
     acc.observe(&row);
     recorder.row(&row)?;
     Ok(acc.finish(model, &init, omega, steps, wall.elapsed().as_secs_f64()))

@@ -3,7 +3,8 @@
 //! Why RK4: the model is non-smooth only at contact loss (a C¹ kink of δ^{3/2}), its stiffest linear
 //! modes are oscillatory (eigenvalues near the imaginary axis, where RK4 is stable up to ω·dt = 2√2),
 //! fourth order keeps the 1–3 kHz impact content accurate at the thesis step, and a fixed step gives
-//! exact, reproducible step counts for the FMUs and the regression tests.
+//! exact, reproducible step counts for the FMUs and the regression tests. The monolithic model runs it in
+//! Nyström form ([`Rk4Nystrom`]: the same method, without forming ẋ = v).
 
 /// Limit of ω·dt for RK4 on the imaginary axis.
 pub const RK4_IMAG_LIMIT: f64 = 2.828_427_124_746_19;
@@ -81,6 +82,161 @@ impl Rk4 {
         stage(avx2, tmp, y, k3, dt);
         sys.rhs_stage(t + dt, tmp, k4, Stage::Next { h: dt });
         update(avx2, y, [k1, k2, k3, k4], dt / 6.0);
+    }
+}
+
+/// A second-order system ẍ = a(t, x, ẋ) with the state y = [x, v], v = ẋ.
+pub trait SecondOrder {
+    /// The accelerations at (t, x, v) into `a`; `stage` as in [`System::rhs_stage`], the previous
+    /// call's k for the positions being its velocities.
+    fn accelerations(&mut self, t: f64, x: &[f64], v: &[f64], a: &mut [f64], stage: Stage);
+}
+
+impl SecondOrder for crate::coupled::model::Model {
+    fn accelerations(&mut self, t: f64, x: &[f64], v: &[f64], a: &mut [f64], stage: Stage) {
+        self.accelerations_stage(t, x, v, a, stage)
+    }
+}
+
+/// Classical RK4 in Nyström form for a [`SecondOrder`] system: the stage inputs are
+/// x + c·h·v_prev and v + c·h·a_prev, and the step
+///
+/// ```text
+/// x ← x + h v + h²/6 (a₁ + a₂ + a₃),   v ← v + h/6 (a₁ + 2a₂ + 2a₃ + a₄),
+/// ```
+///
+/// equal to [`Rk4`] on y = [x, v] in exact arithmetic (its x-update h/6 Σ wᵢvᵢ, with vᵢ the stage
+/// velocities, expands to the same sum). It never forms ẋ = v: no copies, a third less stage arithmetic.
+#[derive(Debug, Clone)]
+pub struct Rk4Nystrom {
+    a: [Vec<f64>; 4],
+    tmp: Vec<f64>,
+    avx2: bool,
+}
+
+impl Rk4Nystrom {
+    /// Buffers for `n` positions (a state of 2n).
+    pub fn new(n: usize) -> Self {
+        Self {
+            a: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; 2 * n],
+            avx2: Rk4::new(0).avx2,
+        }
+    }
+
+    /// Advances y = [x, v] from `t` by `dt`. `first_stage` sees the system, y and the accelerations
+    /// at t right after the first evaluation.
+    pub fn step<S: SecondOrder>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64],
+        dt: f64,
+        first_stage: impl FnOnce(&S, &[f64], &[f64]),
+    ) {
+        let n = self.a[0].len();
+        let [a1, a2, a3, a4] = &mut self.a;
+        let avx2 = self.avx2;
+        let (hh, h) = (0.5 * dt, dt);
+        {
+            let (x, v) = y.split_at(n);
+            sys.accelerations(t, x, v, a1, Stage::First);
+        }
+        first_stage(sys, y, a1);
+        let (tx, tv) = self.tmp.split_at_mut(n);
+        nystrom_stage(avx2, tx, tv, y, a1, hh, false);
+        sys.accelerations(t + hh, tx, tv, a2, Stage::Next { h: hh });
+        nystrom_stage(avx2, tx, tv, y, a2, hh, true);
+        sys.accelerations(t + hh, tx, tv, a3, Stage::Next { h: hh });
+        nystrom_stage(avx2, tx, tv, y, a3, h, true);
+        sys.accelerations(t + h, tx, tv, a4, Stage::Next { h });
+        nystrom_update(avx2, y, [a1, a2, a3, a4], h);
+    }
+}
+
+/// Stage input `tx = x + c·vp`, `tv = v + c·a`, vp the previous stage's velocity input (`tv` itself
+/// with `from_tmp`, else y's v).
+fn nystrom_stage(
+    avx2: bool,
+    tx: &mut [f64],
+    tv: &mut [f64],
+    y: &[f64],
+    a: &[f64],
+    c: f64,
+    from_tmp: bool,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: AVX2 was detected in `Rk4::new`.
+        return unsafe { nystrom_stage_avx2(tx, tv, y, a, c, from_tmp) };
+    }
+    let _ = avx2;
+    nystrom_stage_inline(tx, tv, y, a, c, from_tmp)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn nystrom_stage_avx2(
+    tx: &mut [f64],
+    tv: &mut [f64],
+    y: &[f64],
+    a: &[f64],
+    c: f64,
+    from_tmp: bool,
+) {
+    nystrom_stage_inline(tx, tv, y, a, c, from_tmp)
+}
+
+#[inline(always)]
+fn nystrom_stage_inline(
+    tx: &mut [f64],
+    tv: &mut [f64],
+    y: &[f64],
+    a: &[f64],
+    c: f64,
+    from_tmp: bool,
+) {
+    let (x, v) = y.split_at(tx.len());
+    if from_tmp {
+        for ((tx, x), vp) in tx.iter_mut().zip(x).zip(&*tv) {
+            *tx = x + c * vp;
+        }
+    } else {
+        for ((tx, x), v) in tx.iter_mut().zip(x).zip(v) {
+            *tx = x + c * v;
+        }
+    }
+    for ((tv, v), a) in tv.iter_mut().zip(v).zip(a) {
+        *tv = v + c * a;
+    }
+}
+
+/// The Nyström step's update of y = [x, v].
+fn nystrom_update(avx2: bool, y: &mut [f64], a: [&[f64]; 4], h: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: AVX2 was detected in `Rk4::new`.
+        return unsafe { nystrom_update_avx2(y, a, h) };
+    }
+    let _ = avx2;
+    nystrom_update_inline(y, a, h)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn nystrom_update_avx2(y: &mut [f64], a: [&[f64]; 4], h: f64) {
+    nystrom_update_inline(y, a, h)
+}
+
+#[inline(always)]
+fn nystrom_update_inline(y: &mut [f64], [a1, a2, a3, a4]: [&[f64]; 4], h: f64) {
+    let (x, v) = y.split_at_mut(a1.len());
+    let (h2_6, h6) = (h * h / 6.0, h / 6.0);
+    for ((((x, v), a1), a2), a3) in x.iter_mut().zip(&*v).zip(a1).zip(a2).zip(a3) {
+        *x += h * v + h2_6 * (a1 + a2 + a3);
+    }
+    for ((((v, a1), a2), a3), a4) in v.iter_mut().zip(a1).zip(a2).zip(a3).zip(a4) {
+        *v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
     }
 }
 
@@ -163,6 +319,41 @@ mod tests {
             );
         }
         (y[0] - yr[0]).abs()
+    }
+
+    /// A damped Duffing oscillator with forcing, in both forms.
+    struct Duffing;
+    impl System for Duffing {
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            let mut a = [0.0];
+            self.accelerations(t, &y[..1], &y[1..], &mut a, Stage::First);
+            dy[1] = a[0];
+        }
+    }
+    impl SecondOrder for Duffing {
+        fn accelerations(&mut self, t: f64, x: &[f64], v: &[f64], a: &mut [f64], _: Stage) {
+            a[0] = -x[0] - 0.5 * x[0].powi(3) - 0.1 * v[0] + (2.0 * t).sin();
+        }
+    }
+
+    #[test]
+    fn nystrom_form_equals_classical_rk4_to_rounding() {
+        let dt = 0.01;
+        let (mut rk, mut rkn) = (Rk4::new(2), Rk4Nystrom::new(1));
+        let (mut y, mut yn) = ([1.0, 0.0], [1.0, 0.0]);
+        let mut seen = 0.0;
+        for n in 0..2000 {
+            let t = n as f64 * dt;
+            rk.step(&mut Duffing, t, &mut y, dt, |_, _, _| {});
+            rkn.step(&mut Duffing, t, &mut yn, dt, |_, _, a| seen = a[0]);
+        }
+        assert!(seen != 0.0, "first_stage sees the accelerations");
+        for i in 0..2 {
+            assert!((y[i] - yn[i]).abs() < 1e-12, "{y:?} vs {yn:?}");
+        }
+        // The states compared have moved (not two untouched starts).
+        assert!((y[0] - 1.0).abs() > 0.1);
     }
 
     #[test]
