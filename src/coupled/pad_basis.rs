@@ -296,30 +296,76 @@ impl PadBasis {
     }
 }
 
-/// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block.
+/// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block. The
+/// level-2 classes (rows 4j and 4j + 2 from the odd modes, 4j + 1 and 4j + 3 from the others) are
+/// written four rows at a time, the rows past the last whole four by class.
 #[inline(always)]
 fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
+    let mut done = 0;
+    if let [odd, two, four] = blocks {
+        if [
+            (odd.first_row, odd.row_step),
+            (two.first_row, two.row_step),
+            (four.first_row, four.row_step),
+        ] == [(0, 2), (1, 4), (3, 4)]
+        {
+            let whole = (odd.rows / 2)
+                .min(two.rows)
+                .min(four.rows)
+                .min(rows.len() / 4);
+            let (o, t, f) = (
+                &load[odd.offset..][..2 * whole],
+                &load[two.offset..][..whole],
+                &load[four.offset..][..whole],
+            );
+            for (j, r) in rows[..4 * whole].chunks_exact_mut(4).enumerate() {
+                r.copy_from_slice(&[o[2 * j], t[j], o[2 * j + 1], f[j]]);
+            }
+            done = 4 * whole;
+        }
+    }
     for blk in blocks.iter().filter(|b| b.rows > 0) {
+        // First row of the block at or past `done`.
+        let j0 = done.saturating_sub(blk.first_row).div_ceil(blk.row_step);
         let src = &load[blk.offset..][..blk.rows];
-        for (r, &l) in rows[blk.first_row..].chunks_mut(blk.row_step).zip(src) {
-            r[0] = l;
+        for (j, &l) in src.iter().enumerate().skip(j0) {
+            rows[blk.first_row + j * blk.row_step] = l;
         }
     }
 }
 
+/// SIMD width of the mirror loops: each runs over whole chunks, the last one overlapping the one
+/// before (it recomputes the same values), so no element is left to a scalar remainder.
+const CHUNK: usize = 8;
+
+/// Chunk starts 0, 8, … with the last at `h − CHUNK` (h ≥ CHUNK).
+fn chunk_starts(h: usize) -> impl Iterator<Item = usize> {
+    (0..h.div_ceil(CHUNK)).map(move |c| (c * CHUNK).min(h - CHUNK))
+}
+
 /// The field over `out.len()` mirrored pads from its symmetric and antisymmetric parts over the
 /// first half: `out[i] = sym[i] + anti[i]`, `out[n−1−i] = sym[i] − anti[i]` (the middle pad of an odd
-/// count sees the symmetric part only). Indexed over slices of one length h, so the loop vectorises.
+/// count sees the symmetric part only).
 #[inline(always)]
 fn mirror_join(sym: &[f64], anti: &[f64], out: &mut [f64]) {
     let h = out.len() / 2;
     let mid = out.len() % 2 == 1;
     let (lo, hi) = out.split_at_mut(h);
     let (m, hi) = hi.split_at_mut(usize::from(mid));
-    let (lo, hi, a, b) = (&mut lo[..h], &mut hi[..h], &sym[..h], &anti[..h]);
-    for i in 0..h {
-        lo[i] = a[i] + b[i];
-        hi[h - 1 - i] = a[i] - b[i];
+    if h >= CHUNK {
+        for s in chunk_starts(h) {
+            let (a, b) = (&sym[s..s + CHUNK], &anti[s..s + CHUNK]);
+            let (l, r) = (&mut lo[s..s + CHUNK], &mut hi[h - s - CHUNK..h - s]);
+            for j in 0..CHUNK {
+                l[j] = a[j] + b[j];
+                r[CHUNK - 1 - j] = a[j] - b[j];
+            }
+        }
+    } else {
+        for i in 0..h {
+            lo[i] = sym[i] + anti[i];
+            hi[h - 1 - i] = sym[i] - anti[i];
+        }
     }
     if let Some(m) = m.first_mut() {
         *m = sym[h];
@@ -333,10 +379,20 @@ fn mirror_split(f: &[f64], sym: &mut [f64], anti: &mut [f64]) {
     let h = f.len() / 2;
     let (lo, hi) = f.split_at(h);
     let (m, hi) = hi.split_at(f.len() % 2);
-    let (s, d, a, b) = (&mut sym[..h], &mut anti[..h], &lo[..h], &hi[..h]);
-    for i in 0..h {
-        s[i] = a[i] + b[h - 1 - i];
-        d[i] = a[i] - b[h - 1 - i];
+    if h >= CHUNK {
+        for s in chunk_starts(h) {
+            let (a, b) = (&lo[s..s + CHUNK], &hi[h - s - CHUNK..h - s]);
+            let (sy, an) = (&mut sym[s..s + CHUNK], &mut anti[s..s + CHUNK]);
+            for j in 0..CHUNK {
+                sy[j] = a[j] + b[CHUNK - 1 - j];
+                an[j] = a[j] - b[CHUNK - 1 - j];
+            }
+        }
+    } else {
+        for i in 0..h {
+            sym[i] = lo[i] + hi[h - 1 - i];
+            anti[i] = lo[i] - hi[h - 1 - i];
+        }
     }
     if let Some(&m) = m.first() {
         sym[h] = m;
