@@ -733,6 +733,12 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
+    /// A bound on the rounding of one term `sin(arg) · coef` of the naive reference sums: the sine of a
+    /// large argument is off by about its argument's ulp.
+    fn reference_error(arg: f64, coef: f64) -> f64 {
+        1e-13 + 4e-16 * (1.0 + arg.abs()) * coef.abs()
+    }
+
     /// Every layout (uniform thesis layout, mirrored only, irregular; odd and even pad counts; fewer and
     /// more modes than pads) against the naive dense products.
     #[test]
@@ -743,13 +749,16 @@ mod tests {
             (0..9).map(|i| (i as f64 + 0.5) * l / 9.0).collect(),
             (0..12).map(|i| (i as f64 + 0.5) * l / 12.0).collect(),
             (0..20).map(|i| (i as f64 + 0.5) * l / 20.0).collect(),
+            (0..7).map(|i| (i as f64 + 0.5) * l / 7.0).collect(),
+            (0..14).map(|i| (i as f64 + 0.5) * l / 14.0).collect(),
+            (0..100).map(|i| (i as f64 + 0.5) * l / 100.0).collect(),
             // Mirrored twice, not uniform.
             vec![0.2, 1.3, 1.7, 2.8, 3.2, 4.3, 4.7, 5.8],
             vec![0.4, 1.0, 2.5, 3.5, 5.0, 5.6],
             vec![0.3, 1.1, 2.0, 4.4, 5.9],
         ];
         for x in &layouts {
-            for modes in [1, 2, 3, 7, 10, 23, 41] {
+            for modes in [1, 2, 3, 7, 10, 23, 41, 100, 400] {
                 let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / l).collect();
                 let q: Vec<Vec<f64>> = (0..4)
                     .map(|c| {
@@ -784,9 +793,13 @@ mod tests {
                         for (i, xi) in x.iter().enumerate() {
                             let want: f64 =
                                 (0..modes).map(|k| (alpha[k] * xi).sin() * q[c][k]).sum();
+                            let tol: f64 = (0..modes)
+                                .map(|k| reference_error(alpha[k] * xi, q[c][k]))
+                                .sum();
                             assert!(
-                                (z[c][i] - want).abs() < 1e-11,
-                                "gather {c} {i}: {} vs {want}",
+                                (z[c][i] - want).abs() < tol,
+                                "{} pads, {modes} modes: gather {c} {i}: {} vs {want}",
+                                x.len(),
                                 z[c][i]
                             );
                         }
@@ -801,9 +814,15 @@ mod tests {
                                 .zip(&f[c])
                                 .map(|(xi, fi)| (alpha[k] * xi).sin() * fi)
                                 .sum();
+                            let tol: f64 = x
+                                .iter()
+                                .zip(&f[c])
+                                .map(|(xi, fi)| reference_error(alpha[k] * xi, *fi))
+                                .sum();
                             assert!(
-                                (g[c][k] - want).abs() < 1e-11,
-                                "scatter {c} {k}: {} vs {want}",
+                                (g[c][k] - want).abs() < tol,
+                                "{} pads, {modes} modes: scatter {c} {k}: {} vs {want}",
+                                x.len(),
                                 g[c][k]
                             );
                         }
