@@ -1,5 +1,5 @@
-//! Wall time per RK4 step of the Sun–Dhanasekar nonlinear case (Fig 4.1 d), for A/B comparisons of
-//! builds on a shared host: the minimum over repeated runs of 0.05 s simulated from the static state.
+//! Wall time per RK4 step of the Sun–Dhanasekar case (Fig 4.1 d, nonlinear pads and ballast; a), linear,
+//! with `linear`), for A/B comparisons of builds on a shared host: the minimum over repeated runs of 0.05 s simulated from the static state.
 //! Criterion's figures swing 5–10 % here with the host's load; the minimum of runs alternated between
 //! two builds resolves about 3 %.
 //!
@@ -23,7 +23,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(other) => return Err(format!("settings {other:?}: use thesis or converged").into()),
     };
     let runs: usize = args.next().map_or(Ok(10), |a| a.parse())?;
-    let mut sc = reference::sun_dhanasekar(Law::Nonlinear, Law::Nonlinear);
+    let law = match args.next().as_deref() {
+        Some("linear") => Law::Linear,
+        Some("nonlinear") | None => Law::Nonlinear,
+        Some(other) => return Err(format!("laws {other:?}: use linear or nonlinear").into()),
+    };
+    let mut sc = reference::sun_dhanasekar(law, law);
     sc.settings = settings;
     let (cfg, opts) = sc.build()?;
     let dt = opts.dt_s;
