@@ -52,10 +52,7 @@ impl Rk4 {
         Self {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
-            #[cfg(target_arch = "x86_64")]
-            avx2: std::arch::is_x86_feature_detected!("avx2"),
-            #[cfg(not(target_arch = "x86_64"))]
-            avx2: false,
+            avx2: has_avx2(),
         }
     }
 
@@ -83,6 +80,14 @@ impl Rk4 {
         sys.rhs_stage(t + dt, tmp, k4, Stage::Next { h: dt });
         update(avx2, y, [k1, k2, k3, k4], dt / 6.0);
     }
+}
+
+/// Whether the stage loops can run on AVX2 (same results, twice the lanes of SSE2).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
 
 /// A second-order system ẍ = a(t, x, ẋ) with the state y = [x, v], v = ẋ.
@@ -120,7 +125,7 @@ impl Rk4Nystrom {
         Self {
             a: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; 2 * n],
-            avx2: Rk4::new(0).avx2,
+            avx2: has_avx2(),
         }
     }
 
@@ -135,6 +140,7 @@ impl Rk4Nystrom {
         first_stage: impl FnOnce(&S, &[f64], &[f64]),
     ) {
         let n = self.a[0].len();
+        debug_assert_eq!(y.len(), 2 * n, "y = [x, v] with {n} positions");
         let [a1, a2, a3, a4] = &mut self.a;
         let avx2 = self.avx2;
         let (hh, h) = (0.5 * dt, dt);
@@ -167,7 +173,7 @@ fn nystrom_stage(
 ) {
     #[cfg(target_arch = "x86_64")]
     if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4::new`.
+        // SAFETY: AVX2 was detected in `Rk4Nystrom::new`.
         return unsafe { nystrom_stage_avx2(tx, tv, y, a, c, from_tmp) };
     }
     let _ = avx2;
@@ -215,7 +221,7 @@ fn nystrom_stage_inline(
 fn nystrom_update(avx2: bool, y: &mut [f64], a: [&[f64]; 4], h: f64) {
     #[cfg(target_arch = "x86_64")]
     if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4::new`.
+        // SAFETY: AVX2 was detected in `Rk4Nystrom::new`.
         return unsafe { nystrom_update_avx2(y, a, h) };
     }
     let _ = avx2;
