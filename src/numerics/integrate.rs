@@ -160,137 +160,81 @@ impl Rk4Nystrom {
     }
 }
 
-/// Stage input `tx = x + c·vp`, `tv = v + c·a`, vp the previous stage's velocity input (`tv` itself
-/// with `from_tmp`, else y's v).
-fn nystrom_stage(
-    avx2: bool,
-    tx: &mut [f64],
-    tv: &mut [f64],
-    y: &[f64],
-    a: &[f64],
-    c: f64,
-    from_tmp: bool,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4Nystrom::new`.
-        return unsafe { nystrom_stage_avx2(tx, tv, y, a, c, from_tmp) };
-    }
-    let _ = avx2;
-    nystrom_stage_inline(tx, tv, y, a, c, from_tmp)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn nystrom_stage_avx2(
-    tx: &mut [f64],
-    tv: &mut [f64],
-    y: &[f64],
-    a: &[f64],
-    c: f64,
-    from_tmp: bool,
-) {
-    nystrom_stage_inline(tx, tv, y, a, c, from_tmp)
-}
-
-#[inline(always)]
-fn nystrom_stage_inline(
-    tx: &mut [f64],
-    tv: &mut [f64],
-    y: &[f64],
-    a: &[f64],
-    c: f64,
-    from_tmp: bool,
-) {
-    let (x, v) = y.split_at(tx.len());
-    if from_tmp {
-        for ((tx, x), vp) in tx.iter_mut().zip(x).zip(&*tv) {
-            *tx = x + c * vp;
+/// A stage loop, compiled twice, portable and for AVX2 (same results, twice the lanes), the AVX2 build
+/// chosen when `avx2` (detected once, [`has_avx2`]).
+macro_rules! avx2_loop {
+    ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $body:block) => {
+        $(#[$doc])*
+        fn $name(avx2: bool, $($arg: $ty),*) {
+            #[inline(always)]
+            fn inner($($arg: $ty),*) $body
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2")]
+            unsafe fn avx2_build($($arg: $ty),*) {
+                inner($($arg),*)
+            }
+            #[cfg(target_arch = "x86_64")]
+            if avx2 {
+                // SAFETY: the caller detected AVX2.
+                return unsafe { avx2_build($($arg),*) };
+            }
+            let _ = avx2;
+            inner($($arg),*)
         }
-    } else {
-        for ((tx, x), v) in tx.iter_mut().zip(x).zip(v) {
-            *tx = x + c * v;
+    };
+}
+
+avx2_loop! {
+    /// Stage input `tx = x + c·vp`, `tv = v + c·a`, vp the previous stage's velocity input (`tv`
+    /// itself with `from_tmp`, else y's v).
+    fn nystrom_stage(tx: &mut [f64], tv: &mut [f64], y: &[f64], a: &[f64], c: f64, from_tmp: bool) {
+        let (x, v) = y.split_at(tx.len());
+        if from_tmp {
+            for ((tx, x), vp) in tx.iter_mut().zip(x).zip(&*tv) {
+                *tx = x + c * vp;
+            }
+        } else {
+            for ((tx, x), v) in tx.iter_mut().zip(x).zip(v) {
+                *tx = x + c * v;
+            }
+        }
+        for ((tv, v), a) in tv.iter_mut().zip(v).zip(a) {
+            *tv = v + c * a;
         }
     }
-    for ((tv, v), a) in tv.iter_mut().zip(v).zip(a) {
-        *tv = v + c * a;
+}
+
+avx2_loop! {
+    /// The Nyström step's update of y = [x, v].
+    fn nystrom_update(y: &mut [f64], a: [&[f64]; 4], h: f64) {
+        let [a1, a2, a3, a4] = a;
+        let (x, v) = y.split_at_mut(a1.len());
+        let (h2_6, h6) = (h * h / 6.0, h / 6.0);
+        for ((((x, v), a1), a2), a3) in x.iter_mut().zip(&*v).zip(a1).zip(a2).zip(a3) {
+            *x += h * v + h2_6 * (a1 + a2 + a3);
+        }
+        for ((((v, a1), a2), a3), a4) in v.iter_mut().zip(a1).zip(a2).zip(a3).zip(a4) {
+            *v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
+        }
     }
 }
 
-/// The Nyström step's update of y = [x, v].
-fn nystrom_update(avx2: bool, y: &mut [f64], a: [&[f64]; 4], h: f64) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4Nystrom::new`.
-        return unsafe { nystrom_update_avx2(y, a, h) };
-    }
-    let _ = avx2;
-    nystrom_update_inline(y, a, h)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn nystrom_update_avx2(y: &mut [f64], a: [&[f64]; 4], h: f64) {
-    nystrom_update_inline(y, a, h)
-}
-
-#[inline(always)]
-fn nystrom_update_inline(y: &mut [f64], [a1, a2, a3, a4]: [&[f64]; 4], h: f64) {
-    let (x, v) = y.split_at_mut(a1.len());
-    let (h2_6, h6) = (h * h / 6.0, h / 6.0);
-    for ((((x, v), a1), a2), a3) in x.iter_mut().zip(&*v).zip(a1).zip(a2).zip(a3) {
-        *x += h * v + h2_6 * (a1 + a2 + a3);
-    }
-    for ((((v, a1), a2), a3), a4) in v.iter_mut().zip(a1).zip(a2).zip(a3).zip(a4) {
-        *v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
+avx2_loop! {
+    /// Stage input `tmp = y + h k`.
+    fn stage(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
+        for ((t, y), k) in tmp.iter_mut().zip(y).zip(k) {
+            *t = y + h * k;
+        }
     }
 }
 
-/// Stage input `tmp = y + h k`.
-fn stage(avx2: bool, tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4::new`.
-        return unsafe { stage_avx2(tmp, y, k, h) };
-    }
-    let _ = avx2;
-    stage_inline(tmp, y, k, h)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn stage_avx2(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
-    stage_inline(tmp, y, k, h)
-}
-
-#[inline(always)]
-fn stage_inline(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
-    for ((t, y), k) in tmp.iter_mut().zip(y).zip(k) {
-        *t = y + h * k;
-    }
-}
-
-/// The step `y += h6 (k1 + 2 (k2 + k3) + k4)`.
-fn update(avx2: bool, y: &mut [f64], k: [&[f64]; 4], h6: f64) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: AVX2 was detected in `Rk4::new`.
-        return unsafe { update_avx2(y, k, h6) };
-    }
-    let _ = avx2;
-    update_inline(y, k, h6)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn update_avx2(y: &mut [f64], k: [&[f64]; 4], h6: f64) {
-    update_inline(y, k, h6)
-}
-
-#[inline(always)]
-fn update_inline(y: &mut [f64], [k1, k2, k3, k4]: [&[f64]; 4], h6: f64) {
-    for ((((y, k1), k2), k3), k4) in y.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
-        *y += h6 * (k1 + 2.0 * (k2 + k3) + k4);
+avx2_loop! {
+    /// The step `y += h6 (k1 + 2 (k2 + k3) + k4)`.
+    fn update(y: &mut [f64], k: [&[f64]; 4], h6: f64) {
+        let [k1, k2, k3, k4] = k;
+        for ((((y, k1), k2), k3), k4) in y.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
+            *y += h6 * (k1 + 2.0 * (k2 + k3) + k4);
+        }
     }
 }
 
