@@ -368,7 +368,11 @@ impl Model {
         dv: &mut [f64],
         stage: Stage,
     ) {
-        debug_assert!(self.drive == Drive::Coupled);
+        // A frozen block would move by h·v here: a programming error, not reachable from the FMUs.
+        assert!(
+            matches!(self.drive, Drive::Coupled),
+            "the Nyström form needs the coupled drive"
+        );
         self.eval_dispatch(t_s, x, v, None, dv, Some(stage))
     }
 
