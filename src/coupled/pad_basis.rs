@@ -638,10 +638,10 @@ struct Panels {
 const PANEL: usize = 2 * LANES;
 
 impl Panels {
-    /// Start and width of the panel holding column `c`.
-    fn panel(&self, c: usize) -> (usize, usize) {
-        let first = c - c % PANEL;
-        (first * self.rows, PANEL)
+    /// Index of column `c` in row 0: its panel's start plus its place in the panel (rows of a panel
+    /// are `PANEL` apart).
+    fn column(&self, c: usize) -> usize {
+        (c - c % PANEL) * self.rows + c % PANEL
     }
 
     /// A rows × stride row-major matrix rearranged into panels.
@@ -651,8 +651,7 @@ impl Panels {
         let flat = out.as_mut_slice();
         for r in 0..rows {
             for c in 0..stride {
-                let (start, width) = p.panel(c);
-                flat[start + r * width + c % PANEL] = dense[r * stride + c];
+                flat[p.column(c) + r * PANEL] = dense[r * stride + c];
             }
         }
         out
@@ -693,24 +692,20 @@ fn axpy_block<const V: usize, const B: usize, const L: usize, const FMA: bool>(
     out: &mut [&mut [f64]; V],
 ) {
     let rows = panels.rows;
-    // Lane group b: its first element in row 0 and the distance between rows.
-    let groups: [(usize, usize); B] = std::array::from_fn(|b| {
-        let c = c0 + b * L;
-        let (start, width) = panels.panel(c);
-        (start + c % PANEL, width)
-    });
+    // Lane group b: its first element in row 0 (rows are PANEL apart).
+    let groups: [usize; B] = std::array::from_fn(|b| panels.column(c0 + b * L));
     // Checked once here, so the row loop runs without per-element bounds checks.
     assert!(c0 + B * L <= panels.stride && mat.len() >= rows * panels.stride);
-    assert!(groups.iter().all(|&(first, width)| {
-        first % PANEL + L <= width && (rows == 0 || first + (rows - 1) * width + L <= mat.len())
+    assert!(groups.iter().all(|&first| {
+        first % PANEL + L <= PANEL && (rows == 0 || first + (rows - 1) * PANEL + L <= mat.len())
     }));
     assert!(rows == 0 || coef.iter().all(|c| c.len() > (rows - 1) * step));
     let mut acc = [[[0.0; L]; B]; V];
     for r in 0..rows {
         // SAFETY: every group's row r lies inside `mat` and r·step < coef[v].len() (asserted above).
         let row: [&[f64]; B] = std::array::from_fn(|b| {
-            let (first, width) = groups[b];
-            unsafe { mat.get_unchecked(first + r * width..first + r * width + L) }
+            let first = groups[b] + r * PANEL;
+            unsafe { mat.get_unchecked(first..first + L) }
         });
         for v in 0..V {
             let a = unsafe { *coef[v].get_unchecked(r * step) };
