@@ -43,10 +43,13 @@ impl Sleepers {
     }
 
     /// SERIES: each pad in series with the residual compliance of the truncated modes
-    /// ([`crate::coupled::residual::pad_in_series`]). Its three law evaluations per pad are long; the
-    /// compiler leaves the sleepers beyond the last whole SIMD block to a scalar loop, so these run as
-    /// one more whole block overlapping the one before (the overlap recomputes the same values), about
-    /// 5 % of a recommended step. The plain laws keep the one loop (the extra block costs more there).
+    /// ([`crate::coupled::residual::pad_in_series`]).
+    ///
+    /// The compiled loop runs 16 sleepers per pass (two 8-lane vectors with AVX-512) and leaves the
+    /// rest to a scalar loop, where the laws' exponential and square root run one at a time: the last
+    /// 4 of the thesis' 100 sleepers cost half as much as the 96 before them. So the loop runs over
+    /// whole blocks of 16 and the sleepers after the last one as one more block of 16 overlapping the
+    /// one before (the overlap recomputes the same values): 9 % of a thesis step.
     #[inline(always)]
     pub(super) fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
         &self,
@@ -55,9 +58,9 @@ impl Sleepers {
         s: &SleeperState,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
-        const BLOCK: usize = 8;
+        const BLOCK: usize = 16;
         let n = s.bounce.len();
-        let main = if SERIES { n - n % BLOCK } else { n };
+        let main = n - n % BLOCK;
         let out = (&mut *f_l, &mut *f_r, &mut *a_bounce, &mut *a_roll);
         self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, 0, main);
         if main < n {
