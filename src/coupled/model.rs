@@ -14,12 +14,13 @@
 //! decouples). Optionally the rotation of modes whose rotational frequency exceeds a cut-off is condensed
 //! statically (rotary inertia neglected there), which removes the stiff high-frequency rotation modes.
 use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
-use crate::coupled::pad_basis::{dots, Kernels, PadBasis};
+use crate::coupled::pad_basis::{dots, PadBasis};
 use crate::coupled::rail_modes::RailModes;
 use crate::coupled::residual::hertz_force_in_series;
 use crate::coupled::sleepers::{SleeperState, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
+use crate::numerics::simd::Simd;
 use crate::track::laws::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
@@ -388,9 +389,9 @@ impl Model {
         // SAFETY: the basis detected the features at construction.
         #[cfg(target_arch = "x86_64")]
         match self.basis.kernels() {
-            Kernels::Avx512 => return unsafe { self.eval_avx512(t_s, x, v, dx, dv, stage) },
-            Kernels::Fma => return unsafe { self.eval_fma(t_s, x, v, dx, dv, stage) },
-            Kernels::Portable => {}
+            Simd::Avx512 => return unsafe { self.eval_avx512(t_s, x, v, dx, dv, stage) },
+            Simd::Fma => return unsafe { self.eval_fma(t_s, x, v, dx, dv, stage) },
+            Simd::Portable => {}
         }
         self.eval_inline(t_s, x, v, dx, dv, stage)
     }
@@ -540,7 +541,7 @@ impl Model {
         }
         let (q_l, q_r) = (&x[l.q(0)..l.q(0) + k], &x[l.q(1)..l.q(1) + k]);
         let [s0, s1, s2, s3] = &self.shape;
-        let rail_under = dots([s0, s1, s2, s3], [q_l, q_r]);
+        let rail_under = dots(self.basis.kernels(), [s0, s1, s2, s3], [q_l, q_r]);
         let lp = self.cfg.vehicle.half_primary_gauge_m;
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);

@@ -20,6 +20,8 @@
 //! All hold to rounding; without them the products fall back to the dense form. The inner loops are
 //! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
 
+use crate::numerics::simd::Simd;
+
 /// Sampled sine modes at the pads, split by the identities above, with its work buffers.
 #[derive(Debug, Clone)]
 pub struct PadBasis {
@@ -33,7 +35,7 @@ pub struct PadBasis {
     /// One block per mode class of the mirror levels: all rows; odd and even modes; or odd modes,
     /// modes ≡ 2 and modes ≡ 0 (mod 4).
     blocks: Vec<Block>,
-    kernels: Kernels,
+    kernels: Simd,
     // Work buffers: folded mode vectors (4 × rows); block fields (4 × blocks × padded cols); the even
     // modes' half-span field at level 2 (4 × N/2); split pad forces (2 × blocks × cols) and the
     // half-span antisymmetric forces at level 2 (2 × N/2); block loads (2 × slots).
@@ -73,15 +75,15 @@ const LANES: usize = 4;
 impl PadBasis {
     /// Basis for the modes with wavenumbers `alpha` (rad/m) at pads `x` (m) on a span of `length_m`.
     pub fn new(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, Kernels::detect())
+        Self::with_kernels(alpha, x, length_m, Simd::detect())
     }
 
     /// As [`PadBasis::new`] with the portable kernels only (for reproducibility checks).
     pub fn portable(alpha: &[f64], x: &[f64], length_m: f64) -> Self {
-        Self::with_kernels(alpha, x, length_m, Kernels::Portable)
+        Self::with_kernels(alpha, x, length_m, Simd::Portable)
     }
 
-    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, kernels: Kernels) -> Self {
+    fn with_kernels(alpha: &[f64], x: &[f64], length_m: f64, kernels: Simd) -> Self {
         let n = x.len();
         let tol = 1e-9 * length_m;
         let mirror = |m: usize, span: f64| (0..m).all(|i| (x[i] + x[m - 1 - i] - span).abs() < tol);
@@ -170,7 +172,7 @@ impl PadBasis {
     }
 
     /// Which build of the kernels is in use.
-    pub fn kernels(&self) -> Kernels {
+    pub fn kernels(&self) -> Simd {
         self.kernels
     }
 
@@ -356,10 +358,12 @@ fn mirror_join(sym: &[f64], anti: &[f64], out: &mut [f64]) {
         for s in chunk_starts(h) {
             let (a, b) = (&sym[s..s + CHUNK], &anti[s..s + CHUNK]);
             let (l, r) = (&mut lo[s..s + CHUNK], &mut hi[h - s - CHUNK..h - s]);
-            for j in 0..CHUNK {
-                l[j] = a[j] + b[j];
-                r[CHUNK - 1 - j] = a[j] - b[j];
-            }
+            // Reversed as a whole array: reversed indices element by element compiled to scalar code.
+            let sum: [f64; CHUNK] = std::array::from_fn(|j| a[j] + b[j]);
+            let mut dif: [f64; CHUNK] = std::array::from_fn(|j| a[j] - b[j]);
+            dif.reverse();
+            l.copy_from_slice(&sum);
+            r.copy_from_slice(&dif);
         }
     } else {
         for i in 0..h {
@@ -383,10 +387,14 @@ fn mirror_split(f: &[f64], sym: &mut [f64], anti: &mut [f64]) {
         for s in chunk_starts(h) {
             let (a, b) = (&lo[s..s + CHUNK], &hi[h - s - CHUNK..h - s]);
             let (sy, an) = (&mut sym[s..s + CHUNK], &mut anti[s..s + CHUNK]);
-            for j in 0..CHUNK {
-                sy[j] = a[j] + b[CHUNK - 1 - j];
-                an[j] = a[j] - b[CHUNK - 1 - j];
-            }
+            // Reversed as a whole array, as in `mirror_join`.
+            let mut br = [0.0; CHUNK];
+            br.copy_from_slice(b);
+            br.reverse();
+            let sum: [f64; CHUNK] = std::array::from_fn(|j| a[j] + br[j]);
+            let dif: [f64; CHUNK] = std::array::from_fn(|j| a[j] - br[j]);
+            sy.copy_from_slice(&sum);
+            an.copy_from_slice(&dif);
         }
     } else {
         for i in 0..h {
@@ -403,14 +411,52 @@ fn mirror_split(f: &[f64], sym: &mut [f64], anti: &mut [f64]) {
 }
 
 /// `out[a][b] = Σ_k x_a[k] y_b[k]` for every pair (rail deflection under each wheelset): four lanes
-/// of partial sums per pair, so the sums vectorise instead of waiting on one another. Each block of
-/// four is copied into fixed-size arrays first, which lets the compiler keep the A × B accumulators
-/// in SIMD registers.
+/// of partial sums per pair (lane l sums k ≡ l mod 4), so the sums vectorise instead of waiting on
+/// one another. With AVX2 the lanes are written as 4-lane registers: left to the compiler, the AVX-512
+/// build packed pairs of them into 8-lane registers with shuffles and spills (6 % of a thesis step,
+/// 2.4 % as written).
 #[inline(always)]
-pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [[f64; B]; A] {
+pub fn dots<const A: usize, const B: usize>(
+    kernels: Simd,
+    x: [&[f64]; A],
+    y: [&[f64]; B],
+) -> [[f64; B]; A] {
     let n = x.iter().chain(&y).map(|s| s.len()).min().unwrap_or(0);
     let (x, y) = (x.map(|s| &s[..n]), y.map(|s| &s[..n]));
     let main = n - n % LANES;
+    // SAFETY: the kernels other than the portable ones were chosen for a CPU with AVX2.
+    #[cfg(target_arch = "x86_64")]
+    let acc = if kernels == Simd::Portable {
+        lane_sums(x, y, main)
+    } else {
+        unsafe { lane_sums_avx2(x, y, main) }
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let acc = {
+        let _ = kernels;
+        lane_sums(x, y, main)
+    };
+    let mut out = [[0.0; B]; A];
+    for a in 0..A {
+        for b in 0..B {
+            let s = &acc[a][b];
+            let mut t = (s[0] + s[1]) + (s[2] + s[3]);
+            for k in main..n {
+                t += x[a][k] * y[b][k];
+            }
+            out[a][b] = t;
+        }
+    }
+    out
+}
+
+/// The lane sums of [`dots`] over the first `main` (a multiple of 4) elements.
+#[inline(always)]
+fn lane_sums<const A: usize, const B: usize>(
+    x: [&[f64]; A],
+    y: [&[f64]; B],
+    main: usize,
+) -> [[[f64; LANES]; B]; A] {
     let mut acc = [[[0.0; LANES]; B]; A];
     for k0 in (0..main).step_by(LANES) {
         let xv: [[f64; LANES]; A] = std::array::from_fn(|a| lanes(x[a], k0));
@@ -423,12 +469,45 @@ pub fn dots<const A: usize, const B: usize>(x: [&[f64]; A], y: [&[f64]; B]) -> [
             }
         }
     }
-    std::array::from_fn(|a| {
-        std::array::from_fn(|b| {
-            let s = &acc[a][b];
-            (main..n).fold((s[0] + s[1]) + (s[2] + s[3]), |t, k| t + x[a][k] * y[b][k])
-        })
-    })
+    acc
+}
+
+/// [`lane_sums`] in AVX2 registers (the same multiplications and additions, lane by lane).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn lane_sums_avx2<const A: usize, const B: usize>(
+    x: [&[f64]; A],
+    y: [&[f64]; B],
+    main: usize,
+) -> [[[f64; LANES]; B]; A] {
+    use std::arch::x86_64::*;
+    assert!(x.iter().chain(&y).all(|s| s.len() >= main));
+    // Loops, not closures: a closure does not inherit the target features, so its intrinsics would
+    // not inline.
+    let mut acc = [[_mm256_setzero_pd(); B]; A];
+    let (mut xv, mut yv) = ([_mm256_setzero_pd(); A], [_mm256_setzero_pd(); B]);
+    for k0 in (0..main).step_by(LANES) {
+        // SAFETY: k0 + 4 ≤ main ≤ every length (asserted above).
+        for a in 0..A {
+            xv[a] = unsafe { _mm256_loadu_pd(x[a].as_ptr().add(k0)) };
+        }
+        for b in 0..B {
+            yv[b] = unsafe { _mm256_loadu_pd(y[b].as_ptr().add(k0)) };
+        }
+        for a in 0..A {
+            for b in 0..B {
+                acc[a][b] = _mm256_add_pd(acc[a][b], _mm256_mul_pd(xv[a], yv[b]));
+            }
+        }
+    }
+    let mut out = [[[0.0; LANES]; B]; A];
+    for a in 0..A {
+        for b in 0..B {
+            // SAFETY: each output holds 4 f64.
+            unsafe { _mm256_storeu_pd(out[a][b].as_mut_ptr(), acc[a][b]) };
+        }
+    }
+    out
 }
 
 #[inline(always)]
@@ -505,41 +584,11 @@ fn alias(k: usize, n: usize) -> (usize, f64) {
     }
 }
 
-/// Which build of the right-hand side and the product kernels runs, chosen once from the CPU's
-/// features. Every build accumulates each element in the same order, so the fused builds give the
-/// same results at any SIMD width and differ from the portable one (separate multiply and add) only
-/// in rounding.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kernels {
-    Portable,
-    /// AVX2 + FMA: 4 lanes.
-    Fma,
-    /// AVX-512F: 8 lanes in the products (two 512-bit FMA units), 32 vector registers elsewhere.
-    Avx512,
-}
-
-impl Kernels {
-    fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("fma") {
-                return if has!("avx512f") {
-                    Kernels::Avx512
-                } else {
-                    Kernels::Fma
-                };
-            }
-        }
-        Kernels::Portable
-    }
-}
-
 /// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
 /// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
 /// are `out_v.len()` long, a multiple of 4.
 fn axpy_multi<const V: usize>(
-    kernels: Kernels,
+    kernels: Simd,
     mat: &[f64],
     rows: usize,
     coef: [&[f64]; V],
@@ -550,9 +599,9 @@ fn axpy_multi<const V: usize>(
     // SAFETY: the features were detected at construction.
     #[cfg(target_arch = "x86_64")]
     match kernels {
-        Kernels::Avx512 => return unsafe { axpy_multi_avx512(mat, rows, coef, step, out) },
-        Kernels::Fma => return unsafe { axpy_multi_fma(mat, rows, coef, step, out) },
-        Kernels::Portable => {}
+        Simd::Avx512 => return unsafe { axpy_multi_avx512(mat, rows, coef, step, out) },
+        Simd::Fma => return unsafe { axpy_multi_fma(mat, rows, coef, step, out) },
+        Simd::Portable => {}
     }
     let _ = kernels;
     axpy_multi_generic::<V, LANES, false>(mat, rows, coef, step, out)
@@ -603,26 +652,20 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     let stride = out[0].len();
     debug_assert!(stride.is_multiple_of(PANEL) && out.iter().all(|o| o.len() == stride));
     let panels = Panels { rows, stride };
-    // Up to 8 accumulator registers per block: 4 outputs × 2 vectors, or 2 outputs × 4 vectors; a block
-    // of 3 × 2 takes the rest of a 7-vector row in one pass (each pass waits on the FMA latency per row).
+    // Lane groups per pass: each row's FMAs wait on the previous row's, so a pass keeps as many
+    // accumulators as the registers allow, 8 of AVX2's 16 (4 groups × 2 vectors, 2 × 4) and 16 of
+    // AVX-512's 32 (4 × 4); more than 4 groups compiled to scalar code.
+    let per_pass = (if L == 2 * LANES { 16 } else { 8 } / V).clamp(1, 4);
     let mut c0 = 0;
-    if V <= 2 {
-        while c0 + 4 * L <= stride {
-            axpy_block::<V, 4, L, FMA>(mat, panels, c0, coef, step, &mut out);
-            c0 += 4 * L;
-        }
-        if c0 + 3 * L <= stride {
-            axpy_block::<V, 3, L, FMA>(mat, panels, c0, coef, step, &mut out);
-            c0 += 3 * L;
-        }
-    }
-    while c0 + 2 * L <= stride {
-        axpy_block::<V, 2, L, FMA>(mat, panels, c0, coef, step, &mut out);
-        c0 += 2 * L;
-    }
     while c0 < stride {
-        axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out);
-        c0 += L;
+        let b = ((stride - c0) / L).min(per_pass);
+        match b {
+            1 => axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out),
+            2 => axpy_block::<V, 2, L, FMA>(mat, panels, c0, coef, step, &mut out),
+            3 => axpy_block::<V, 3, L, FMA>(mat, panels, c0, coef, step, &mut out),
+            _ => axpy_block::<V, 4, L, FMA>(mat, panels, c0, coef, step, &mut out),
+        }
+        c0 += b * L;
     }
 }
 

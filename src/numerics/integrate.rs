@@ -5,6 +5,7 @@
 //! fourth order keeps the 1–3 kHz impact content accurate at the thesis step, and a fixed step gives
 //! exact, reproducible step counts for the FMUs and the regression tests. The monolithic model runs it in
 //! Nyström form ([`Rk4Nystrom`]: the same method, without forming ẋ = v).
+use crate::numerics::simd::Simd;
 
 /// Limit of ω·dt for RK4 on the imaginary axis.
 pub const RK4_IMAG_LIMIT: f64 = 2.828_427_124_746_19;
@@ -44,7 +45,7 @@ pub struct Rk4 {
     k: [Vec<f64>; 4],
     tmp: Vec<f64>,
     /// Whether the stage loops run on AVX2 (same results, twice the lanes of SSE2).
-    avx2: bool,
+    simd: Simd,
 }
 
 impl Rk4 {
@@ -52,7 +53,7 @@ impl Rk4 {
         Self {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
-            avx2: has_avx2(),
+            simd: Simd::detect(),
         }
     }
 
@@ -68,26 +69,18 @@ impl Rk4 {
     ) {
         let [k1, k2, k3, k4] = &mut self.k;
         let tmp = &mut self.tmp;
-        let avx2 = self.avx2;
+        let simd = self.simd;
         let half = Stage::Next { h: 0.5 * dt };
         sys.rhs_stage(t, y, k1, Stage::First);
         first_stage(sys, y, k1);
-        stage(avx2, tmp, y, k1, 0.5 * dt);
+        stage(simd, tmp, y, k1, 0.5 * dt);
         sys.rhs_stage(t + 0.5 * dt, tmp, k2, half);
-        stage(avx2, tmp, y, k2, 0.5 * dt);
+        stage(simd, tmp, y, k2, 0.5 * dt);
         sys.rhs_stage(t + 0.5 * dt, tmp, k3, half);
-        stage(avx2, tmp, y, k3, dt);
+        stage(simd, tmp, y, k3, dt);
         sys.rhs_stage(t + dt, tmp, k4, Stage::Next { h: dt });
-        update(avx2, y, [k1, k2, k3, k4], dt / 6.0);
+        update(simd, y, [k1, k2, k3, k4], dt / 6.0);
     }
-}
-
-/// Whether the stage loops can run on AVX2 (same results, twice the lanes of SSE2).
-fn has_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2");
-    #[cfg(not(target_arch = "x86_64"))]
-    false
 }
 
 /// A second-order system ẍ = a(t, x, ẋ) with the state y = [x, v], v = ẋ.
@@ -116,7 +109,7 @@ impl SecondOrder for crate::coupled::model::Model {
 pub struct Rk4Nystrom {
     a: [Vec<f64>; 4],
     tmp: Vec<f64>,
-    avx2: bool,
+    simd: Simd,
 }
 
 impl Rk4Nystrom {
@@ -125,7 +118,7 @@ impl Rk4Nystrom {
         Self {
             a: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; 2 * n],
-            avx2: has_avx2(),
+            simd: Simd::detect(),
         }
     }
 
@@ -142,7 +135,7 @@ impl Rk4Nystrom {
         let n = self.a[0].len();
         debug_assert_eq!(y.len(), 2 * n, "y = [x, v] with {n} positions");
         let [a1, a2, a3, a4] = &mut self.a;
-        let avx2 = self.avx2;
+        let simd = self.simd;
         let (hh, h) = (0.5 * dt, dt);
         {
             let (x, v) = y.split_at(n);
@@ -150,41 +143,49 @@ impl Rk4Nystrom {
         }
         first_stage(sys, y, a1);
         let (tx, tv) = self.tmp.split_at_mut(n);
-        nystrom_stage(avx2, tx, tv, y, a1, hh, false);
+        nystrom_stage(simd, tx, tv, y, a1, hh, false);
         sys.accelerations(t + hh, tx, tv, a2, Stage::Next { h: hh });
-        nystrom_stage(avx2, tx, tv, y, a2, hh, true);
+        nystrom_stage(simd, tx, tv, y, a2, hh, true);
         sys.accelerations(t + hh, tx, tv, a3, Stage::Next { h: hh });
-        nystrom_stage(avx2, tx, tv, y, a3, h, true);
+        nystrom_stage(simd, tx, tv, y, a3, h, true);
         sys.accelerations(t + h, tx, tv, a4, Stage::Next { h });
-        nystrom_update(avx2, y, [a1, a2, a3, a4], h);
+        nystrom_update(simd, y, [a1, a2, a3, a4], h);
     }
 }
 
-/// A stage loop, compiled twice, portable and for AVX2 (same results, twice the lanes), the AVX2 build
-/// chosen when `avx2` (detected once, [`has_avx2`]).
-macro_rules! avx2_loop {
+/// A stage loop, compiled three times, portable, for AVX2 and for AVX-512 (the same results: it
+/// multiplies and adds, never fuses; 2× and 4× the lanes of SSE2), the build chosen by `simd`
+/// (detected once, [`Simd::detect`]).
+macro_rules! simd_loop {
     ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $body:block) => {
         $(#[$doc])*
-        fn $name(avx2: bool, $($arg: $ty),*) {
+        fn $name(simd: Simd, $($arg: $ty),*) {
             #[inline(always)]
             fn inner($($arg: $ty),*) $body
             #[cfg(target_arch = "x86_64")]
-            #[target_feature(enable = "avx2")]
+            #[target_feature(enable = "avx2,fma")]
             unsafe fn avx2_build($($arg: $ty),*) {
                 inner($($arg),*)
             }
             #[cfg(target_arch = "x86_64")]
-            if avx2 {
-                // SAFETY: the caller detected AVX2.
-                return unsafe { avx2_build($($arg),*) };
+            #[target_feature(enable = "avx512f,avx2")]
+            unsafe fn avx512_build($($arg: $ty),*) {
+                inner($($arg),*)
             }
-            let _ = avx2;
+            // SAFETY: the caller detected the build's features.
+            #[cfg(target_arch = "x86_64")]
+            match simd {
+                Simd::Avx512 => return unsafe { avx512_build($($arg),*) },
+                Simd::Fma => return unsafe { avx2_build($($arg),*) },
+                Simd::Portable => {}
+            }
+            let _ = simd;
             inner($($arg),*)
         }
     };
 }
 
-avx2_loop! {
+simd_loop! {
     /// Stage input `tx = x + c·vp`, `tv = v + c·a`, vp the previous stage's velocity input (`tv`
     /// itself with `from_tmp`, else y's v).
     fn nystrom_stage(tx: &mut [f64], tv: &mut [f64], y: &[f64], a: &[f64], c: f64, from_tmp: bool) {
@@ -204,7 +205,7 @@ avx2_loop! {
     }
 }
 
-avx2_loop! {
+simd_loop! {
     /// The Nyström step's update of y = [x, v].
     fn nystrom_update(y: &mut [f64], a: [&[f64]; 4], h: f64) {
         let [a1, a2, a3, a4] = a;
@@ -219,7 +220,7 @@ avx2_loop! {
     }
 }
 
-avx2_loop! {
+simd_loop! {
     /// Stage input `tmp = y + h k`.
     fn stage(tmp: &mut [f64], y: &[f64], k: &[f64], h: f64) {
         for ((t, y), k) in tmp.iter_mut().zip(y).zip(k) {
@@ -228,7 +229,7 @@ avx2_loop! {
     }
 }
 
-avx2_loop! {
+simd_loop! {
     /// The step `y += h6 (k1 + 2 (k2 + k3) + k4)`.
     fn update(y: &mut [f64], k: [&[f64]; 4], h6: f64) {
         let [k1, k2, k3, k4] = k;

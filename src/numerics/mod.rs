@@ -1,5 +1,6 @@
 //! Numerical building blocks: the fixed-step integrator, banded symmetric solves, a vectorisable
-//! exponential.
+//! exponential, the choice of SIMD build.
 pub mod banded;
 pub mod fast_exp;
 pub mod integrate;
+pub mod simd;
