@@ -279,21 +279,39 @@ impl Model {
         self.fill_shapes([x_m], [out]);
     }
 
-    /// [`Model::fill_shape`] at W positions, the W recurrences interleaved (independent chains).
-    /// (A stride-4 recurrence would vectorise along the modes, but its different rounding shows in the
-    /// thesis-settings snapshots after the loss of contact, so the bitwise results are kept.)
+    /// [`Model::fill_shape`] at W positions. The first 2S modes by the three-term recurrence
+    /// sin((k+1)θ) = 2cos θ sin kθ − sin((k−1)θ), the W chains interleaved; the rest by the same
+    /// identity with step S, sin((k+S)θ) = 2cos(Sθ) sin kθ − sin((k−S)θ): S independent chains per
+    /// position, so the modes run on SIMD lanes (the step-1 chain waits on a multiply and a subtract
+    /// per mode: 1 µs of a 400-mode step). Rounding grows like the number of steps, ≤ K/S.
     #[inline(always)]
     fn fill_shapes<const W: usize>(&self, x_m: [f64; W], out: [&mut [f64]; W]) {
+        const S: usize = 8;
         let th = x_m.map(|x| PI * x / self.cfg.track.length_m);
         let c2 = th.map(|t| 2.0 * t.cos());
-        let (mut prev, mut cur) = ([0.0; W], th.map(f64::sin));
         let len = out.iter().map(|o| o.len()).min().unwrap_or(0);
-        for k in 0..len {
+        let (mut prev, mut cur) = ([0.0; W], th.map(f64::sin));
+        // cos kθ by the same recurrence, up to cos Sθ.
+        let (mut cprev, mut ccur) = ([1.0; W], c2.map(|c| 0.5 * c));
+        for k in 0..len.min(2 * S) {
             for w in 0..W {
                 out[w][k] = cur[w];
                 let next = c2[w] * cur[w] - prev[w];
                 prev[w] = cur[w];
                 cur[w] = next;
+            }
+        }
+        for _ in 1..S {
+            for w in 0..W {
+                let next = c2[w] * ccur[w] - cprev[w];
+                cprev[w] = ccur[w];
+                ccur[w] = next;
+            }
+        }
+        for (o, c) in out.into_iter().zip(ccur) {
+            let cs = 2.0 * c;
+            for k in 2 * S..len {
+                o[k] = cs * o[k - S] - o[k - 2 * S];
             }
         }
     }
