@@ -42,14 +42,21 @@ impl VehicleAccel {
     /// bounce and roll coordinates) into `out`.
     #[inline(always)]
     pub(super) fn eval(&self, x: &[f64], v: &[f64], p: &[f64; NDOF], out: &mut [f64]) {
-        let mut acc = self.gravity;
-        for (col, &s) in self.cols.iter().zip(x[..NDOF].iter().chain(&v[..NDOF])) {
+        // Stiffness and damping terms in two sums, two independent chains of additions.
+        let (mut acc_k, mut acc_c) = (self.gravity, [0.0; NDOF_PAD]);
+        let (cols_k, cols_c) = self.cols.split_at(NDOF);
+        for ((ck, cc), (&xs, &vs)) in cols_k
+            .iter()
+            .zip(cols_c)
+            .zip(x[..NDOF].iter().zip(&v[..NDOF]))
+        {
             for r in 0..NDOF_PAD {
-                acc[r] += col[r] * s;
+                acc_k[r] += ck[r] * xs;
+                acc_c[r] += cc[r] * vs;
             }
         }
         for r in 0..NDOF {
-            out[r] = acc[r] - p[r] * self.inv_mass[r];
+            out[r] = (acc_k[r] + acc_c[r]) - p[r] * self.inv_mass[r];
         }
     }
 }
