@@ -692,14 +692,24 @@ mod tests {
         );
     }
 
+    /// The step-1 head and the step-8 rest of the recurrence, at lengths below, at and past the head,
+    /// at positions where sin 8θ or sin θ is small (the recurrences' worst conditioning).
     #[test]
     fn shape_recurrence_matches_sine() {
         let m = crate::input::reference::small_model(400);
-        let mut s = vec![0.0; 400];
-        m.fill_shape(29.37, &mut s);
-        for (k, v) in s.iter().enumerate() {
-            let exact = ((k + 1) as f64 * PI * 29.37 / 60.0).sin();
-            assert!((v - exact).abs() < 1e-11, "mode {}: {v} vs {exact}", k + 1);
+        for len in [1, 7, 16, 17, 24, 400] {
+            for x in [29.37, 0.01, 7.5, 7.5001, 30.0, 59.99] {
+                let mut s = vec![0.0; len];
+                m.fill_shape(x, &mut s);
+                for (k, v) in s.iter().enumerate() {
+                    let exact = ((k + 1) as f64 * PI * x / 60.0).sin();
+                    assert!(
+                        (v - exact).abs() < 1e-11,
+                        "x {x}, mode {}: {v} vs {exact}",
+                        k + 1
+                    );
+                }
+            }
         }
     }
 }

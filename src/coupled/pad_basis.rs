@@ -777,6 +777,27 @@ mod tests {
         1e-13 + 4e-16 * (1.0 + arg.abs()) * coef.abs()
     }
 
+    /// The SIMD builds of the dot products give the portable build's results, bitwise, at every length
+    /// (whole 4-lane blocks and the scalar tail).
+    #[test]
+    fn dot_builds_agree() {
+        for n in [0, 1, 3, 4, 5, 8, 13, 100, 403] {
+            let v = |c: f64| -> Vec<f64> { (0..n).map(|k| (c * k as f64 + 0.3).sin()).collect() };
+            let (x, y) = ([v(0.1), v(0.7), v(1.3), v(2.9)], [v(0.5), v(3.1)]);
+            let xs = [&x[0][..], &x[1], &x[2], &x[3]];
+            let ys = [&y[0][..], &y[1]];
+            let portable = dots(Simd::Portable, xs, ys);
+            let detected = dots(Simd::detect(), xs, ys);
+            assert_eq!(
+                portable.map(|r| r.map(f64::to_bits)),
+                detected.map(|r| r.map(f64::to_bits)),
+                "n = {n}"
+            );
+            let naive: f64 = (0..n).map(|k| x[2][k] * y[1][k]).sum();
+            assert!((portable[2][1] - naive).abs() < 1e-12 * (1.0 + naive.abs()));
+        }
+    }
+
     /// Every layout (uniform thesis layout, mirrored only, irregular; odd and even pad counts; fewer and
     /// more modes than pads) against the naive dense products.
     #[test]

@@ -125,3 +125,71 @@ impl Sleepers {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::track::laws::Support;
+    use crate::track::{ForceLaw, Law, TrackParams};
+
+    /// Every sleeper count (below, at and past the 16-sleeper blocks and their overlapping last block)
+    /// against the laws evaluated one sleeper at a time, bitwise, with and without the series pads.
+    #[test]
+    fn blocks_cover_every_sleeper() {
+        let t = TrackParams::thesis_4_1();
+        let pad = Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent);
+        let ballast = Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent);
+        for residual_m_n in [0.0, 2e-11] {
+            let sl = Sleepers {
+                half_gauge_m: t.half_pad_gauge_m,
+                inv_mass: 1.0 / t.sleeper_mass_kg,
+                half_gauge_over_inertia: t.half_pad_gauge_m / t.sleeper_roll_inertia_kg_m2,
+                residual_m_n,
+            };
+            for n in [1, 5, 15, 16, 17, 31, 32, 33, 100] {
+                let v = |c: f64| -> Vec<f64> {
+                    (0..n).map(|i| c * (1.0 + (i as f64 * 0.7).sin())).collect()
+                };
+                let (zl, zr, zld, zrd) = (v(4e-4), v(3e-4), v(0.02), v(-0.01));
+                let (zs, ph, zsd, phd) = (v(1e-4), v(2e-5), v(0.01), v(0.003));
+                let s = SleeperState {
+                    rail: [&zl, &zr],
+                    rail_rate: [&zld, &zrd],
+                    bounce: &zs,
+                    roll: &ph,
+                    bounce_rate: &zsd,
+                    roll_rate: &phd,
+                };
+                let (mut fl, mut fr, mut ab, mut ar) = (
+                    vec![f64::NAN; n],
+                    vec![f64::NAN; n],
+                    vec![f64::NAN; n],
+                    vec![f64::NAN; n],
+                );
+                sl.forces(pad, ballast, &s, (&mut fl, &mut fr, &mut ab, &mut ar));
+                for i in 0..n {
+                    let (mut el, mut er, mut eb, mut er2) = ([0.0], [0.0], [0.0], [0.0]);
+                    let one = SleeperState {
+                        rail: [&zl[i..=i], &zr[i..=i]],
+                        rail_rate: [&zld[i..=i], &zrd[i..=i]],
+                        bounce: &zs[i..=i],
+                        roll: &ph[i..=i],
+                        bounce_rate: &zsd[i..=i],
+                        roll_rate: &phd[i..=i],
+                    };
+                    let out = (&mut el[..], &mut er[..], &mut eb[..], &mut er2[..]);
+                    if residual_m_n > 0.0 {
+                        sl.sleeper_block::<_, _, true>(pad, ballast, &one, out, 0, 1);
+                    } else {
+                        sl.sleeper_block::<_, _, false>(pad, ballast, &one, out, 0, 1);
+                    }
+                    assert_eq!(
+                        [fl[i], fr[i], ab[i], ar[i]].map(f64::to_bits),
+                        [el[0], er[0], eb[0], er2[0]].map(f64::to_bits),
+                        "sleeper {i} of {n}, residual {residual_m_n:e}"
+                    );
+                }
+            }
+        }
+    }
+}
