@@ -416,7 +416,7 @@ fn mirror_split(f: &[f64], sym: &mut [f64], anti: &mut [f64]) {
 /// build packed pairs of them into 8-lane registers with shuffles and spills (6 % of a thesis step,
 /// 2.4 % as written).
 #[inline(always)]
-pub fn dots<const A: usize, const B: usize>(
+pub(crate) fn dots<const A: usize, const B: usize>(
     kernels: Simd,
     x: [&[f64]; A],
     y: [&[f64]; B],
@@ -481,7 +481,7 @@ fn lane_sums_avx2<const A: usize, const B: usize>(
     main: usize,
 ) -> [[[f64; LANES]; B]; A] {
     use std::arch::x86_64::*;
-    assert!(x.iter().chain(&y).all(|s| s.len() >= main));
+    assert!(main.is_multiple_of(LANES) && x.iter().chain(&y).all(|s| s.len() >= main));
     // Loops, not closures: a closure does not inherit the target features, so its intrinsics would
     // not inline.
     let mut acc = [[_mm256_setzero_pd(); B]; A];
@@ -586,7 +586,7 @@ fn alias(k: usize, n: usize) -> (usize, f64) {
 
 /// `out_v = Σ_{r < rows} coef_v[r · step] · mat[r]` for V coefficient vectors at once: each matrix row
 /// is loaded once for all V outputs, which stay in registers over a block of columns. Rows of `mat`
-/// are `out_v.len()` long, a multiple of 4.
+/// are `out_v.len()` long, a multiple of 8.
 fn axpy_multi<const V: usize>(
     kernels: Simd,
     mat: &[f64],
@@ -655,9 +655,10 @@ fn axpy_multi_generic<const V: usize, const L: usize, const FMA: bool>(
     // Lane groups per pass: each row's FMAs wait on the previous row's, so a pass keeps as many
     // accumulators as the registers allow, 8 of AVX2's 16 (4 groups × 2 vectors, 2 × 4) and 16 of
     // AVX-512's 32 (4 × 4); more than 4 groups compiled to scalar code.
-    let per_pass = (if L == 2 * LANES { 16 } else { 8 } / V).clamp(1, 4);
+    let per_pass = ((if L == 2 * LANES { 16 } else { 8 }) / V).clamp(1, 4);
     let mut c0 = 0;
     while c0 < stride {
+        // At least one lane group is left: the row length is a multiple of 8 lanes.
         let b = ((stride - c0) / L).min(per_pass);
         match b {
             1 => axpy_block::<V, 1, L, FMA>(mat, panels, c0, coef, step, &mut out),

@@ -44,7 +44,7 @@ impl System for crate::coupled::model::Model {
 pub struct Rk4 {
     k: [Vec<f64>; 4],
     tmp: Vec<f64>,
-    /// Whether the stage loops run on AVX2 (same results, twice the lanes of SSE2).
+    /// The stage loops' SIMD build (the same results in every build).
     simd: Simd,
 }
 

@@ -10,7 +10,7 @@ pub enum Simd {
     Portable,
     /// AVX2 + FMA: 4 lanes.
     Fma,
-    /// AVX-512F: 8 lanes (two 512-bit FMA units), 32 vector registers.
+    /// AVX-512F (with AVX2 + FMA): 8 lanes, 32 vector registers.
     Avx512,
 }
 
