@@ -693,6 +693,18 @@ mod tests {
         );
     }
 
+    /// `s[k]` against sin((k+1) π x / L) on the 60 m span of the small model.
+    fn assert_shape_is_sine(x: f64, s: &[f64]) {
+        for (k, v) in s.iter().enumerate() {
+            let exact = ((k + 1) as f64 * PI * x / 60.0).sin();
+            assert!(
+                (v - exact).abs() < 1e-11,
+                "x {x}, mode {}: {v} vs {exact}",
+                k + 1
+            );
+        }
+    }
+
     /// The four interleaved positions the right-hand side fills, at once, over the shortest output.
     #[test]
     fn four_shapes_at_once_match_sine() {
@@ -704,22 +716,11 @@ mod tests {
         };
         m.fill_shapes(xs, [a, b, c, d]);
         for (o, x) in out.iter().zip(xs) {
-            for (k, v) in o.iter().enumerate() {
-                if k < 400 {
-                    let exact = ((k + 1) as f64 * PI * x / 60.0).sin();
-                    assert!(
-                        (v - exact).abs() < 1e-11,
-                        "x {x}, mode {}: {v} vs {exact}",
-                        k + 1
-                    );
-                } else {
-                    assert!(
-                        v.is_nan(),
-                        "x {x}: mode {} past the shortest output written",
-                        k + 1
-                    );
-                }
-            }
+            assert_shape_is_sine(x, &o[..400]);
+            assert!(
+                o[400..].iter().all(|v| v.is_nan()),
+                "x {x}: a mode past the shortest output written"
+            );
         }
     }
 
@@ -732,14 +733,7 @@ mod tests {
             for x in [29.37, 0.01, 7.5, 7.5001, 30.0, 59.99] {
                 let mut s = vec![0.0; len];
                 m.fill_shape(x, &mut s);
-                for (k, v) in s.iter().enumerate() {
-                    let exact = ((k + 1) as f64 * PI * x / 60.0).sin();
-                    assert!(
-                        (v - exact).abs() < 1e-11,
-                        "x {x}, mode {}: {v} vs {exact}",
-                        k + 1
-                    );
-                }
+                assert_shape_is_sine(x, &s);
             }
         }
     }

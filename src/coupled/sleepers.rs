@@ -49,7 +49,8 @@ impl Sleepers {
     /// rest to a scalar loop, where the laws' exponential and square root run one at a time: the last
     /// 4 of the thesis' 100 sleepers cost half as much as the 96 before them. So the loop runs over
     /// whole blocks of 16 and the sleepers after the last one as one more block of 16 overlapping the
-    /// one before (the overlap recomputes the same values): 9 % of a thesis step.
+    /// one before (the overlap recomputes the same values). The scalar tail was 7 % of a thesis step;
+    /// the overlapping block saves 0.35 µs of its 9.6.
     #[inline(always)]
     pub(super) fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
         &self,
@@ -178,11 +179,7 @@ mod tests {
                         roll_rate: &phd[i..=i],
                     };
                     let out = (&mut el[..], &mut er[..], &mut eb[..], &mut er2[..]);
-                    if residual_m_n > 0.0 {
-                        sl.sleeper_block::<_, _, true>(pad, ballast, &one, out, 0, 1);
-                    } else {
-                        sl.sleeper_block::<_, _, false>(pad, ballast, &one, out, 0, 1);
-                    }
+                    sl.forces(pad, ballast, &one, out);
                     assert_eq!(
                         [fl[i], fr[i], ab[i], ar[i]].map(f64::to_bits),
                         [el[0], er[0], eb[0], er2[0]].map(f64::to_bits),
