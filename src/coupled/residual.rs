@@ -74,13 +74,37 @@ pub fn hertz_force_in_series(c_h: f64, c_m_n: f64, overlap_m: f64) -> f64 {
 /// tangent omits the damping's dependence on z and the error is ~1e-8 of the force.
 #[inline(always)]
 pub fn pad_in_series<P: SupportLaw>(pad: &P, z_m: f64, zdot_m_s: f64, c_m_n: f64) -> f64 {
-    let (f0, k0) = pad.force_and_stiffness(z_m, zdot_m_s);
-    let mut f = f0 / (1.0 + c_m_n * k0);
-    for _ in 0..2 {
-        let (g, k) = pad.force_and_stiffness(z_m - c_m_n * f, zdot_m_s);
-        f -= (f - g) / (1.0 + c_m_n * k);
+    let mut f = [0.0];
+    let mut work = [[0.0]; 3];
+    let [k, z, g] = &mut work;
+    pad_in_series_slice(pad, &[z_m], &[zdot_m_s], c_m_n, &mut f, [k, z, g]);
+    f[0]
+}
+
+/// [`pad_in_series`] over slices of pads, into `f_n`, each step one loop over all pads (so the
+/// laws' exponentials run side by side on the SIMD lanes), with three work slices as long.
+#[inline(always)]
+pub fn pad_in_series_slice<P: SupportLaw>(
+    pad: &P,
+    z_m: &[f64],
+    zdot_m_s: &[f64],
+    c_m_n: f64,
+    f_n: &mut [f64],
+    [k, z, g]: [&mut [f64]; 3],
+) {
+    pad.force_and_stiffness_slice(z_m, zdot_m_s, f_n, k);
+    for (f, &k) in f_n.iter_mut().zip(&*k) {
+        *f /= 1.0 + c_m_n * k;
     }
-    f
+    for _ in 0..2 {
+        for ((z, &z0), &f) in z.iter_mut().zip(z_m).zip(&*f_n) {
+            *z = z0 - c_m_n * f;
+        }
+        pad.force_and_stiffness_slice(z, zdot_m_s, g, k);
+        for ((f, &g), &k) in f_n.iter_mut().zip(&*g).zip(&*k) {
+            *f -= (*f - g) / (1.0 + c_m_n * k);
+        }
+    }
 }
 
 #[cfg(test)]

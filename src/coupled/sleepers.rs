@@ -1,6 +1,6 @@
 //! Railpads, sleepers and ballast: the pad forces and the sleepers' bounce and roll accelerations
 //! (eq. 3.39–3.46), one loop per law pair.
-use crate::coupled::residual::pad_in_series;
+use crate::coupled::residual::pad_in_series_slice;
 use crate::track::laws::SupportLaw;
 
 /// Sleeper constants for the pad/ballast loop.
@@ -24,105 +24,87 @@ pub(super) struct SleeperState<'a> {
     pub(super) roll_rate: &'a [f64],
 }
 
+/// Work buffers of the sleeper loop, each over both rails' supports: lanes `0..n` the left seats and
+/// pads, `n..2n` the right ones.
+#[derive(Debug, Clone)]
+pub(super) struct SleeperWork {
+    seat: Vec<f64>,
+    seat_rate: Vec<f64>,
+    pad: Vec<f64>,
+    pad_rate: Vec<f64>,
+    pad_force: Vec<f64>,
+    ballast_force: Vec<f64>,
+    /// For the Newton steps of the series pads.
+    newton: [Vec<f64>; 3],
+}
+
+impl SleeperWork {
+    pub(super) fn new(sleepers: usize) -> Self {
+        let v = || vec![0.0; 2 * sleepers];
+        Self {
+            seat: v(),
+            seat_rate: v(),
+            pad: v(),
+            pad_rate: v(),
+            pad_force: v(),
+            ballast_force: v(),
+            newton: [v(), v(), v()],
+        }
+    }
+}
+
 impl Sleepers {
     /// Pad forces per rail and sleeper bounce/roll accelerations (eq. 3.39, 3.46), for one law pair:
     /// monomorphised, branch-free, so it runs on SIMD lanes.
+    ///
+    /// In passes over all 2n supports (seats and pads, the pad law, the ballast law, the sleepers'
+    /// equations), not one pass per sleeper: the exponential of the pad law is a chain of 13
+    /// dependent FMAs, and in one pass per sleeper the compiled AVX2 loop ran one 4-lane vector at a
+    /// time, waiting on that chain (26 % of a thesis step and 41 % of a recommended one on an AVX2
+    /// CPU). A pass over the pad law alone runs several chains side by side.
     #[inline(always)]
     pub(super) fn forces<P: SupportLaw, B: SupportLaw>(
         &self,
         pad: P,
         ballast: B,
         s: &SleeperState,
-        out: (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
-    ) {
-        if self.residual_m_n > 0.0 {
-            self.forces_with::<P, B, true>(pad, ballast, s, out)
-        } else {
-            self.forces_with::<P, B, false>(pad, ballast, s, out)
-        }
-    }
-
-    /// SERIES: each pad in series with the residual compliance of the truncated modes
-    /// ([`crate::coupled::residual::pad_in_series`]).
-    ///
-    /// The compiled loop runs 16 sleepers per pass (two 8-lane vectors with AVX-512) and leaves the
-    /// rest to a scalar loop, where the laws' exponential and square root run one at a time: the last
-    /// 4 of the thesis' 100 sleepers cost half as much as the 96 before them. So the loop runs over
-    /// whole blocks of 16 and the sleepers after the last one as one more block of 16 overlapping the
-    /// one before (the overlap recomputes the same values). The scalar tail was 7 % of a thesis step;
-    /// the overlapping block saves 0.35 µs of its 9.6.
-    #[inline(always)]
-    pub(super) fn forces_with<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
-        &self,
-        pad: P,
-        ballast: B,
-        s: &SleeperState,
+        w: &mut SleeperWork,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
-        const BLOCK: usize = 16;
         let n = s.bounce.len();
-        let main = n - n % BLOCK;
-        let out = (&mut *f_l, &mut *f_r, &mut *a_bounce, &mut *a_roll);
-        self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, 0, main);
-        if main < n {
-            // Its length is hidden from the optimiser, which would unroll this call into scalar code.
-            let len = std::hint::black_box(BLOCK.min(n));
-            let out = (f_l, f_r, a_bounce, a_roll);
-            self.sleeper_block::<P, B, SERIES>(pad, ballast, s, out, n - len, len);
-        }
-    }
-
-    /// Sleepers `first..first + len` of [`Sleepers::forces_with`].
-    #[inline(always)]
-    pub(super) fn sleeper_block<P: SupportLaw, B: SupportLaw, const SERIES: bool>(
-        &self,
-        pad: P,
-        ballast: B,
-        s: &SleeperState,
-        (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
-        first: usize,
-        len: usize,
-    ) {
-        let r = first..first + len;
-        let (f_l, f_r, a_bounce, a_roll) = (
-            &mut f_l[r.clone()],
-            &mut f_r[r.clone()],
-            &mut a_bounce[r.clone()],
-            &mut a_roll[r.clone()],
-        );
-        let (zl, zr, zld, zrd) = (
-            &s.rail[0][r.clone()],
-            &s.rail[1][r.clone()],
-            &s.rail_rate[0][r.clone()],
-            &s.rail_rate[1][r.clone()],
-        );
-        let (zs, ph, zsd, phd) = (
-            &s.bounce[r.clone()],
-            &s.roll[r.clone()],
-            &s.bounce_rate[r.clone()],
-            &s.roll_rate[r],
-        );
         let ls = self.half_gauge_m;
-        for i in 0..len {
-            let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
-            let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
-            let (dl, dr) = (zl[i] - seat_l, zr[i] - seat_r);
-            let (rl, rr) = (zld[i] - seat_ld, zrd[i] - seat_rd);
-            let (fl, fr) = if SERIES {
-                let c = self.residual_m_n;
-                (
-                    pad_in_series(&pad, dl, rl, c),
-                    pad_in_series(&pad, dr, rr, c),
-                )
-            } else {
-                (pad.force(dl, rl), pad.force(dr, rr))
-            };
-            let bl = ballast.force(seat_l, seat_ld);
-            let br = ballast.force(seat_r, seat_rd);
-            f_l[i] = fl;
-            f_r[i] = fr;
-            a_bounce[i] = (fl + fr - bl - br) * self.inv_mass; // eq. 3.39
-            a_roll[i] = (fr - fl + bl - br) * self.half_gauge_over_inertia; // eq. 3.46
+        let (seat, seat_rate) = (&mut w.seat[..2 * n], &mut w.seat_rate[..2 * n]);
+        let (pad_z, pad_rate) = (&mut w.pad[..2 * n], &mut w.pad_rate[..2 * n]);
+        for (rail, side) in [(0, -1.0), (1, 1.0)] {
+            let lanes = rail * n..(rail + 1) * n;
+            let (seat, seat_rate) = (&mut seat[lanes.clone()], &mut seat_rate[lanes.clone()]);
+            let (pad_z, pad_rate) = (&mut pad_z[lanes.clone()], &mut pad_rate[lanes]);
+            let sl = side * ls;
+            for i in 0..n {
+                seat[i] = s.bounce[i] + sl * s.roll[i];
+                seat_rate[i] = s.bounce_rate[i] + sl * s.roll_rate[i];
+                pad_z[i] = s.rail[rail][i] - seat[i];
+                pad_rate[i] = s.rail_rate[rail][i] - seat_rate[i];
+            }
+        }
+        let f = &mut w.pad_force[..2 * n];
+        if self.residual_m_n > 0.0 {
+            let [k, z, g] = &mut w.newton;
+            let work = [&mut k[..2 * n], &mut z[..2 * n], &mut g[..2 * n]];
+            pad_in_series_slice(&pad, pad_z, pad_rate, self.residual_m_n, f, work);
+        } else {
+            pad.force_slice(pad_z, pad_rate, f);
+        }
+        let b = &mut w.ballast_force[..2 * n];
+        ballast.force_slice(seat, seat_rate, b);
+        let (fl, fr) = f.split_at(n);
+        let (bl, br) = b.split_at(n);
+        for i in 0..n {
+            f_l[i] = fl[i];
+            f_r[i] = fr[i];
+            a_bounce[i] = (fl[i] + fr[i] - bl[i] - br[i]) * self.inv_mass; // eq. 3.39
+            a_roll[i] = (fr[i] - fl[i] + bl[i] - br[i]) * self.half_gauge_over_inertia;
+            // eq. 3.46
         }
     }
 }
@@ -133,10 +115,12 @@ mod tests {
     use crate::track::laws::Support;
     use crate::track::{ForceLaw, Law, TrackParams};
 
-    /// Every sleeper count (below, at and past the 16-sleeper blocks and their overlapping last block)
-    /// against the laws evaluated one sleeper at a time, bitwise, with and without the series pads.
+    /// The passes over all supports against the laws evaluated one support at a time (the scalar
+    /// [`SupportLaw::force`] and [`pad_in_series`]), bitwise, for several sleeper counts, with and
+    /// without the series pads.
     #[test]
-    fn blocks_cover_every_sleeper() {
+    fn passes_match_one_support_at_a_time() {
+        use crate::coupled::residual::pad_in_series;
         let t = TrackParams::thesis_4_1();
         let pad = Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent);
         let ballast = Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent);
@@ -147,7 +131,7 @@ mod tests {
                 half_gauge_over_inertia: t.half_pad_gauge_m / t.sleeper_roll_inertia_kg_m2,
                 residual_m_n,
             };
-            for n in [1, 5, 15, 16, 17, 31, 32, 33, 100] {
+            for n in [1, 5, 16, 17, 40, 100] {
                 let v = |c: f64| -> Vec<f64> {
                     (0..n).map(|i| c * (1.0 + (i as f64 * 0.7).sin())).collect()
                 };
@@ -161,28 +145,36 @@ mod tests {
                     bounce_rate: &zsd,
                     roll_rate: &phd,
                 };
-                let (mut fl, mut fr, mut ab, mut ar) = (
-                    vec![f64::NAN; n],
-                    vec![f64::NAN; n],
-                    vec![f64::NAN; n],
-                    vec![f64::NAN; n],
-                );
-                sl.forces(pad, ballast, &s, (&mut fl, &mut fr, &mut ab, &mut ar));
+                let mut out = [(); 4].map(|_| vec![f64::NAN; n]);
+                let [fl, fr, ab, ar] = &mut out;
+                let mut work = SleeperWork::new(n + 3); // longer than needed, as in a model
+                sl.forces(pad, ballast, &s, &mut work, (fl, fr, ab, ar));
+                let ls = t.half_pad_gauge_m;
                 for i in 0..n {
-                    let (mut el, mut er, mut eb, mut er2) = ([0.0], [0.0], [0.0], [0.0]);
-                    let one = SleeperState {
-                        rail: [&zl[i..=i], &zr[i..=i]],
-                        rail_rate: [&zld[i..=i], &zrd[i..=i]],
-                        bounce: &zs[i..=i],
-                        roll: &ph[i..=i],
-                        bounce_rate: &zsd[i..=i],
-                        roll_rate: &phd[i..=i],
+                    let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
+                    let (seat_ld, seat_rd) = (zsd[i] - ls * phd[i], zsd[i] + ls * phd[i]);
+                    let law = |z: f64, zd: f64| {
+                        if residual_m_n > 0.0 {
+                            pad_in_series(&pad, z, zd, residual_m_n)
+                        } else {
+                            pad.force(z, zd)
+                        }
                     };
-                    let out = (&mut el[..], &mut er[..], &mut eb[..], &mut er2[..]);
-                    sl.forces(pad, ballast, &one, out);
+                    let el = law(zl[i] - seat_l, zld[i] - seat_ld);
+                    let er = law(zr[i] - seat_r, zrd[i] - seat_rd);
+                    let (bl, br) = (
+                        ballast.force(seat_l, seat_ld),
+                        ballast.force(seat_r, seat_rd),
+                    );
+                    let expect = [
+                        el,
+                        er,
+                        (el + er - bl - br) * sl.inv_mass,
+                        (er - el + bl - br) * sl.half_gauge_over_inertia,
+                    ];
                     assert_eq!(
-                        [fl[i], fr[i], ab[i], ar[i]].map(f64::to_bits),
-                        [el[0], er[0], eb[0], er2[0]].map(f64::to_bits),
+                        out.each_ref().map(|o| o[i].to_bits()),
+                        expect.map(f64::to_bits),
                         "sleeper {i} of {n}, residual {residual_m_n:e}"
                     );
                 }

@@ -18,19 +18,47 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 /// e^x, branch-free (see the module docs).
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    // Comparisons, not min/max or clamp, so NaN passes through.
-    #[allow(clippy::manual_clamp)]
-    let x = if x > 709.0 {
-        709.0
-    } else if x < -708.0 {
-        -708.0
-    } else {
-        x
-    };
-    let shifted = x.mul_add(LOG2_E, SHIFT);
-    let n = shifted - SHIFT;
-    let r = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, x));
-    let mut p: f64 = 1.0 / 6_227_020_800.0; // 1/13!
+    exp_lanes([x])[0]
+}
+
+/// Values per pass of [`exp_slice`]: four 4-lane vectors with AVX2, two with AVX-512.
+const PASS: usize = 16;
+
+/// `out[j] = exp(x[j])` over a slice, [`PASS`] values at a time: the polynomial is a chain of 13
+/// dependent FMAs per value, and a compiled loop over the values ran one vector's chain per pass,
+/// waiting on the FMA latency. The last pass overlaps the one before (it recomputes the same values).
+#[inline(always)]
+pub fn exp_slice(x: &[f64], out: &mut [f64]) {
+    let n = x.len().min(out.len());
+    if n < PASS {
+        for (o, &x) in out.iter_mut().zip(x) {
+            *o = exp(x);
+        }
+        return;
+    }
+    for c in 0..n.div_ceil(PASS) {
+        let first = (c * PASS).min(n - PASS);
+        let mut v = [0.0; PASS];
+        v.copy_from_slice(&x[first..first + PASS]);
+        out[first..first + PASS].copy_from_slice(&exp_lanes(v));
+    }
+}
+
+/// [`exp`] of N values, each step applied to all N before the next, so the N chains run side by side
+/// on the SIMD lanes. The same operations per value for every N: the results are bitwise those of
+/// [`exp`].
+#[inline(always)]
+fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    let (mut r, mut shifted) = ([0.0; N], [0.0; N]);
+    for j in 0..N {
+        // Two selects, not min/max or nested branches: NaN passes through, and the lanes vectorise.
+        let xj = if x[j] > 709.0 { 709.0 } else { x[j] };
+        let xj = if xj < -708.0 { -708.0 } else { xj };
+        shifted[j] = xj.mul_add(LOG2_E, SHIFT);
+        let n = shifted[j] - SHIFT;
+        r[j] = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, xj));
+    }
+    let mut p: [f64; N] = [1.0 / 6_227_020_800.0; N]; // 1/13!
     for c in [
         1.0 / 479_001_600.0,
         1.0 / 39_916_800.0,
@@ -46,10 +74,15 @@ pub fn exp(x: f64) -> f64 {
         1.0,
         1.0,
     ] {
-        p = p.mul_add(r, c);
+        for j in 0..N {
+            p[j] = p[j].mul_add(r[j], c);
+        }
     }
-    let n_bits = shifted.to_bits().wrapping_sub(SHIFT.to_bits()); // n as a two's-complement integer
-    p * f64::from_bits(n_bits.wrapping_add(1023) << 52)
+    for j in 0..N {
+        let n_bits = shifted[j].to_bits().wrapping_sub(SHIFT.to_bits()); // n, two's complement
+        p[j] *= f64::from_bits(n_bits.wrapping_add(1023) << 52);
+    }
+    p
 }
 
 #[cfg(test)]
@@ -80,6 +113,24 @@ mod tests {
             }
         }
         assert!(worst <= 2);
+    }
+
+    /// The slice form gives the scalar form's results, bitwise, at lengths below, at and past a pass.
+    #[test]
+    fn slice_matches_scalar() {
+        for n in [0, 1, 15, 16, 17, 33, 200] {
+            let x: Vec<f64> = (0..n)
+                .map(|i| (i as f64 * 0.37).sin() * 3.0 - 0.5)
+                .collect();
+            let mut out = vec![f64::NAN; n];
+            exp_slice(&x, &mut out);
+            for (o, &x) in out.iter().zip(&x) {
+                assert_eq!(o.to_bits(), exp(x).to_bits(), "n {n}, exp({x})");
+            }
+        }
+        let mut out = [0.0; 17];
+        exp_slice(&[f64::NAN; 17], &mut out);
+        assert!(out.iter().all(|v| v.is_nan()));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! Each law is its own type so the sleeper loop of the right-hand side is compiled once per law
 //! combination, with no branch on the law inside it; the forces are branch-free (selects, the
 //! vectorisable [`crate::numerics::fast_exp::exp`]), so that loop runs on SIMD lanes.
-use crate::numerics::fast_exp::exp;
+use crate::numerics::fast_exp::{exp, exp_slice};
 use crate::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
@@ -40,6 +40,26 @@ pub trait SupportLaw: Copy {
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         (self.force(z_m, zdot_m_s), self.stiffness(z_m))
     }
+    /// [`SupportLaw::force`] over slices: one loop per law, which the compiler vectorises.
+    #[inline(always)]
+    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
+        for ((f, &z), &zd) in f_n.iter_mut().zip(z_m).zip(zdot_m_s) {
+            *f = self.force(z, zd);
+        }
+    }
+    /// [`SupportLaw::force_and_stiffness`] over slices.
+    #[inline(always)]
+    fn force_and_stiffness_slice(
+        &self,
+        z_m: &[f64],
+        zdot_m_s: &[f64],
+        f_n: &mut [f64],
+        k_n_m: &mut [f64],
+    ) {
+        for (((f, k), &z), &zd) in f_n.iter_mut().zip(k_n_m).zip(z_m).zip(zdot_m_s) {
+            (*f, *k) = self.force_and_stiffness(z, zd);
+        }
+    }
 }
 
 /// Constant stiffness and damping (Table 4.1 values).
@@ -72,8 +92,9 @@ pub struct BallastLaw {
     pub eta: f64,
     /// Effective mass of eq. 3.45 (kg).
     pub mass_kg: f64,
-    /// k₂/3, the cubic coefficient of the tangent force (precomputed).
-    k2_over_3_n_m3: f64,
+    /// Cubic coefficient of the elastic force: k₂/3 (tangent) or k₂ (secant), so the force has no
+    /// branch on the law.
+    k2_force_n_m3: f64,
     pub law: ForceLaw,
 }
 
@@ -125,7 +146,10 @@ impl Support {
                 k2_n_m3: t.ballast_k2_n_m3,
                 eta: t.ballast_loss_factor,
                 mass_kg: t.sleeper_mass_kg + t.bay_rail_mass_kg(), // eq. 3.45
-                k2_over_3_n_m3: t.ballast_k2_n_m3 / 3.0,
+                k2_force_n_m3: match force {
+                    ForceLaw::Tangent => t.ballast_k2_n_m3 / 3.0,
+                    ForceLaw::Secant => t.ballast_k2_n_m3,
+                },
                 law: force,
             }),
         }
@@ -172,18 +196,71 @@ impl SupportLaw for PadLaw {
     /// One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
     #[inline(always)]
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
+        self.with_exponential::<true>(z_m, zdot_m_s, exp(0.5 * (self.b_1_m * z_m)))
+    }
+    /// The exponentials in one pass ([`exp_slice`]: several side by side), then the forces.
+    #[inline(always)]
+    fn force_and_stiffness_slice(
+        &self,
+        z_m: &[f64],
+        zdot_m_s: &[f64],
+        f_n: &mut [f64],
+        k_n_m: &mut [f64],
+    ) {
+        for (h, &z) in f_n.iter_mut().zip(z_m) {
+            *h = 0.5 * (self.b_1_m * z);
+        }
+        exp_slice(f_n, k_n_m);
+        // Loaded pads never need the tangent law's series (|bz| ≤ 1e-3 is z ≤ 0.13 µm): without it
+        // the loop is a third shorter, and the results are the same.
+        let all_loaded = z_m
+            .iter()
+            .fold(true, |a, &z| a & ((self.b_1_m * z).abs() > 1e-3)); // NaN: not loaded
+        let lanes = f_n.iter_mut().zip(k_n_m).zip(z_m).zip(zdot_m_s);
+        if !all_loaded {
+            for (((f, k), &z), &zd) in lanes {
+                (*f, *k) = self.with_exponential::<true>(z, zd, *k);
+            }
+        } else {
+            for (((f, k), &z), &zd) in lanes {
+                (*f, *k) = self.with_exponential::<false>(z, zd, *k);
+            }
+        }
+    }
+    #[inline(always)]
+    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
+        // Blocks of 64 with the stiffness in a buffer of the loop's own, the last block overlapping
+        // the one before (same values), so no block is short enough for the scalar exponential.
+        const BLOCK: usize = 64;
+        let n = z_m.len().min(zdot_m_s.len()).min(f_n.len());
+        let mut k = [0.0; BLOCK];
+        for b in 0..n.div_ceil(BLOCK) {
+            let r = (b * BLOCK).min(n.saturating_sub(BLOCK))..((b + 1) * BLOCK).min(n);
+            let k = &mut k[..r.len()];
+            self.force_and_stiffness_slice(&z_m[r.clone()], &zdot_m_s[r.clone()], &mut f_n[r], k);
+        }
+    }
+}
+
+impl PadLaw {
+    /// Force and stiffness from e = e^{bz/2}; NEAR_ZERO false: |bz| > 1e-3 is known.
+    #[inline(always)]
+    fn with_exponential<const NEAR_ZERO: bool>(
+        &self,
+        z_m: f64,
+        zdot_m_s: f64,
+        e: f64,
+    ) -> (f64, f64) {
         let bz = self.b_1_m * z_m;
-        let e = exp(0.5 * bz);
         let e2 = e * e;
         // Tangent: (k₀/b)(e^{bz} − 1), by its series where the difference cancels (|bz| ≤ 1e-3:
         // truncation < 2e-18, cancellation above < 1e-12 relative).
-        let series = self.k0_n_m
-            * z_m
-            * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))));
-        let tangent = if bz.abs() > 1e-3 {
+        let tangent = if !NEAR_ZERO || bz.abs() > 1e-3 {
             self.k0_over_b_n * (e2 - 1.0)
         } else {
-            series
+            self.k0_n_m
+                * z_m
+                * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))))
         };
         let elastic = if self.law == ForceLaw::Tangent {
             tangent
@@ -201,7 +278,7 @@ impl SupportLaw for BallastLaw {
     fn elastic_force(&self, z_m: f64) -> f64 {
         match self.law {
             ForceLaw::Secant => self.stiffness(z_m) * z_m,
-            ForceLaw::Tangent => (self.k0_n_m + self.k2_over_3_n_m3 * z_m * z_m) * z_m,
+            ForceLaw::Tangent => (self.k0_n_m + self.k2_force_n_m3 * z_m * z_m) * z_m,
         }
     }
     fn damping(&self, z_m: f64) -> f64 {
@@ -211,12 +288,8 @@ impl SupportLaw for BallastLaw {
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         let z2 = z_m * z_m;
         let k = self.k0_n_m + self.k2_n_m3 * z2;
-        let elastic = if self.law == ForceLaw::Tangent {
-            (self.k0_n_m + self.k2_over_3_n_m3 * z2) * z_m
-        } else {
-            k * z_m
-        };
-        elastic + self.eta * (self.mass_kg * k).sqrt() * zdot_m_s
+        (self.k0_n_m + self.k2_force_n_m3 * z2) * z_m
+            + self.eta * (self.mass_kg * k).sqrt() * zdot_m_s
     }
 }
 
@@ -245,6 +318,18 @@ impl SupportLaw for Support {
     }
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         delegate!(self, s => s.force_and_stiffness(z_m, zdot_m_s))
+    }
+    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
+        delegate!(self, s => s.force_slice(z_m, zdot_m_s, f_n))
+    }
+    fn force_and_stiffness_slice(
+        &self,
+        z_m: &[f64],
+        zdot_m_s: &[f64],
+        f_n: &mut [f64],
+        k_n_m: &mut [f64],
+    ) {
+        delegate!(self, s => s.force_and_stiffness_slice(z_m, zdot_m_s, f_n, k_n_m))
     }
 }
 
