@@ -311,9 +311,25 @@ impl Model {
                 ccur[w] = next;
             }
         }
-        for (o, c) in out.into_iter().zip(ccur) {
-            let cs = 2.0 * c;
-            for k in 2 * S..len {
+        // S modes of every position per pass, the last two passes kept in registers, so the W
+        // positions' chains run side by side (one position after the other, each pass waited on the
+        // previous one's multiply, subtract and store).
+        let cs = ccur.map(|c| 2.0 * c);
+        let mut k = 2 * S;
+        if len >= 3 * S {
+            let mut back2: [[f64; S]; W] = std::array::from_fn(|w| lanes_at(out[w], 0));
+            let mut back1: [[f64; S]; W] = std::array::from_fn(|w| lanes_at(out[w], S));
+            while k + S <= len {
+                for w in 0..W {
+                    let next: [f64; S] = std::array::from_fn(|j| cs[w] * back1[w][j] - back2[w][j]);
+                    out[w][k..k + S].copy_from_slice(&next);
+                    (back2[w], back1[w]) = (back1[w], next);
+                }
+                k += S;
+            }
+        }
+        for (o, cs) in out.into_iter().zip(cs) {
+            for k in k..len {
                 o[k] = cs * o[k - S] - o[k - 2 * S];
             }
         }
@@ -662,6 +678,14 @@ impl Model {
     pub fn wheelset_shape(&self, w: usize) -> &[f64] {
         &self.shape[w]
     }
+}
+
+/// The N values of `v` from `first`.
+#[inline(always)]
+fn lanes_at<const N: usize>(v: &[f64], first: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    out.copy_from_slice(&v[first..first + N]);
+    out
 }
 
 /// Modal load of one rail mode: the wheel loads `pw` (scaled) through the mode's shapes `s` under the
