@@ -1,5 +1,5 @@
 //! Railpads, sleepers and ballast: the pad forces and the sleepers' bounce and roll accelerations
-//! (eq. 3.39–3.46), one loop per law pair.
+//! (eq. 3.39–3.46), compiled per law pair, in passes over all supports.
 use crate::coupled::residual::pad_in_series_slice;
 use crate::track::laws::SupportLaw;
 
