@@ -93,7 +93,8 @@ impl Sleepers {
             let work = [&mut k[..2 * n], &mut z[..2 * n], &mut g[..2 * n]];
             pad_in_series_slice(&pad, pad_z, pad_rate, self.residual_m_n, f, work);
         } else {
-            pad.force_slice(pad_z, pad_rate, f);
+            // The stiffness into a work buffer: the pad law's SIMD form computes it anyway.
+            pad.force_and_stiffness_slice(pad_z, pad_rate, f, &mut w.newton[0][..2 * n]);
         }
         let b = &mut w.ballast_force[..2 * n];
         ballast.force_slice(seat, seat_rate, b);

@@ -40,14 +40,15 @@ pub trait SupportLaw: Copy {
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         (self.force(z_m, zdot_m_s), self.stiffness(z_m))
     }
-    /// [`SupportLaw::force`] over slices: one loop per law, which the compiler vectorises.
+    /// [`SupportLaw::force`] over slices: the scalar law in one loop, which the compiler vectorises.
     #[inline(always)]
     fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
         for ((f, &z), &zd) in f_n.iter_mut().zip(z_m).zip(zdot_m_s) {
             *f = self.force(z, zd);
         }
     }
-    /// [`SupportLaw::force_and_stiffness`] over slices.
+    /// [`SupportLaw::force_and_stiffness`] over slices; the pad law's own form runs its exponentials
+    /// several at a time (the sleeper loop's path for every pad).
     #[inline(always)]
     fn force_and_stiffness_slice(
         &self,
@@ -225,19 +226,6 @@ impl SupportLaw for PadLaw {
             for (((f, k), &z), &zd) in lanes {
                 (*f, *k) = self.with_exponential::<false>(z, zd, *k);
             }
-        }
-    }
-    #[inline(always)]
-    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
-        // Blocks of 64 with the stiffness in a buffer of the loop's own, the last block overlapping
-        // the one before (same values), so no block is short enough for the scalar exponential.
-        const BLOCK: usize = 64;
-        let n = z_m.len().min(zdot_m_s.len()).min(f_n.len());
-        let mut k = [0.0; BLOCK];
-        for b in 0..n.div_ceil(BLOCK) {
-            let r = (b * BLOCK).min(n.saturating_sub(BLOCK))..((b + 1) * BLOCK).min(n);
-            let k = &mut k[..r.len()];
-            self.force_and_stiffness_slice(&z_m[r.clone()], &zdot_m_s[r.clone()], &mut f_n[r], k);
         }
     }
 }
