@@ -80,11 +80,18 @@ impl Sleepers {
             let (seat, seat_rate) = (&mut seat[lanes.clone()], &mut seat_rate[lanes.clone()]);
             let (pad_z, pad_rate) = (&mut pad_z[lanes.clone()], &mut pad_rate[lanes]);
             let sl = side * ls;
+            // Every input cut to n, so the loop runs without bounds checks.
+            let (zs, ph, zsd, phd) = (
+                &s.bounce[..n],
+                &s.roll[..n],
+                &s.bounce_rate[..n],
+                &s.roll_rate[..n],
+            );
+            let (z, zd) = (&s.rail[rail][..n], &s.rail_rate[rail][..n]);
             for i in 0..n {
-                seat[i] = s.bounce[i] + sl * s.roll[i];
-                seat_rate[i] = s.bounce_rate[i] + sl * s.roll_rate[i];
-                pad_z[i] = s.rail[rail][i] - seat[i];
-                pad_rate[i] = s.rail_rate[rail][i] - seat_rate[i];
+                let (st, st_rate) = (zs[i] + sl * ph[i], zsd[i] + sl * phd[i]);
+                (seat[i], seat_rate[i]) = (st, st_rate);
+                (pad_z[i], pad_rate[i]) = (z[i] - st, zd[i] - st_rate);
             }
         }
         let f = &mut w.pad_force[..2 * n];
@@ -100,9 +107,11 @@ impl Sleepers {
         ballast.force_slice(seat, seat_rate, b);
         let (fl, fr) = f.split_at(n);
         let (bl, br) = b.split_at(n);
+        let (f_l, f_r) = (&mut f_l[..n], &mut f_r[..n]);
+        let (a_bounce, a_roll) = (&mut a_bounce[..n], &mut a_roll[..n]);
+        f_l.copy_from_slice(fl);
+        f_r.copy_from_slice(fr);
         for i in 0..n {
-            f_l[i] = fl[i];
-            f_r[i] = fr[i];
             a_bounce[i] = (fl[i] + fr[i] - bl[i] - br[i]) * self.inv_mass; // eq. 3.39
             a_roll[i] = (fr[i] - fl[i] + bl[i] - br[i]) * self.half_gauge_over_inertia;
             // eq. 3.46
