@@ -213,7 +213,7 @@ impl SupportLaw for PadLaw {
         }
         exp_slice(f_n, k_n_m);
         // Loaded pads never need the tangent law's series (|bz| ≤ 1e-3 is z ≤ 0.13 µm): without it
-        // the loop is a third shorter, and the results are the same.
+        // the loop has no division and half the multiplications, and the results are the same.
         let all_loaded = z_m
             .iter()
             .fold(true, |a, &z| a & ((self.b_1_m * z).abs() > 1e-3)); // NaN: not loaded
@@ -383,5 +383,44 @@ mod tests {
         let s = Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent);
         let m1 = 270.0 * 36.384 / (270.0 + 36.384);
         assert!((s.damping(0.0) - 0.25 * (m1 * 115.2e6_f64).sqrt()).abs() < 1e-6);
+    }
+    /// The slice forms equal the scalar forms bitwise, for both force laws and every support law,
+    /// over compressions that are all loaded and over ones that mix loaded pads with pads near zero
+    /// (where the tangent law takes its series), at lengths below and past the exponential's pass.
+    #[test]
+    fn slice_forms_match_scalar() {
+        let t = TrackParams::thesis_4_1();
+        let loaded: Vec<f64> = (0..40).map(|i| 2e-4 * (1.2 + (i as f64).sin())).collect();
+        let mixed: Vec<f64> = (0..40)
+            .map(|i| {
+                if i % 3 == 0 {
+                    1e-9 * i as f64 - 2e-8
+                } else {
+                    loaded[i]
+                }
+            })
+            .collect();
+        let rate: Vec<f64> = (0..40).map(|i| 0.01 * (i as f64 * 0.7).cos()).collect();
+        for force in [ForceLaw::Tangent, ForceLaw::Secant] {
+            for law in [
+                Support::pad(&t, Law::Nonlinear, force),
+                Support::ballast(&t, Law::Nonlinear, force),
+                Support::pad(&t, Law::Linear, force),
+            ] {
+                for z in [&loaded, &mixed] {
+                    for n in [3, 17, 40] {
+                        let (z, zd) = (&z[..n], &rate[..n]);
+                        let (mut f, mut k, mut f1) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+                        law.force_and_stiffness_slice(z, zd, &mut f, &mut k);
+                        law.force_slice(z, zd, &mut f1);
+                        for i in 0..n {
+                            let (fs, ks) = law.force_and_stiffness(z[i], zd[i]);
+                            let bits = [f[i], k[i], f1[i]].map(f64::to_bits);
+                            assert_eq!(bits, [fs, ks, fs].map(f64::to_bits), "{law:?} z {}", z[i]);
+                        }
+                    }
+                }
+            }
+        }
     }
 }
