@@ -16,7 +16,7 @@
 use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
 use crate::coupled::pad_basis::{dots, PadBasis};
 use crate::coupled::rail_modes::RailModes;
-use crate::coupled::residual::hertz_force_in_series;
+use crate::coupled::residual::hertz_forces_in_series;
 use crate::coupled::sleepers::{SleeperState, SleeperWork, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
@@ -581,6 +581,7 @@ impl Model {
         let [s0, s1, s2, s3] = &self.shape;
         let rail_under = dots(self.basis.kernels(), [s0, s1, s2, s3], [q_l, q_r]);
         let lp = self.cfg.vehicle.half_primary_gauge_m;
+        let mut overlap = [0.0; NWHEELS];
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);
             let zr = rail_under[w][rail];
@@ -596,12 +597,16 @@ impl Model {
                     self.irregularity(i, t_s),
                 ),
             };
-            let c = self.modes_c.residual_m_n;
-            let p = hertz_force_in_series(self.cfg.hertz_n_m15, c, zw - zr - irr);
-            self.iface.contact_force_n[i] = p;
-            self.iface.rail_under_wheel_m[i] = zr + c * p;
+            overlap[i] = zw - zr - irr;
+            self.iface.rail_under_wheel_m[i] = zr;
             self.iface.wheel_m[i] = zw;
             self.iface.irregularity_m[i] = irr;
+        }
+        let c = self.modes_c.residual_m_n;
+        let p = hertz_forces_in_series(self.cfg.hertz_n_m15, c, overlap);
+        self.iface.contact_force_n = p;
+        for (zr, p) in self.iface.rail_under_wheel_m.iter_mut().zip(p) {
+            *zr += c * p; // the residual modes' share under the wheel
         }
 
         // Rail modes: dynamic rotation for the first `rot`, condensed above.

@@ -45,25 +45,46 @@ pub fn residual_compliance_m_n(
 /// residual rail deflection). Zero without overlap; c = 0 gives eq. 3.47 itself.
 #[inline]
 pub fn hertz_force_in_series(c_h: f64, c_m_n: f64, overlap_m: f64) -> f64 {
+    hertz_forces_in_series(c_h, c_m_n, [overlap_m])[0]
+}
+
+/// [`hertz_force_in_series`] for N contacts at once (the wheels of the car): the Newton steps run
+/// on all N side by side, each contact frozen once its own step is below its tolerance, so every
+/// contact takes the steps it takes alone (the same results, bitwise). One contact after the other,
+/// each waited on its chain of divisions.
+#[inline(always)]
+pub fn hertz_forces_in_series<const N: usize>(
+    c_h: f64,
+    c_m_n: f64,
+    overlap_m: [f64; N],
+) -> [f64; N] {
     if c_m_n == 0.0 {
-        return crate::coupled::contact::hertz_force(c_h, overlap_m);
-    }
-    if overlap_m <= 0.0 {
-        return 0.0;
+        return overlap_m.map(|o| crate::coupled::contact::hertz_force(c_h, o));
     }
     // In s = √δ: f(s) = s² + a s³ − overlap, a = c C_H, convex and increasing for s > 0, so Newton from
     // the right (s = √overlap, f ≥ 0) decreases monotonically onto the root.
     let a = c_m_n * c_h;
-    let mut s = overlap_m.sqrt();
+    let mut done = overlap_m.map(|o| o <= 0.0); // no contact: zero force
+    let mut s = overlap_m.map(|o| o.max(0.0).sqrt());
     for _ in 0..30 {
-        let f = s * s * (1.0 + a * s) - overlap_m;
-        let ds = f / (s * (2.0 + 3.0 * a * s));
-        s -= ds;
-        if ds <= 1e-15 * s {
+        if done.iter().all(|&d| d) {
             break;
         }
+        for j in 0..N {
+            let f = s[j] * s[j] * (1.0 + a * s[j]) - overlap_m[j];
+            let ds = f / (s[j] * (2.0 + 3.0 * a * s[j]));
+            let next = s[j] - ds;
+            s[j] = if done[j] { s[j] } else { next };
+            done[j] |= ds <= 1e-15 * next;
+        }
     }
-    c_h * s * s * s
+    std::array::from_fn(|j| {
+        if overlap_m[j] <= 0.0 {
+            0.0
+        } else {
+            c_h * s[j] * s[j] * s[j]
+        }
+    })
 }
 
 /// A pad law in series with the residual compliance `c_m_n`: the force F with
@@ -131,6 +152,24 @@ mod tests {
             hertz_force(c_h, 1e-4)
         );
         assert_eq!(hertz_force_in_series(c_h, 1e-10, -1e-6), 0.0);
+    }
+
+    /// The contacts side by side give each contact's own result bitwise, whatever the others'
+    /// Newton steps: no contact, small and large overlaps in one call.
+    #[test]
+    fn series_contacts_at_once_match_one_at_a_time() {
+        let c_h = HERTZ_CONSTANT_N_M15;
+        let overlaps = [-1e-6, 0.0, 1e-9, 3e-5, 1e-4, 4e-4, 2e-3, 7e-5];
+        for c in [0.0, 1e-11, 7e-11, 1e-9] {
+            let together = hertz_forces_in_series(c_h, c, overlaps);
+            for (p, o) in together.iter().zip(overlaps) {
+                assert_eq!(
+                    p.to_bits(),
+                    hertz_force_in_series(c_h, c, o).to_bits(),
+                    "c {c:e}, {o:e}"
+                );
+            }
+        }
     }
 
     /// The series pad force shares the compression: F = f(z − c F) for the exponential pad, and
