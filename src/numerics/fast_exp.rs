@@ -24,7 +24,7 @@ pub fn exp(x: f64) -> f64 {
 /// Values per pass of [`exp_slice`]: four 4-lane vectors with AVX2, two with AVX-512.
 const PASS: usize = 16;
 
-/// `out[j] = exp(x[j])` over a slice, [`PASS`] values at a time: the polynomial is a chain of 13
+/// `out[j] = exp(x[j])` over a slice, `PASS` values at a time: the polynomial is a chain of 13
 /// dependent FMAs per value, and a compiled loop over the values ran one vector's chain per pass,
 /// waiting on the FMA latency. The last pass overlaps the one before (it recomputes the same values).
 #[inline(always)]

@@ -19,7 +19,7 @@ pub enum Law {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ForceLaw {
-    /// F = ∫₀ᶻ K(s) ds: K is the tangent (dynamic) stiffness at preload, as measured in ref. [105]. Default.
+    /// F = ∫₀ᶻ K(s) ds: K is the tangent (dynamic) stiffness at preload, as measured in ref. \[105\]. Default.
     Tangent,
     /// F = K(z)·z, as eq. 3.59 reads literally.
     Secant,

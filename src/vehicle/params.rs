@@ -303,7 +303,7 @@ impl VehicleParams {
         f
     }
 
-    /// Contact-point kinematics: vertical displacement of wheel `i` = Σ_d B[i][d] q_d (eq. 3.62, 3.68).
+    /// Contact-point kinematics: vertical displacement of wheel `i` = `Σ_d B[i][d] q_d` (eq. 3.62, 3.68).
     #[inline(always)]
     pub fn contact_row(&self, wheel: usize) -> [(usize, f64); 2] {
         let w = wheel / 2;
