@@ -17,10 +17,15 @@
 //!   within about an ulp (α_k x_i loses digits as k grows), and the square blocks of the odd modes and
 //!   of the modes k ≡ 2 (mod 4) come out exactly symmetric, so each is stored once for both products.
 //!
+//! - **Fast sine transform.** For uniform pads at the second level, the odd modes' block is the
+//!   sine transform of type IV of the N/2 mirror-half pads ([`Dst4`]): where N/4 has no prime factor
+//!   above 5 (the thesis' 100 pads: a 25-point FFT) it runs in O(N log N) instead of the dense N²/4.
+//!
 //! All hold to rounding; without them the products fall back to the dense form. The inner loops are
 //! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
 
 use crate::numerics::simd::Simd;
+use crate::numerics::sine_transform::Dst4;
 
 /// Sampled sine modes at the pads, split by the identities above, with its work buffers.
 #[derive(Debug, Clone)]
@@ -35,6 +40,8 @@ pub struct PadBasis {
     /// One block per mode class of the mirror levels: all rows; odd and even modes; or odd modes,
     /// modes ≡ 2 and modes ≡ 0 (mod 4).
     blocks: Vec<Block>,
+    /// The odd modes' block as a fast sine transform (its dense matrices are then empty).
+    odd_transform: Option<Dst4>,
     kernels: Simd,
     // Work buffers: folded mode vectors (4 × rows); block fields (4 × blocks × padded cols); the even
     // modes' half-span field at level 2 (4 × N/2); split pad forces (2 × blocks × cols) and the
@@ -123,6 +130,10 @@ impl PadBasis {
                 (alpha[r] * x[c]).sin()
             }
         };
+        // The odd modes over the mirror half: y_c = Σ_j x_j sin(π (2j+1)(2c+1) / 2N), a DST-IV of N/2.
+        let odd_transform = (uniform && sine_series && levels == 2 && nrows == n)
+            .then(|| Dst4::new(n / 2))
+            .flatten();
         let mut blocks: Vec<Block> = Vec::new();
         let mut offset = 0;
         for &(first_row, row_step, cols) in classes {
@@ -137,13 +148,18 @@ impl PadBasis {
                 }
             }
             let symmetric = rows == cols && mat == tmat;
+            let transformed = blocks.is_empty() && odd_transform.is_some();
             blocks.push(Block {
                 first_row,
                 row_step,
                 offset,
                 rows,
                 cols,
-                mat: Panels::layout(&mat, rows, cols_pad),
+                mat: if transformed {
+                    Aligned(Vec::new())
+                } else {
+                    Panels::layout(&mat, rows, cols_pad)
+                },
                 tmat: (!symmetric).then(|| Panels::layout(&tmat, cols, rows_pad)),
             });
             offset += rows_pad;
@@ -168,6 +184,7 @@ impl PadBasis {
             block_load: [v(offset), v(offset)],
             row_load: [v(nrows), v(nrows)],
             blocks,
+            odd_transform,
         }
     }
 
@@ -217,6 +234,10 @@ impl PadBasis {
             let mut fields = self.field.iter_mut();
             let out: [&mut [f64]; V] =
                 std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
+            if let (0, Some(dst)) = (b, &mut self.odd_transform) {
+                dst.apply(self.kernels, coef, blk.row_step, out);
+                continue;
+            }
             axpy_multi::<V>(
                 self.kernels,
                 blk.mat.as_slice(),
@@ -258,6 +279,11 @@ impl PadBasis {
             let [s0, s1] = &self.sums;
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
+            if let (0, Some(dst)) = (b, &mut self.odd_transform) {
+                let out = [&mut l0[range.clone()], &mut l1[range]];
+                dst.apply(self.kernels, [&s0[b], &s1[b]], 1, out);
+                continue;
+            }
             axpy_multi::<2>(
                 self.kernels,
                 blk.tmat.as_ref().unwrap_or(&blk.mat).as_slice(),
@@ -899,6 +925,11 @@ mod tests {
         let b = PadBasis::new(&alpha, &x, 60.0);
         assert_eq!(b.basis_rows(), 100);
         assert_eq!(b.levels, 2);
+        assert_eq!(
+            b.odd_transform.as_ref().map(Dst4::size),
+            Some(50),
+            "odd modes by the fast sine transform"
+        );
         let shape: Vec<_> = b
             .blocks
             .iter()

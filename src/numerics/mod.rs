@@ -1,6 +1,7 @@
 //! Numerical building blocks: the fixed-step integrator, banded symmetric solves, a vectorisable
-//! exponential, the choice of SIMD build.
+//! exponential, a fast sine transform, the choice of SIMD build.
 pub mod banded;
 pub mod fast_exp;
 pub mod integrate;
 pub mod simd;
+pub mod sine_transform;
