@@ -2,7 +2,7 @@
 //! law evaluates one per pad and stage, 200 per right-hand side.
 //!
 //! Cody–Waite reduction x = n ln 2 + r with |r| ≤ ln 2 / 2, e^r by its Taylor polynomial of degree 13
-//! (truncation < 5e-18 relative), 2ⁿ assembled in the exponent bits. Accurate to 2 ulp on
+//! in Estrin's form (truncation < 5e-18 relative), 2ⁿ assembled in the exponent bits. Accurate to 2 ulp on
 //! [−708, 709]; outside it the argument saturates (results near 2^±1022: the laws never get there, but
 //! nothing turns into a wrong small number), NaN stays NaN.
 
@@ -12,6 +12,23 @@ const LOG2_E: f64 = std::f64::consts::LOG2_E;
 const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
 #[allow(clippy::excessive_precision)]
 const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+/// 1/i! for i = 0..=13: the Taylor coefficients of e^r.
+const COEF: [f64; 14] = [
+    1.0,
+    1.0,
+    0.5,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+    1.0 / 5_040.0,
+    1.0 / 40_320.0,
+    1.0 / 362_880.0,
+    1.0 / 3_628_800.0,
+    1.0 / 39_916_800.0,
+    1.0 / 479_001_600.0,
+    1.0 / 6_227_020_800.0,
+];
 /// 1.5 · 2⁵²: adding it rounds to an integer held in the low mantissa bits.
 const SHIFT: f64 = 6_755_399_441_055_744.0;
 
@@ -24,9 +41,9 @@ pub fn exp(x: f64) -> f64 {
 /// Values per pass of [`exp_slice`]: four 4-lane vectors with AVX2, two with AVX-512.
 const PASS: usize = 16;
 
-/// `out[j] = exp(x[j])` over a slice, `PASS` values at a time: the polynomial is a chain of 13
-/// dependent FMAs per value, and a compiled loop over the values ran one vector's chain per pass,
-/// waiting on the FMA latency. The last pass overlaps the one before (it recomputes the same values).
+/// `out[j] = exp(x[j])` over a slice, `PASS` values at a time: each value's polynomial is a chain of
+/// dependent FMAs, and a compiled loop over the values ran one vector's chain per pass, waiting on
+/// the FMA latency. The last pass overlaps the one before (it recomputes the same values).
 #[inline(always)]
 pub fn exp_slice(x: &[f64], out: &mut [f64]) {
     let n = x.len().min(out.len());
@@ -58,25 +75,20 @@ fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
         let n = shifted[j] - SHIFT;
         r[j] = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, xj));
     }
-    let mut p: [f64; N] = [1.0 / 6_227_020_800.0; N]; // 1/13!
-    for c in [
-        1.0 / 479_001_600.0,
-        1.0 / 39_916_800.0,
-        1.0 / 3_628_800.0,
-        1.0 / 362_880.0,
-        1.0 / 40_320.0,
-        1.0 / 5_040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-        1.0,
-        1.0,
-    ] {
-        for j in 0..N {
-            p[j] = p[j].mul_add(r[j], c);
+    // Estrin's scheme: the pairs c_{2i} + c_{2i+1} r joined by r², r⁴ and r⁸, 16 operations in a chain
+    // of 5 (Horner's 13 each waited on the one before).
+    let c = &COEF;
+    let mut p = [0.0; N];
+    for j in 0..N {
+        let r = r[j];
+        let (r2, mut q) = (r * r, [0.0; 7]);
+        for (i, q) in q.iter_mut().enumerate() {
+            *q = c[2 * i + 1].mul_add(r, c[2 * i]);
         }
+        let (r4, lo) = (r2 * r2, q[1].mul_add(r2, q[0]));
+        let lo = q[3].mul_add(r2, q[2]).mul_add(r4, lo);
+        let hi = q[6].mul_add(r4, q[5].mul_add(r2, q[4]));
+        p[j] = hi.mul_add(r4 * r4, lo);
     }
     for j in 0..N {
         let n_bits = shifted[j].to_bits().wrapping_sub(SHIFT.to_bits()); // n, two's complement
