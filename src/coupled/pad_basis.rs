@@ -15,14 +15,17 @@
 //!   little more than 100 at the pads. The sampled basis is then sin(π m / 2N) for the integer
 //!   m = k (2i + 1), evaluated from m reduced mod 4N: the argument stays below 2π, so every entry is
 //!   within about an ulp (α_k x_i loses digits as k grows), and the square blocks of the odd modes and
-//!   of the modes k ≡ 2 (mod 4) come out exactly symmetric, so each is stored once for both products.
+//!   of the modes k ≡ 2 (mod 4) come out exactly symmetric, so each is stored once for both products
+//!   (the odd modes' not at all where the transform below takes them).
 //!
-//! - **Fast sine transform.** For uniform pads at the second level, the odd modes' block is the
-//!   sine transform of type IV of the N/2 mirror-half pads ([`Dst4`]): where N/4 has no prime factor
-//!   above 5 (the thesis' 100 pads: a 25-point FFT) it runs in O(N log N) instead of the dense N²/4.
+//! - **Fast sine transform.** For uniform pads at the second level, with at least one mode per pad,
+//!   the odd modes' block is the sine transform of type IV of the N/2 mirror-half pads ([`Dst4`]):
+//!   where N/4 has no prime factor above 5 (the thesis' 100 pads: a 25-point FFT) it runs in
+//!   O(N log N) instead of the dense N²/4, and the block holds no matrix.
 //!
-//! All hold to rounding; without them the products fall back to the dense form. The inner loops are
-//! compiled three times, portable, AVX2 + FMA and AVX-512, chosen at run time.
+//! All hold to rounding; without them the products fall back to the dense form. The dense loops are
+//! compiled three times, portable, AVX2 + FMA and AVX-512, the transform twice (portable, AVX2 + FMA),
+//! chosen at run time.
 
 use crate::numerics::simd::Simd;
 use crate::numerics::sine_transform::Dst4;
@@ -40,8 +43,6 @@ pub struct PadBasis {
     /// One block per mode class of the mirror levels: all rows; odd and even modes; or odd modes,
     /// modes ≡ 2 and modes ≡ 0 (mod 4).
     blocks: Vec<Block>,
-    /// The odd modes' block as a fast sine transform (its dense matrices are then empty).
-    odd_transform: Option<Dst4>,
     kernels: Simd,
     // Work buffers: folded mode vectors (4 × rows); block fields (4 × blocks × padded cols); the even
     // modes' half-span field at level 2 (4 × N/2); split pad forces (2 × blocks × cols) and the
@@ -66,10 +67,12 @@ struct Block {
     offset: usize,
     rows: usize,
     cols: usize,
-    /// rows × `padded(cols)`, in [`Panels`].
+    /// rows × `padded(cols)`, in [`Panels`] (empty with a transform).
     mat: Aligned,
     /// cols × `padded(rows)` (the transpose), in [`Panels`]; `None` when it equals `mat`.
     tmat: Option<Aligned>,
+    /// The block as a fast sine transform instead of `mat` (symmetric, so for both products).
+    transform: Option<Dst4>,
 }
 
 /// Padded length: a multiple of a panel (8 lanes), so the 8-lane kernels need no 4-lane remainder.
@@ -130,8 +133,8 @@ impl PadBasis {
                 (alpha[r] * x[c]).sin()
             }
         };
-        // The odd modes over the mirror half: y_c = Σ_j x_j sin(π (2j+1)(2c+1) / 2N), a DST-IV of N/2.
-        let odd_transform = (uniform && sine_series && levels == 2 && nrows == n)
+        // The odd modes over the mirror half at level 2: sin(π (2j+1)(2c+1) / 2N), a DST-IV of N/2.
+        let mut odd_transform = (uniform && sine_series && levels == 2 && nrows == n)
             .then(|| Dst4::new(n / 2))
             .flatten();
         let mut blocks: Vec<Block> = Vec::new();
@@ -139,28 +142,31 @@ impl PadBasis {
         for &(first_row, row_step, cols) in classes {
             let rows = nrows.saturating_sub(first_row).div_ceil(row_step);
             let (cols_pad, rows_pad) = (padded(cols), padded(rows));
-            let (mut mat, mut tmat) = (vec![0.0; rows * cols_pad], vec![0.0; cols * rows_pad]);
-            for j in 0..rows {
-                for c in 0..cols {
-                    let s = sample(first_row + j * row_step, c);
-                    mat[j * cols_pad + c] = s;
-                    tmat[c * rows_pad + j] = s;
+            // The first class is the odd modes.
+            let transform = odd_transform.take();
+            let (mut mat, mut tmat) = (Aligned(Vec::new()), None);
+            if transform.is_none() {
+                let (mut m, mut t) = (vec![0.0; rows * cols_pad], vec![0.0; cols * rows_pad]);
+                for j in 0..rows {
+                    for c in 0..cols {
+                        let s = sample(first_row + j * row_step, c);
+                        m[j * cols_pad + c] = s;
+                        t[c * rows_pad + j] = s;
+                    }
                 }
+                let symmetric = rows == cols && m == t;
+                mat = Panels::layout(&m, rows, cols_pad);
+                tmat = (!symmetric).then(|| Panels::layout(&t, cols, rows_pad));
             }
-            let symmetric = rows == cols && mat == tmat;
-            let transformed = blocks.is_empty() && odd_transform.is_some();
             blocks.push(Block {
                 first_row,
                 row_step,
                 offset,
                 rows,
                 cols,
-                mat: if transformed {
-                    Aligned(Vec::new())
-                } else {
-                    Panels::layout(&mat, rows, cols_pad)
-                },
-                tmat: (!symmetric).then(|| Panels::layout(&tmat, cols, rows_pad)),
+                mat,
+                tmat,
+                transform,
             });
             offset += rows_pad;
         }
@@ -184,7 +190,6 @@ impl PadBasis {
             block_load: [v(offset), v(offset)],
             row_load: [v(nrows), v(nrows)],
             blocks,
-            odd_transform,
         }
     }
 
@@ -198,8 +203,8 @@ impl PadBasis {
         self.blocks.iter().map(|b| b.rows).sum()
     }
 
-    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for V ≤ 4 mode vectors (displacement and velocity of both
-    /// rails, or the velocities only).
+    /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for V = 2 or 4 mode vectors (displacement and velocity of
+    /// both rails, or the velocities only).
     /// Inlined into the right-hand side, so the folds run in its AVX2 build too.
     #[inline(always)]
     pub fn gather<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
@@ -223,7 +228,7 @@ impl PadBasis {
                 }
             }
         }
-        for (b, blk) in self.blocks.iter().enumerate() {
+        for (b, blk) in self.blocks.iter_mut().enumerate() {
             let src: [&[f64]; V] = if self.identity {
                 x
             } else {
@@ -234,8 +239,8 @@ impl PadBasis {
             let mut fields = self.field.iter_mut();
             let out: [&mut [f64]; V] =
                 std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
-            if let (0, Some(dst)) = (b, &mut self.odd_transform) {
-                dst.apply(self.kernels, coef, blk.row_step, out);
+            if let Some(t) = &mut blk.transform {
+                t.apply(self.kernels, coef, blk.row_step, out);
                 continue;
             }
             axpy_multi::<V>(
@@ -275,13 +280,13 @@ impl PadBasis {
                 _ => unreachable!("one sum per block"),
             }
         }
-        for (b, blk) in self.blocks.iter().enumerate() {
+        for (b, blk) in self.blocks.iter_mut().enumerate() {
             let [s0, s1] = &self.sums;
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
-            if let (0, Some(dst)) = (b, &mut self.odd_transform) {
+            if let Some(t) = &mut blk.transform {
                 let out = [&mut l0[range.clone()], &mut l1[range]];
-                dst.apply(self.kernels, [&s0[b], &s1[b]], 1, out);
+                t.apply(self.kernels, [&s0[b], &s1[b]], 1, out);
                 continue;
             }
             axpy_multi::<2>(
@@ -838,6 +843,9 @@ mod tests {
             (0..7).map(|i| (i as f64 + 0.5) * l / 7.0).collect(),
             (0..14).map(|i| (i as f64 + 0.5) * l / 14.0).collect(),
             (0..100).map(|i| (i as f64 + 0.5) * l / 100.0).collect(),
+            // Transforms with radix 2 (N/4 = 6) and mixed radices (N/4 = 15).
+            (0..24).map(|i| (i as f64 + 0.5) * l / 24.0).collect(),
+            (0..60).map(|i| (i as f64 + 0.5) * l / 60.0).collect(),
             // Mirrored twice, not uniform.
             vec![0.2, 1.3, 1.7, 2.8, 3.2, 4.3, 4.7, 5.8],
             vec![0.4, 1.0, 2.5, 3.5, 5.0, 5.6],
@@ -925,9 +933,14 @@ mod tests {
         let b = PadBasis::new(&alpha, &x, 60.0);
         assert_eq!(b.basis_rows(), 100);
         assert_eq!(b.levels, 2);
+        let transforms: Vec<_> = b
+            .blocks
+            .iter()
+            .map(|b| b.transform.as_ref().map(Dst4::size))
+            .collect();
         assert_eq!(
-            b.odd_transform.as_ref().map(Dst4::size),
-            Some(50),
+            transforms,
+            [Some(50), None, None],
             "odd modes by the fast sine transform"
         );
         let shape: Vec<_> = b

@@ -4,4 +4,4 @@ pub mod banded;
 pub mod fast_exp;
 pub mod integrate;
 pub mod simd;
-pub mod sine_transform;
+pub(crate) mod sine_transform;

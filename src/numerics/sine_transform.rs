@@ -56,7 +56,7 @@ struct Stage {
 }
 
 impl Dst4 {
-    /// The plan for size `m`, or `None` when m is odd or m/2 has a prime factor above 5.
+    /// The plan for size `m`, or `None` when m is 0 or odd or m/2 has a prime factor above 5.
     pub fn new(m: usize) -> Option<Self> {
         if m == 0 || !m.is_multiple_of(2) {
             return None;
@@ -79,9 +79,7 @@ impl Dst4 {
             let len = span * r;
             let twiddle = (0..span)
                 .flat_map(|j| {
-                    (1..r).map(move |q| {
-                        Rotation::new(-2.0 * PI * ((j * q) % len) as f64 / len as f64)
-                    })
+                    (1..r).map(move |q| Rotation::new(-2.0 * PI * (j * q) as f64 / len as f64))
                 })
                 .collect();
             stages.push(Stage {
@@ -91,7 +89,7 @@ impl Dst4 {
             });
             span = len;
         }
-        let slot_input = digit_reversed(p, &radices);
+        let slot_input = digit_reversed(&radices);
         let mf = m as f64;
         Some(Self {
             m,
@@ -109,13 +107,14 @@ impl Dst4 {
     }
 
     /// Transform size M.
-    pub fn size(&self) -> usize {
+    #[cfg(test)]
+    pub(crate) fn size(&self) -> usize {
         self.m
     }
 
     /// `out_v[c] = Σ_j x_v[j · step] sin(π (2j + 1)(2c + 1) / 4M)` for c < M, V vectors (V even:
     /// they run in pairs).
-    pub fn apply<const V: usize>(
+    pub(crate) fn apply<const V: usize>(
         &mut self,
         kernels: Simd,
         x: [&[f64]; V],
@@ -124,7 +123,8 @@ impl Dst4 {
     ) {
         const { assert!(V.is_multiple_of(2)) };
         let m = self.m;
-        assert!(step > 0 && x.iter().all(|x| x.len() > (m - 1) * step));
+        let last = (m - 1).checked_mul(step).filter(|_| step > 0);
+        assert!(last.is_some_and(|last| x.iter().all(|x| x.len() > last)));
         assert!(out.iter().all(|o| o.len() >= m));
         let mut out = out.into_iter();
         for pair in x.chunks_exact(2) {
@@ -166,11 +166,12 @@ impl Dst4 {
     ) {
         let m = self.m;
         let (oa, ob) = (&mut oa[..m], &mut ob[..m]);
-        assert!(self.z.len() == m / 2 && self.slot_input.iter().all(|&n| n < m / 2));
-        assert!(xa.len() > (m - 1) * step && xb.len() > (m - 1) * step);
+        // `slot_input` is a permutation of 0..m/2 (built so).
+        assert!(self.z.len() == m / 2 && self.slot_input.len() == m / 2);
         for ((&n, w), z) in self.slot_input.iter().zip(&self.pre).zip(&mut self.z) {
             let (r, i) = ((m - 1 - 2 * n) * step, 2 * n * step);
-            // SAFETY: n < m/2, so r and i are at most (m − 1) · step (asserted above).
+            // SAFETY: n < m/2, so r and i are at most (m − 1) · step, which `apply` checked (without
+            // overflow) against the inputs' lengths.
             let l = unsafe {
                 [
                     *xa.get_unchecked(r),
@@ -201,7 +202,10 @@ impl Dst4 {
     }
 }
 
-/// One stage: the radix-R butterflies of every sub-transform, their inputs rotated by the twiddles.
+/// One stage: the radix-R butterflies of every sub-transform, their inputs rotated by the twiddles
+/// (none at j = 0, where they are 1). `butterfly` is a constant function pointer, which inlines with
+/// `pass`; as a generic `Fn` it went through an out-of-line `Fn::call` that lost the AVX2 features
+/// (57 µs per thesis step instead of 12).
 #[inline(always)]
 fn pass<const R: usize, P: Pair>(z: &mut [Lane], st: &Stage, butterfly: fn([P; R]) -> [P; R]) {
     let span = st.span;
@@ -209,13 +213,16 @@ fn pass<const R: usize, P: Pair>(z: &mut [Lane], st: &Stage, butterfly: fn([P; R
     let mut b0 = 0;
     while b0 < z.len() {
         let block = &mut z[b0..b0 + span * R];
+        let base = block.as_mut_ptr();
         for (j, tw) in st.twiddle.chunks_exact(R - 1).enumerate() {
             // SAFETY: j < span (the twiddles hold span · (R − 1), asserted above), so every
             // j + q · span < span · R, the block's length.
-            let base = block.as_mut_ptr();
             let mut a = [P::load(unsafe { &*base.add(j) }); R];
             for q in 1..R {
-                a[q] = P::load(unsafe { &*base.add(j + q * span) }).rotate(&tw[q - 1]);
+                a[q] = P::load(unsafe { &*base.add(j + q * span) });
+                if j > 0 {
+                    a[q] = a[q].rotate(&tw[q - 1]);
+                }
             }
             let y = butterfly(a);
             for q in 0..R {
@@ -226,13 +233,13 @@ fn pass<const R: usize, P: Pair>(z: &mut [Lane], st: &Stage, butterfly: fn([P; R
     }
 }
 
-/// The slot order of a decimation-in-time FFT of length `p` whose passes use `radices` in order:
-/// the last pass combines the sub-transforms of the inputs n ≡ q (mod its radix).
-fn digit_reversed(p: usize, radices: &[usize]) -> Vec<usize> {
+/// The slot order of a decimation-in-time FFT whose passes use `radices` in order (its length is
+/// their product): the last pass combines the sub-transforms of the inputs n ≡ q (mod its radix).
+fn digit_reversed(radices: &[usize]) -> Vec<usize> {
     match radices.split_last() {
-        None => vec![0; p.min(1)],
+        None => vec![0],
         Some((&r, rest)) => {
-            let sub = digit_reversed(p / r, rest);
+            let sub = digit_reversed(rest);
             (0..r)
                 .flat_map(|q| sub.iter().map(move |&t| q + r * t))
                 .collect()
@@ -319,8 +326,9 @@ mod avx2 {
     use super::{Lane, Pair};
     use std::arch::x86_64::*;
 
-    /// A [`Lane`] in an AVX2 register. Only [`super::Dst4::pair_avx2`] (AVX2 + FMA, checked at run
-    /// time) makes one, so the intrinsics below always run on a CPU that has them.
+    /// A [`Lane`] in an AVX2 register. Only [`super::Dst4::pair_avx2`] (AVX2 + FMA, which the crate
+    /// calls only with a detected [`crate::numerics::simd::Simd`]) makes one, so the intrinsics
+    /// below run on a CPU that has them.
     #[derive(Clone, Copy)]
     pub(super) struct Reg(__m256d);
 
@@ -434,22 +442,27 @@ mod tests {
             .collect()
     }
 
-    /// Every supported size up to 120 (and a few odd-factor ones), against the dense product, four
-    /// vectors and two, both builds, a strided input; the unsupported sizes have no plan.
+    fn smooth(p: usize) -> bool {
+        let mut r = p;
+        for f in [5, 3, 2] {
+            while r > 0 && r.is_multiple_of(f) {
+                r /= f;
+            }
+        }
+        r == 1
+    }
+
+    /// Every size up to 120 (radices 2, 3 and 5 and their mixtures) against the dense product: four
+    /// vectors and two (the same, bitwise), strides 1 and 2, both builds (the AVX2 one where the CPU
+    /// has it); the other sizes have no plan.
     #[test]
     fn matches_the_dense_transform() {
-        for m in 1..=120 {
+        for m in 0..=120 {
             let Some(mut plan) = Dst4::new(m) else {
-                let p = m / 2;
-                let smooth = m % 2 == 0
-                    && [5, 3, 2].iter().fold(p, |r, &f| {
-                        let mut r = r;
-                        while r % f == 0 {
-                            r /= f;
-                        }
-                        r
-                    }) == 1;
-                assert!(!smooth, "no plan for m = {m}");
+                assert!(
+                    m == 0 || m % 2 == 1 || !smooth(m / 2),
+                    "no plan for m = {m}"
+                );
                 continue;
             };
             assert_eq!(plan.size(), m);
@@ -460,20 +473,24 @@ mod tests {
                         .collect()
                 })
                 .collect();
-            for kernels in [Simd::Portable, Simd::detect()] {
+            for (kernels, step) in [Simd::Portable, Simd::detect()]
+                .into_iter()
+                .flat_map(|k| [(k, 1), (k, 2)])
+            {
                 let mut out = vec![vec![f64::NAN; m]; 4];
                 let [o0, o1, o2, o3] = &mut out[..] else {
                     unreachable!()
                 };
-                plan.apply(kernels, [&x[0], &x[1], &x[2], &x[3]], 2, [o0, o1, o2, o3]);
+                let xs = [&x[0][..], &x[1], &x[2], &x[3]];
+                plan.apply(kernels, xs, step, [o0, o1, o2, o3]);
                 for v in 0..4 {
-                    let xs: Vec<f64> = x[v].iter().step_by(2).copied().collect();
-                    let want = dense(&xs);
-                    let norm: f64 = xs.iter().map(|a| a.abs()).sum();
+                    let xv: Vec<f64> = x[v].iter().step_by(step).take(m).copied().collect();
+                    let want = dense(&xv);
+                    let norm: f64 = xv.iter().map(|a| a.abs()).sum();
                     for c in 0..m {
                         assert!(
                             (out[v][c] - want[c]).abs() < 1e-15 * norm * (m as f64).log2().max(1.0),
-                            "m {m}, vector {v}, c {c}: {} vs {}",
+                            "m {m} step {step}, vector {v}, c {c}: {} vs {}",
                             out[v][c],
                             want[c]
                         );
@@ -483,15 +500,9 @@ mod tests {
                 let [t0, t1] = &mut two[..] else {
                     unreachable!()
                 };
-                plan.apply(kernels, [&x[2], &x[3]], 2, [t0, t1]);
+                plan.apply(kernels, [&x[2], &x[3]], step, [t0, t1]);
                 assert_eq!(two[..], out[2..], "m {m}: two vectors as with four");
             }
-        }
-        for m in [14, 22, 26, 34, 98] {
-            assert!(
-                Dst4::new(m).is_none(),
-                "m = {m} has a prime factor above 5 in m/2"
-            );
         }
     }
 }
