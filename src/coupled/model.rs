@@ -620,14 +620,24 @@ impl Model {
             let (q, p) = (&x[q0..q0 + k], &x[p0..p0 + l.rot]);
             let (dv_q, dv_rest) = dv[q0..].split_at_mut(k);
             let dv_p = &mut dv_rest[p0 - q0 - k..][..l.rot];
-            for m in 0..l.rot {
-                dv_p[m] = mc.b_pq[m] * q[m] - mc.b_pp[m] * p[m];
-                let load = modal_load(&pw, [s0[m], s1[m], s2[m], s3[m]], scale * g[m]);
-                dv_q[m] = mc.a_qp[m] * p[m] - mc.a_qq[m] * q[m] + load;
+            // Every slice cut to its loop's length, so the loops run without bounds checks.
+            let r = l.rot;
+            let (b_pq, b_pp, a_qp, a_qq) =
+                (&mc.b_pq[..r], &mc.b_pp[..r], &mc.a_qp[..r], &mc.a_qq[..r]);
+            let (dv_qr, q_r, dv_p, p) = (&mut dv_q[..r], &q[..r], &mut dv_p[..r], &p[..r]);
+            let (s0r, s1r, s2r, s3r, gr) = (&s0[..r], &s1[..r], &s2[..r], &s3[..r], &g[..r]);
+            for m in 0..r {
+                dv_p[m] = b_pq[m] * q_r[m] - b_pp[m] * p[m];
+                let load = modal_load(&pw, [s0r[m], s1r[m], s2r[m], s3r[m]], scale * gr[m]);
+                dv_qr[m] = a_qp[m] * p[m] - a_qq[m] * q_r[m] + load;
             }
-            for m in l.rot..k {
+            let n = k - r;
+            let (dv_qc, q_c, a_eff) = (&mut dv_q[r..][..n], &q[r..][..n], &mc.a_eff[r..][..n]);
+            let (s0, s1, s2, s3, g) = (&s0[r..], &s1[r..], &s2[r..], &s3[r..], &g[r..][..n]);
+            let (s0, s1, s2, s3) = (&s0[..n], &s1[..n], &s2[..n], &s3[..n]);
+            for m in 0..n {
                 let load = modal_load(&pw, [s0[m], s1[m], s2[m], s3[m]], scale * g[m]);
-                dv_q[m] = load - mc.a_eff[m] * q[m];
+                dv_qc[m] = load - a_eff[m] * q_c[m];
             }
         }
 
