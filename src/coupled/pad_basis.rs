@@ -19,7 +19,8 @@
 //!   (the odd modes' not at all where the transform below takes them).
 //!
 //! - **Fast sine transform.** For uniform pads at the second level, with at least one mode per pad,
-//!   the odd modes' block is the sine transform of type IV of the N/2 mirror-half pads ([`Dst4`]):
+//!   the odd modes' block is the sine transform of type IV of the N/2 mirror-half pads (`Dst4` in
+//!   `numerics::sine_transform`):
 //!   where N/4 has no prime factor above 5 (the thesis' 100 pads: a 25-point FFT) it runs in
 //!   O(N log N) instead of the dense N²/4, and the block holds no matrix.
 //!
@@ -58,7 +59,8 @@ pub struct PadBasis {
 }
 
 /// The basis rows of one mode class: rows `first_row + j · row_step`, over the block's pads; stored
-/// both ways so both products run as row-axpys (once when it is symmetric).
+/// both ways so both products run as row-axpys (once when it is symmetric), or not at all when a
+/// transform takes the block.
 #[derive(Debug, Clone)]
 struct Block {
     first_row: usize,
@@ -69,7 +71,8 @@ struct Block {
     cols: usize,
     /// rows × `padded(cols)`, in [`Panels`] (empty with a transform).
     mat: Aligned,
-    /// cols × `padded(rows)` (the transpose), in [`Panels`]; `None` when it equals `mat`.
+    /// cols × `padded(rows)` (the transpose), in [`Panels`]; `None` when it equals `mat` or with a
+    /// transform.
     tmat: Option<Aligned>,
     /// The block as a fast sine transform instead of `mat` (symmetric, so for both products).
     transform: Option<Dst4>,
@@ -843,7 +846,7 @@ mod tests {
             (0..7).map(|i| (i as f64 + 0.5) * l / 7.0).collect(),
             (0..14).map(|i| (i as f64 + 0.5) * l / 14.0).collect(),
             (0..100).map(|i| (i as f64 + 0.5) * l / 100.0).collect(),
-            // Transforms with radix 2 (N/4 = 6) and mixed radices (N/4 = 15).
+            // Transforms with a radix-2 pass (N/4 = 6 = 3 · 2) and with 5 · 3 (N/4 = 15).
             (0..24).map(|i| (i as f64 + 0.5) * l / 24.0).collect(),
             (0..60).map(|i| (i as f64 + 0.5) * l / 60.0).collect(),
             // Mirrored twice, not uniform.
@@ -951,6 +954,23 @@ mod tests {
         assert_eq!(
             shape,
             [(50, 50, true), (25, 25, true), (25, 25, false)],
+            "modes ≡ 2 (mod 4) symmetric, stored once; the odd modes with no matrix"
+        );
+        // 56 pads: N/4 = 14 = 2 · 7 has no transform, and the dense odd block is symmetric too.
+        let x: Vec<f64> = (0..56).map(|i| (i as f64 + 0.5) * 60.0 / 56.0).collect();
+        let b = PadBasis::new(&alpha, &x, 60.0);
+        let shape: Vec<_> = b
+            .blocks
+            .iter()
+            .map(|b| (b.rows, b.cols, b.tmat.is_none(), b.transform.is_none()))
+            .collect();
+        assert_eq!(
+            shape,
+            [
+                (28, 28, true, true),
+                (14, 14, true, true),
+                (14, 14, false, true)
+            ],
             "odd modes and modes ≡ 2 (mod 4) symmetric, stored once"
         );
     }

@@ -2,9 +2,10 @@
 //! law evaluates one per pad and stage, 200 per right-hand side.
 //!
 //! Cody–Waite reduction x = n ln 2 + r with |r| ≤ ln 2 / 2, e^r by its Taylor polynomial of degree 13
-//! in Estrin's form (truncation < 5e-18 relative), 2ⁿ assembled in the exponent bits. Accurate to 2 ulp on
-//! [−708, 709]; outside it the argument saturates (results near 2^±1022: the laws never get there, but
-//! nothing turns into a wrong small number), NaN stays NaN.
+//! in Estrin's form (truncation < 5e-18 relative), 2ⁿ assembled in the exponent bits. Within 2 ulp of
+//! libm on the test's grid of [−708, 709] (measured there, not a proven bound); outside it the
+//! argument saturates (results near 2^±1022: the laws never get there, but nothing turns into a wrong
+//! small number), NaN stays NaN.
 
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
 /// ln 2 split so `n · LN2_HI` is exact for |n| < 2¹¹.
@@ -61,9 +62,9 @@ pub fn exp_slice(x: &[f64], out: &mut [f64]) {
     }
 }
 
-/// [`exp`] of N values, each step applied to all N before the next, so the N chains run side by side
-/// on the SIMD lanes. The same operations per value for every N: the results are bitwise those of
-/// [`exp`].
+/// [`exp`] of N values, each loop over all N (the compiler vectorises them along the values), so the
+/// N chains run side by side on the SIMD lanes. The same operations per value for every N: the
+/// results are bitwise those of [`exp`].
 #[inline(always)]
 fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     let (mut r, mut shifted) = ([0.0; N], [0.0; N]);
@@ -75,8 +76,8 @@ fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
         let n = shifted[j] - SHIFT;
         r[j] = n.mul_add(-LN2_LO, n.mul_add(-LN2_HI, xj));
     }
-    // Estrin's scheme: the pairs c_{2i} + c_{2i+1} r joined by r², r⁴ and r⁸, 16 operations in a chain
-    // of 5 (Horner's 13 each waited on the one before).
+    // Estrin's scheme: the pairs c_{2i} + c_{2i+1} r joined by r², r⁴ and r⁸, 16 operations with a
+    // critical path of 4 (Horner's 13 each waited on the one before).
     let c = &COEF;
     let mut p = [0.0; N];
     for j in 0..N {

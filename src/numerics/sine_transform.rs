@@ -457,12 +457,10 @@ mod tests {
     /// has it); the other sizes have no plan.
     #[test]
     fn matches_the_dense_transform() {
-        for m in 0..=120 {
+        for m in 0..=120usize {
+            let supported = m > 0 && m.is_multiple_of(2) && smooth(m / 2);
+            assert_eq!(Dst4::new(m).is_some(), supported, "m = {m}");
             let Some(mut plan) = Dst4::new(m) else {
-                assert!(
-                    m == 0 || m % 2 == 1 || !smooth(m / 2),
-                    "no plan for m = {m}"
-                );
                 continue;
             };
             assert_eq!(plan.size(), m);
