@@ -20,7 +20,7 @@ use crate::coupled::residual::hertz_forces_in_series;
 use crate::coupled::sleepers::{SleeperState, SleeperWork, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
-use crate::numerics::simd::Simd;
+use crate::numerics::simd::{lanes_at, Simd};
 use crate::track::laws::{Support, SupportLaw};
 use crate::track::{ForceLaw, Law, TrackParams};
 use crate::vehicle::{self, dof, VehicleParams, NDOF, NWHEELS};
@@ -631,11 +631,10 @@ impl Model {
                 let load = modal_load(&pw, [s0r[m], s1r[m], s2r[m], s3r[m]], scale * gr[m]);
                 dv_qr[m] = a_qp[m] * p[m] - a_qq[m] * q_r[m] + load;
             }
-            let n = k - r;
-            let (dv_qc, q_c, a_eff) = (&mut dv_q[r..][..n], &q[r..][..n], &mc.a_eff[r..][..n]);
-            let (s0, s1, s2, s3, g) = (&s0[r..], &s1[r..], &s2[r..], &s3[r..], &g[r..][..n]);
-            let (s0, s1, s2, s3) = (&s0[..n], &s1[..n], &s2[..n], &s3[..n]);
-            for m in 0..n {
+            // The condensed modes r..k: every slice below is k − r long.
+            let (dv_qc, q_c, a_eff) = (&mut dv_q[r..], &q[r..], &mc.a_eff[r..k]);
+            let (s0, s1, s2, s3, g) = (&s0[r..], &s1[r..], &s2[r..], &s3[r..], &g[r..]);
+            for m in 0..k - r {
                 let load = modal_load(&pw, [s0[m], s1[m], s2[m], s3[m]], scale * g[m]);
                 dv_qc[m] = load - a_eff[m] * q_c[m];
             }
@@ -693,14 +692,6 @@ impl Model {
     pub fn wheelset_shape(&self, w: usize) -> &[f64] {
         &self.shape[w]
     }
-}
-
-/// The N values of `v` from `first`.
-#[inline(always)]
-fn lanes_at<const N: usize>(v: &[f64], first: usize) -> [f64; N] {
-    let mut out = [0.0; N];
-    out.copy_from_slice(&v[first..first + N]);
-    out
 }
 
 /// Modal load of one rail mode: the wheel loads `pw` (scaled) through the mode's shapes `s` under the

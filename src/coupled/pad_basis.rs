@@ -28,7 +28,7 @@
 //! compiled three times, portable, AVX2 + FMA and AVX-512, the transform twice (portable, AVX2 + FMA),
 //! chosen at run time.
 
-use crate::numerics::simd::Simd;
+use crate::numerics::simd::{lanes_at, Simd};
 use crate::numerics::sine_transform::Dst4;
 
 /// Sampled sine modes at the pads, split by the identities above, with its work buffers.
@@ -493,8 +493,8 @@ fn lane_sums<const A: usize, const B: usize>(
 ) -> [[[f64; LANES]; B]; A] {
     let mut acc = [[[0.0; LANES]; B]; A];
     for k0 in (0..main).step_by(LANES) {
-        let xv: [[f64; LANES]; A] = std::array::from_fn(|a| lanes(x[a], k0));
-        let yv: [[f64; LANES]; B] = std::array::from_fn(|b| lanes(y[b], k0));
+        let xv: [[f64; LANES]; A] = std::array::from_fn(|a| lanes_at(x[a], k0));
+        let yv: [[f64; LANES]; B] = std::array::from_fn(|b| lanes_at(y[b], k0));
         for a in 0..A {
             for b in 0..B {
                 for l in 0..LANES {
@@ -541,13 +541,6 @@ fn lane_sums_avx2<const A: usize, const B: usize>(
             unsafe { _mm256_storeu_pd(out[a][b].as_mut_ptr(), acc[a][b]) };
         }
     }
-    out
-}
-
-#[inline(always)]
-fn lanes(v: &[f64], k0: usize) -> [f64; LANES] {
-    let mut out = [0.0; LANES];
-    out.copy_from_slice(&v[k0..k0 + LANES]);
     out
 }
 

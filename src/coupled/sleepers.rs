@@ -58,9 +58,9 @@ impl Sleepers {
     /// monomorphised, branch-free, so it runs on SIMD lanes.
     ///
     /// In passes over all 2n supports (seats and pads, the pad law, the ballast law, the sleepers'
-    /// equations), not one pass per sleeper: the exponential of the pad law is a chain of 13
-    /// dependent FMAs, and in one pass per sleeper the compiled AVX2 loop ran one 4-lane vector at a
-    /// time, waiting on that chain (26 % of a thesis step and 41 % of a recommended one on an AVX2
+    /// equations), not one pass per sleeper: the exponential of the pad law is a chain of dependent
+    /// FMAs (13 with Horner's polynomial, when this was measured), and in one pass per sleeper the
+    /// compiled AVX2 loop ran one 4-lane vector at a time, waiting on that chain (26 % of a thesis step and 41 % of a recommended one on an AVX2
     /// CPU). A pass over the pad law alone runs several chains side by side.
     #[inline(always)]
     pub(super) fn forces<P: SupportLaw, B: SupportLaw>(

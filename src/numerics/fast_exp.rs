@@ -7,6 +7,8 @@
 //! argument saturates (results near 2^±1022: the laws never get there, but nothing turns into a wrong
 //! small number), NaN stays NaN.
 
+use crate::numerics::simd::lanes_at;
+
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
 /// ln 2 split so `n · LN2_HI` is exact for |n| < 2¹¹.
 #[allow(clippy::excessive_precision)] // fdlibm's split of ln 2, as published
@@ -56,9 +58,7 @@ pub fn exp_slice(x: &[f64], out: &mut [f64]) {
     }
     for c in 0..n.div_ceil(PASS) {
         let first = (c * PASS).min(n - PASS);
-        let mut v = [0.0; PASS];
-        v.copy_from_slice(&x[first..first + PASS]);
-        out[first..first + PASS].copy_from_slice(&exp_lanes(v));
+        out[first..first + PASS].copy_from_slice(&exp_lanes(lanes_at::<PASS>(x, first)));
     }
 }
 

@@ -31,3 +31,11 @@ impl Simd {
         Simd::Portable
     }
 }
+
+/// The N values of `v` from `first`, as an array (a SIMD register's worth, for the hot loops).
+#[inline(always)]
+pub(crate) fn lanes_at<const N: usize>(v: &[f64], first: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    out.copy_from_slice(&v[first..first + N]);
+    out
+}
