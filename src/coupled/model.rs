@@ -17,7 +17,7 @@ use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
 use crate::coupled::pad_basis::{dots, PadBasis};
 use crate::coupled::rail_modes::RailModes;
 use crate::coupled::residual::hertz_forces_in_series;
-use crate::coupled::sleepers::{SleeperState, SleeperWork, Sleepers};
+use crate::coupled::sleepers::{SleeperState, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
 use crate::numerics::simd::{lanes_at, Simd};
@@ -147,7 +147,6 @@ pub struct Model {
     z_first: [Vec<f64>; 2],
     z_first_valid: bool,
     f: [Vec<f64>; 2],
-    sleeper_work: SleeperWork,
     g: [Vec<f64>; 2],
     shape: [Vec<f64>; 4],
     /// Wheelset positions `shape` was filled at.
@@ -215,7 +214,6 @@ impl Model {
             z_first: [vec![0.0; n], vec![0.0; n]],
             z_first_valid: false,
             f: [vec![0.0; n], vec![0.0; n]],
-            sleeper_work: SleeperWork::new(n),
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
             shape_x: None,
@@ -539,13 +537,12 @@ impl Model {
             };
             let [f0, f1] = &mut self.f;
             let out = (&mut f0[..], &mut f1[..], dv_zs, dv_ph);
-            let work = &mut self.sleeper_work;
             match (self.pad, self.ballast) {
-                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, work, out),
-                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, work, out),
-                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, work, out),
-                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, work, out),
-                (p, b) => sl.forces(p, b, &state, work, out),
+                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
+                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
+                (p, b) => sl.forces(p, b, &state, out),
             }
         }
         {

@@ -95,37 +95,33 @@ pub fn hertz_forces_in_series<const N: usize>(
 /// tangent omits the damping's dependence on z and the error is ~1e-8 of the force.
 #[inline(always)]
 pub fn pad_in_series<P: SupportLaw>(pad: &P, z_m: f64, zdot_m_s: f64, c_m_n: f64) -> f64 {
-    let mut f = [0.0];
-    let mut work = [[0.0]; 3];
-    let [k, z, g] = &mut work;
-    pad_in_series_slice(pad, &[z_m], &[zdot_m_s], c_m_n, &mut f, [k, z, g]);
-    f[0]
+    pad_in_series_lanes(pad, [z_m], [zdot_m_s], c_m_n)[0]
 }
 
-/// [`pad_in_series`] over slices of pads, into `f_n`, each step one loop over all pads (so the
-/// laws' exponentials run side by side on the SIMD lanes), with three work slices as long.
+/// [`pad_in_series`] on N pads side by side (so the laws' exponentials run on the SIMD lanes), each
+/// pad's result bitwise its own.
 #[inline(always)]
-pub fn pad_in_series_slice<P: SupportLaw>(
+pub fn pad_in_series_lanes<P: SupportLaw, const N: usize>(
     pad: &P,
-    z_m: &[f64],
-    zdot_m_s: &[f64],
+    z_m: [f64; N],
+    zdot_m_s: [f64; N],
     c_m_n: f64,
-    f_n: &mut [f64],
-    [k, z, g]: [&mut [f64]; 3],
-) {
-    pad.force_and_stiffness_slice(z_m, zdot_m_s, f_n, k);
-    for (f, &k) in f_n.iter_mut().zip(&*k) {
-        *f /= 1.0 + c_m_n * k;
+) -> [f64; N] {
+    let (mut f, k) = pad.force_and_stiffness_lanes(z_m, zdot_m_s);
+    for j in 0..N {
+        f[j] /= 1.0 + c_m_n * k[j];
     }
     for _ in 0..2 {
-        for ((z, &z0), &f) in z.iter_mut().zip(z_m).zip(&*f_n) {
-            *z = z0 - c_m_n * f;
+        let mut z = [0.0; N];
+        for j in 0..N {
+            z[j] = z_m[j] - c_m_n * f[j];
         }
-        pad.force_and_stiffness_slice(z, zdot_m_s, g, k);
-        for ((f, &g), &k) in f_n.iter_mut().zip(&*g).zip(&*k) {
-            *f -= (*f - g) / (1.0 + c_m_n * k);
+        let (g, k) = pad.force_and_stiffness_lanes(z, zdot_m_s);
+        for j in 0..N {
+            f[j] -= (f[j] - g[j]) / (1.0 + c_m_n * k[j]);
         }
     }
+    f
 }
 
 #[cfg(test)]

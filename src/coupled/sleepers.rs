@@ -1,6 +1,7 @@
 //! Railpads, sleepers and ballast: the pad forces and the sleepers' bounce and roll accelerations
-//! (eq. 3.39–3.46), compiled per law pair, in passes over all supports.
-use crate::coupled::residual::pad_in_series_slice;
+//! (eq. 3.39–3.46), compiled per law pair, a few sleepers at a time on SIMD lanes.
+use crate::coupled::residual::pad_in_series_lanes;
+use crate::numerics::simd::lanes_at;
 use crate::track::laws::SupportLaw;
 
 /// Sleeper constants for the pad/ballast loop.
@@ -24,97 +25,85 @@ pub(super) struct SleeperState<'a> {
     pub(super) roll_rate: &'a [f64],
 }
 
-/// Work buffers of the sleeper loop, each over both rails' supports: lanes `0..n` the left seats and
-/// pads, `n..2n` the right ones.
-#[derive(Debug, Clone)]
-pub(super) struct SleeperWork {
-    seat: Vec<f64>,
-    seat_rate: Vec<f64>,
-    pad: Vec<f64>,
-    pad_rate: Vec<f64>,
-    pad_force: Vec<f64>,
-    ballast_force: Vec<f64>,
-    /// For the Newton steps of the series pads.
-    newton: [Vec<f64>; 3],
-}
-
-impl SleeperWork {
-    pub(super) fn new(sleepers: usize) -> Self {
-        let v = || vec![0.0; 2 * sleepers];
-        Self {
-            seat: v(),
-            seat_rate: v(),
-            pad: v(),
-            pad_rate: v(),
-            pad_force: v(),
-            ballast_force: v(),
-            newton: [v(), v(), v()],
-        }
-    }
-}
+/// Sleepers per pass of the loop: the left and right pads' laws on 2 × 8 lanes, four AVX2 vectors,
+/// so four exponentials' chains run side by side (with 2 × 4 lanes the loop waited on them: 946 ns
+/// per thesis right-hand side instead of 591).
+const CHUNK: usize = 8;
 
 impl Sleepers {
     /// Pad forces per rail and sleeper bounce/roll accelerations (eq. 3.39, 3.46), for one law pair:
     /// monomorphised, branch-free, so it runs on SIMD lanes.
     ///
-    /// In passes over all 2n supports (seats and pads, the pad law, the ballast law, the sleepers'
-    /// equations), not one pass per sleeper: the exponential of the pad law is a chain of dependent
-    /// FMAs (13 with Horner's polynomial, when this was measured), and in one pass per sleeper the
-    /// compiled AVX2 loop ran one 4-lane vector at a time, waiting on that chain (26 % of a thesis step and 41 % of a recommended one on an AVX2
-    /// CPU). A pass over the pad law alone runs several chains side by side.
+    /// One pass over chunks of [`CHUNK`] sleepers with every intermediate in registers (the last
+    /// chunk overlaps the one before: it recomputes the same values); fewer than [`CHUNK`] sleepers
+    /// one at a time. The former passes over all supports, one per quantity (seats and pads, the pad
+    /// law, the ballast law, the sleepers' equations), cost about as much alone (585 ns per thesis
+    /// right-hand side against 591), but their buffers cost 0.8 µs per thesis step in the model.
     #[inline(always)]
     pub(super) fn forces<P: SupportLaw, B: SupportLaw>(
         &self,
         pad: P,
         ballast: B,
         s: &SleeperState,
-        w: &mut SleeperWork,
+        out: (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        match (s.bounce.len() >= CHUNK, self.residual_m_n > 0.0) {
+            (true, false) => self.chunks::<CHUNK, { 2 * CHUNK }, false, P, B>(pad, ballast, s, out),
+            (true, true) => self.chunks::<CHUNK, { 2 * CHUNK }, true, P, B>(pad, ballast, s, out),
+            (false, false) => self.chunks::<1, 2, false, P, B>(pad, ballast, s, out),
+            (false, true) => self.chunks::<1, 2, true, P, B>(pad, ballast, s, out),
+        }
+    }
+
+    /// [`Sleepers::forces`] over chunks of C sleepers (n ≥ C), their L = 2C supports per layer on
+    /// lanes: the same operations per support whatever C, so the same results bitwise.
+    #[inline(always)]
+    fn chunks<const C: usize, const L: usize, const SERIES: bool, P: SupportLaw, B: SupportLaw>(
+        &self,
+        pad: P,
+        ballast: B,
+        s: &SleeperState,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
+        const { assert!(L == 2 * C) };
         let n = s.bounce.len();
-        let ls = self.half_gauge_m;
-        let (seat, seat_rate) = (&mut w.seat[..2 * n], &mut w.seat_rate[..2 * n]);
-        let (pad_z, pad_rate) = (&mut w.pad[..2 * n], &mut w.pad_rate[..2 * n]);
-        for (rail, side) in [(0, -1.0), (1, 1.0)] {
-            let lanes = rail * n..(rail + 1) * n;
-            let (seat, seat_rate) = (&mut seat[lanes.clone()], &mut seat_rate[lanes.clone()]);
-            let (pad_z, pad_rate) = (&mut pad_z[lanes.clone()], &mut pad_rate[lanes]);
-            let sl = side * ls;
-            // Every input cut to n, so the loop runs without bounds checks.
-            let (zs, ph, zsd, phd) = (
-                &s.bounce[..n],
-                &s.roll[..n],
-                &s.bounce_rate[..n],
-                &s.roll_rate[..n],
-            );
-            let (z, zd) = (&s.rail[rail][..n], &s.rail_rate[rail][..n]);
-            for i in 0..n {
-                let (st, st_rate) = (zs[i] + sl * ph[i], zsd[i] + sl * phd[i]);
-                (seat[i], seat_rate[i]) = (st, st_rate);
-                (pad_z[i], pad_rate[i]) = (z[i] - st, zd[i] - st_rate);
+        let (sl, sr) = (-self.half_gauge_m, self.half_gauge_m);
+        for c in 0..n.div_ceil(C) {
+            let i0 = (c * C).min(n - C);
+            // Written out, not as a closure: closures in the AVX2 build can lose its features.
+            let (zs, ph): ([f64; C], [f64; C]) = (lanes_at(s.bounce, i0), lanes_at(s.roll, i0));
+            let (zsd, phd): ([f64; C], [f64; C]) =
+                (lanes_at(s.bounce_rate, i0), lanes_at(s.roll_rate, i0));
+            let (zl, zr): ([f64; C], [f64; C]) = (lanes_at(s.rail[0], i0), lanes_at(s.rail[1], i0));
+            let (zld, zrd): ([f64; C], [f64; C]) =
+                (lanes_at(s.rail_rate[0], i0), lanes_at(s.rail_rate[1], i0));
+            // Lanes 0..C the left seats and pads, C..2C the right ones: the laws run on all 2C at
+            // once (two calls of C lanes each ran one after the other: 888 ns instead of 591).
+            let (mut seat, mut seat_rate) = ([0.0; L], [0.0; L]);
+            let (mut pz, mut pr) = ([0.0; L], [0.0; L]);
+            for j in 0..C {
+                (seat[j], seat_rate[j]) = (zs[j] + sl * ph[j], zsd[j] + sl * phd[j]);
+                let k = j + C;
+                (seat[k], seat_rate[k]) = (zs[j] + sr * ph[j], zsd[j] + sr * phd[j]);
+                (pz[j], pr[j]) = (zl[j] - seat[j], zld[j] - seat_rate[j]);
+                (pz[k], pr[k]) = (zr[j] - seat[k], zrd[j] - seat_rate[k]);
             }
-        }
-        let f = &mut w.pad_force[..2 * n];
-        if self.residual_m_n > 0.0 {
-            let [k, z, g] = &mut w.newton;
-            let work = [&mut k[..2 * n], &mut z[..2 * n], &mut g[..2 * n]];
-            pad_in_series_slice(&pad, pad_z, pad_rate, self.residual_m_n, f, work);
-        } else {
-            // The stiffness into a work buffer: the pad law's SIMD form computes it anyway.
-            pad.force_and_stiffness_slice(pad_z, pad_rate, f, &mut w.newton[0][..2 * n]);
-        }
-        let b = &mut w.ballast_force[..2 * n];
-        ballast.force_slice(seat, seat_rate, b);
-        let (fl, fr) = f.split_at(n);
-        let (bl, br) = b.split_at(n);
-        let (f_l, f_r) = (&mut f_l[..n], &mut f_r[..n]);
-        let (a_bounce, a_roll) = (&mut a_bounce[..n], &mut a_roll[..n]);
-        f_l.copy_from_slice(fl);
-        f_r.copy_from_slice(fr);
-        for i in 0..n {
-            a_bounce[i] = (fl[i] + fr[i] - bl[i] - br[i]) * self.inv_mass; // eq. 3.39
-            a_roll[i] = (fr[i] - fl[i] + bl[i] - br[i]) * self.half_gauge_over_inertia;
-            // eq. 3.46
+            let f = if SERIES {
+                pad_in_series_lanes(&pad, pz, pr, self.residual_m_n)
+            } else {
+                pad.force_lanes(pz, pr)
+            };
+            let b = ballast.force_lanes(seat, seat_rate);
+            let (mut ab, mut ar) = ([0.0; C], [0.0; C]);
+            for j in 0..C {
+                let (fl, fr, bl, br) = (f[j], f[j + C], b[j], b[j + C]);
+                ab[j] = (fl + fr - bl - br) * self.inv_mass; // eq. 3.39
+                ar[j] = (fr - fl + bl - br) * self.half_gauge_over_inertia; // eq. 3.46
+            }
+            f_l[i0..i0 + C].copy_from_slice(&f[..C]);
+            f_r[i0..i0 + C].copy_from_slice(&f[C..]);
+            a_bounce[i0..i0 + C].copy_from_slice(&ab);
+            a_roll[i0..i0 + C].copy_from_slice(&ar);
         }
     }
 }
@@ -157,8 +146,7 @@ mod tests {
                 };
                 let mut out = [(); 4].map(|_| vec![f64::NAN; n]);
                 let [fl, fr, ab, ar] = &mut out;
-                let mut work = SleeperWork::new(n + 3); // longer than needed, as in a model
-                sl.forces(pad, ballast, &s, &mut work, (fl, fr, ab, ar));
+                sl.forces(pad, ballast, &s, (fl, fr, ab, ar));
                 let ls = t.half_pad_gauge_m;
                 for i in 0..n {
                     let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);

@@ -7,8 +7,6 @@
 //! argument saturates (results near 2^±1022: the laws never get there, but nothing turns into a wrong
 //! small number), NaN stays NaN.
 
-use crate::numerics::simd::lanes_at;
-
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
 /// ln 2 split so `n · LN2_HI` is exact for |n| < 2¹¹.
 #[allow(clippy::excessive_precision)] // fdlibm's split of ln 2, as published
@@ -41,32 +39,11 @@ pub fn exp(x: f64) -> f64 {
     exp_lanes([x])[0]
 }
 
-/// Values per pass of [`exp_slice`]: four 4-lane vectors with AVX2, two with AVX-512.
-const PASS: usize = 16;
-
-/// `out[j] = exp(x[j])` over a slice, `PASS` values at a time: each value's polynomial is a chain of
-/// dependent FMAs, and a compiled loop over the values ran one vector's chain per pass, waiting on
-/// the FMA latency. The last pass overlaps the one before (it recomputes the same values).
-#[inline(always)]
-pub fn exp_slice(x: &[f64], out: &mut [f64]) {
-    let n = x.len().min(out.len());
-    if n < PASS {
-        for (o, &x) in out.iter_mut().zip(x) {
-            *o = exp(x);
-        }
-        return;
-    }
-    for c in 0..n.div_ceil(PASS) {
-        let first = (c * PASS).min(n - PASS);
-        out[first..first + PASS].copy_from_slice(&exp_lanes(lanes_at::<PASS>(x, first)));
-    }
-}
-
 /// [`exp`] of N values, each loop over all N (the compiler vectorises them along the values), so the
 /// N chains run side by side on the SIMD lanes. The same operations per value for every N: the
 /// results are bitwise those of [`exp`].
 #[inline(always)]
-fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+pub(crate) fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     let (mut r, mut shifted) = ([0.0; N], [0.0; N]);
     for j in 0..N {
         // Two selects, not min/max or nested branches: NaN passes through, and the lanes vectorise.
@@ -128,22 +105,20 @@ mod tests {
         assert!(worst <= 2);
     }
 
-    /// The slice form gives the scalar form's results, bitwise, at lengths below, at and past a pass.
+    /// The lane form gives the scalar form's results, bitwise, at several lane counts.
     #[test]
-    fn slice_matches_scalar() {
-        for n in [0, 1, 15, 16, 17, 33, 200] {
-            let x: Vec<f64> = (0..n)
-                .map(|i| (i as f64 * 0.37).sin() * 3.0 - 0.5)
-                .collect();
-            let mut out = vec![f64::NAN; n];
-            exp_slice(&x, &mut out);
-            for (o, &x) in out.iter().zip(&x) {
-                assert_eq!(o.to_bits(), exp(x).to_bits(), "n {n}, exp({x})");
+    fn lanes_match_scalar() {
+        fn check<const N: usize>() {
+            let x: [f64; N] = std::array::from_fn(|i| (i as f64 * 0.37).sin() * 3.0 - 0.5);
+            for (o, &x) in exp_lanes(x).iter().zip(&x) {
+                assert_eq!(o.to_bits(), exp(x).to_bits(), "N {N}, exp({x})");
             }
+            assert!(exp_lanes([f64::NAN; N]).iter().all(|v| v.is_nan()));
         }
-        let mut out = [0.0; 17];
-        exp_slice(&[f64::NAN; 17], &mut out);
-        assert!(out.iter().all(|v| v.is_nan()));
+        check::<1>();
+        check::<4>();
+        check::<16>();
+        check::<17>();
     }
 
     #[test]

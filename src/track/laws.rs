@@ -3,7 +3,7 @@
 //! Each law is its own type so the sleeper loop of the right-hand side is compiled once per law
 //! combination, with no branch on the law inside it; the forces are branch-free (selects, the
 //! vectorisable [`crate::numerics::fast_exp::exp`]), so that loop runs on SIMD lanes.
-use crate::numerics::fast_exp::{exp, exp_slice};
+use crate::numerics::fast_exp::{exp, exp_lanes};
 use crate::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
@@ -40,26 +40,30 @@ pub trait SupportLaw: Copy {
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         (self.force(z_m, zdot_m_s), self.stiffness(z_m))
     }
-    /// [`SupportLaw::force`] over slices: the scalar law in one loop, which the compiler vectorises.
+    /// [`SupportLaw::force`] on N lanes (the sleeper loop's form: a SIMD register's worth or two),
+    /// each lane bitwise the scalar result.
     #[inline(always)]
-    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
-        for ((f, &z), &zd) in f_n.iter_mut().zip(z_m).zip(zdot_m_s) {
-            *f = self.force(z, zd);
+    fn force_lanes<const N: usize>(&self, z_m: [f64; N], zdot_m_s: [f64; N]) -> [f64; N] {
+        let mut f = [0.0; N];
+        for j in 0..N {
+            f[j] = self.force(z_m[j], zdot_m_s[j]);
         }
+        f
     }
-    /// [`SupportLaw::force_and_stiffness`] over slices; the pad law's own form runs its exponentials
-    /// several at a time (the sleeper loop's path for every pad).
+    /// [`SupportLaw::force_and_stiffness`] on N lanes (the sleeper loop's form: a SIMD register's
+    /// worth or two), each lane bitwise the scalar result; the pad law's own form runs its N
+    /// exponentials side by side.
     #[inline(always)]
-    fn force_and_stiffness_slice(
+    fn force_and_stiffness_lanes<const N: usize>(
         &self,
-        z_m: &[f64],
-        zdot_m_s: &[f64],
-        f_n: &mut [f64],
-        k_n_m: &mut [f64],
-    ) {
-        for (((f, k), &z), &zd) in f_n.iter_mut().zip(k_n_m).zip(z_m).zip(zdot_m_s) {
-            (*f, *k) = self.force_and_stiffness(z, zd);
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        let (mut f, mut k) = ([0.0; N], [0.0; N]);
+        for j in 0..N {
+            (f[j], k[j]) = self.force_and_stiffness(z_m[j], zdot_m_s[j]);
         }
+        (f, k)
     }
 }
 
@@ -199,38 +203,59 @@ impl SupportLaw for PadLaw {
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         self.with_exponential::<true>(z_m, zdot_m_s, exp(0.5 * (self.b_1_m * z_m)))
     }
-    /// The exponentials in one pass ([`exp_slice`]: several side by side), then the forces.
+    /// The N exponentials side by side ([`exp_lanes`]), then the forces.
     #[inline(always)]
-    fn force_and_stiffness_slice(
-        &self,
-        z_m: &[f64],
-        zdot_m_s: &[f64],
-        f_n: &mut [f64],
-        k_n_m: &mut [f64],
-    ) {
-        for (h, &z) in f_n.iter_mut().zip(z_m) {
-            *h = 0.5 * (self.b_1_m * z);
-        }
-        exp_slice(f_n, k_n_m);
-        // Loaded pads never need the tangent law's series (|bz| ≤ 1e-3 is z ≤ 0.13 µm): without it
-        // the loop has no division and half the multiplications, and the results are the same.
-        let all_loaded = z_m
-            .iter()
-            .fold(true, |a, &z| a & ((self.b_1_m * z).abs() > 1e-3)); // NaN: not loaded
-        let lanes = f_n.iter_mut().zip(k_n_m).zip(z_m).zip(zdot_m_s);
-        if !all_loaded {
-            for (((f, k), &z), &zd) in lanes {
-                (*f, *k) = self.with_exponential::<true>(z, zd, *k);
+    fn force_lanes<const N: usize>(&self, z_m: [f64; N], zdot_m_s: [f64; N]) -> [f64; N] {
+        let (e, loaded) = self.half_exponentials(z_m);
+        let mut f = [0.0; N];
+        if loaded {
+            for j in 0..N {
+                f[j] = self.with_exponential::<false>(z_m[j], zdot_m_s[j], e[j]).0;
             }
         } else {
-            for (((f, k), &z), &zd) in lanes {
-                (*f, *k) = self.with_exponential::<false>(z, zd, *k);
+            for j in 0..N {
+                f[j] = self.with_exponential::<true>(z_m[j], zdot_m_s[j], e[j]).0;
             }
         }
+        f
+    }
+    /// As [`PadLaw::force_lanes`], with the stiffness (a separate method: returned and dropped, the
+    /// stiffness lanes still cost 13 % of the sleeper loop).
+    #[inline(always)]
+    fn force_and_stiffness_lanes<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        let (e, loaded) = self.half_exponentials(z_m);
+        let (mut f, mut k) = ([0.0; N], [0.0; N]);
+        if loaded {
+            for j in 0..N {
+                (f[j], k[j]) = self.with_exponential::<false>(z_m[j], zdot_m_s[j], e[j]);
+            }
+        } else {
+            for j in 0..N {
+                (f[j], k[j]) = self.with_exponential::<true>(z_m[j], zdot_m_s[j], e[j]);
+            }
+        }
+        (f, k)
     }
 }
 
 impl PadLaw {
+    /// e^{bz/2} on N lanes, and whether every lane is loaded (|bz| > 1e-3, z > 0.13 µm): loaded pads
+    /// never need the tangent law's series, so their lanes run without its division and half the
+    /// multiplications (the results are the same).
+    #[inline(always)]
+    fn half_exponentials<const N: usize>(&self, z_m: [f64; N]) -> ([f64; N], bool) {
+        let mut h = [0.0; N];
+        let mut loaded = true;
+        for j in 0..N {
+            h[j] = 0.5 * (self.b_1_m * z_m[j]);
+            loaded &= (self.b_1_m * z_m[j]).abs() > 1e-3; // NaN: not loaded
+        }
+        (exp_lanes(h), loaded)
+    }
     /// Force and stiffness from e = e^{bz/2}; NEAR_ZERO false: |bz| > 1e-3 is known.
     #[inline(always)]
     fn with_exponential<const NEAR_ZERO: bool>(
@@ -307,17 +332,15 @@ impl SupportLaw for Support {
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
         delegate!(self, s => s.force_and_stiffness(z_m, zdot_m_s))
     }
-    fn force_slice(&self, z_m: &[f64], zdot_m_s: &[f64], f_n: &mut [f64]) {
-        delegate!(self, s => s.force_slice(z_m, zdot_m_s, f_n))
+    fn force_lanes<const N: usize>(&self, z_m: [f64; N], zdot_m_s: [f64; N]) -> [f64; N] {
+        delegate!(self, s => s.force_lanes(z_m, zdot_m_s))
     }
-    fn force_and_stiffness_slice(
+    fn force_and_stiffness_lanes<const N: usize>(
         &self,
-        z_m: &[f64],
-        zdot_m_s: &[f64],
-        f_n: &mut [f64],
-        k_n_m: &mut [f64],
-    ) {
-        delegate!(self, s => s.force_and_stiffness_slice(z_m, zdot_m_s, f_n, k_n_m))
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        delegate!(self, s => s.force_and_stiffness_lanes(z_m, zdot_m_s))
     }
 }
 
@@ -384,11 +407,11 @@ mod tests {
         let m1 = 270.0 * 36.384 / (270.0 + 36.384);
         assert!((s.damping(0.0) - 0.25 * (m1 * 115.2e6_f64).sqrt()).abs() < 1e-6);
     }
-    /// The slice forms equal the scalar forms bitwise, for both force laws and every support law,
+    /// The lane forms equal the scalar forms bitwise, for both force laws and every support law,
     /// over compressions that are all loaded and over ones that mix loaded pads with pads near zero
-    /// (where the tangent law takes its series), at lengths below and past the exponential's pass.
+    /// (where the tangent law takes its series), at several lane counts.
     #[test]
-    fn slice_forms_match_scalar() {
+    fn lane_forms_match_scalar() {
         let t = TrackParams::thesis_4_1();
         let loaded: Vec<f64> = (0..40).map(|i| 2e-4 * (1.2 + (i as f64).sin())).collect();
         let mixed: Vec<f64> = (0..40)
@@ -408,19 +431,27 @@ mod tests {
                 Support::pad(&t, Law::Linear, force),
             ] {
                 for z in [&loaded, &mixed] {
-                    for n in [3, 17, 40] {
-                        let (z, zd) = (&z[..n], &rate[..n]);
-                        let (mut f, mut k, mut f1) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-                        law.force_and_stiffness_slice(z, zd, &mut f, &mut k);
-                        law.force_slice(z, zd, &mut f1);
-                        for i in 0..n {
-                            let (fs, ks) = law.force_and_stiffness(z[i], zd[i]);
-                            let bits = [f[i], k[i], f1[i]].map(f64::to_bits);
-                            assert_eq!(bits, [fs, ks, fs].map(f64::to_bits), "{law:?} z {}", z[i]);
-                        }
+                    for first in [0, 3, 17, 24] {
+                        check_lanes::<1>(&law, z, &rate, first);
+                        check_lanes::<4>(&law, z, &rate, first);
+                        check_lanes::<16>(&law, z, &rate, first);
                     }
                 }
             }
+        }
+    }
+
+    fn check_lanes<const N: usize>(law: &Support, z: &[f64], rate: &[f64], first: usize) {
+        use crate::numerics::simd::lanes_at;
+        let (zl, zdl): ([f64; N], [f64; N]) = (lanes_at(z, first), lanes_at(rate, first));
+        let ((f, k), f1) = (
+            law.force_and_stiffness_lanes(zl, zdl),
+            law.force_lanes(zl, zdl),
+        );
+        for j in 0..N {
+            let (fs, ks) = law.force_and_stiffness(zl[j], zdl[j]);
+            let bits = [f[j], k[j], f1[j]].map(f64::to_bits);
+            assert_eq!(bits, [fs, ks, fs].map(f64::to_bits), "{law:?} z {}", zl[j]);
         }
     }
 }
