@@ -190,17 +190,17 @@ simd_loop! {
     /// itself with `from_tmp`, else y's v).
     fn nystrom_stage(tx: &mut [f64], tv: &mut [f64], y: &[f64], a: &[f64], c: f64, from_tmp: bool) {
         let (x, v) = y.split_at(tx.len());
+        // One loop for both halves: each element's velocity input is read before it is replaced.
         if from_tmp {
-            for ((tx, x), vp) in tx.iter_mut().zip(x).zip(&*tv) {
-                *tx = x + c * vp;
+            for (((tx, tv), x), (v, a)) in tx.iter_mut().zip(tv).zip(x).zip(v.iter().zip(a)) {
+                *tx = x + c * *tv;
+                *tv = v + c * a;
             }
         } else {
-            for ((tx, x), v) in tx.iter_mut().zip(x).zip(v) {
+            for (((tx, tv), x), (v, a)) in tx.iter_mut().zip(tv).zip(x).zip(v.iter().zip(a)) {
                 *tx = x + c * v;
+                *tv = v + c * a;
             }
-        }
-        for ((tv, v), a) in tv.iter_mut().zip(v).zip(a) {
-            *tv = v + c * a;
         }
     }
 }
@@ -211,10 +211,11 @@ simd_loop! {
         let [a1, a2, a3, a4] = a;
         let (x, v) = y.split_at_mut(a1.len());
         let (h2_6, h6) = (h * h / 6.0, h / 6.0);
-        for ((((x, v), a1), a2), a3) in x.iter_mut().zip(&*v).zip(a1).zip(a2).zip(a3) {
-            *x += h * v + h2_6 * (a1 + a2 + a3);
-        }
-        for ((((v, a1), a2), a3), a4) in v.iter_mut().zip(a1).zip(a2).zip(a3).zip(a4) {
+        // One loop for both halves (each stage vector read once): x takes the old v.
+        for (((x, v), (a1, a2)), (a3, a4)) in
+            x.iter_mut().zip(v).zip(a1.iter().zip(a2)).zip(a3.iter().zip(a4))
+        {
+            *x += h * *v + h2_6 * (a1 + a2 + a3);
             *v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
         }
     }
