@@ -7,15 +7,17 @@
 //! half-length complex FFT, with the input reversed and every other output negated). The DFT is a
 //! mixed-radix decimation in time (radices 5, 3 and 2) on digit-reversed input: O(M log M) operations
 //! instead of the M² of the dense product. Two vectors run side by side in one 4-lane register
-//! `[re_a, re_b, im_a, im_b]`, so a complex addition of both is one vector operation.
+//! `[re_a, im_a, re_b, im_b]`, so a complex addition of both is one vector operation and exchanging
+//! real and imaginary parts stays within each 128-bit half of the register (one cycle, where the
+//! layout `[re_a, re_b, im_a, im_b]` crossed the halves: three).
 
 use crate::numerics::simd::Simd;
 use std::f64::consts::PI;
 
-/// The complex values of two vectors at one slot: `[re_a, re_b, im_a, im_b]`.
+/// The complex values of two vectors at one slot: `[re_a, im_a, re_b, im_b]`.
 type Lane = [f64; 4];
 
-/// A rotation by e^{iθ} of a [`Lane`]: x · cos θ + swap(x) · `[−sin θ, −sin θ, sin θ, sin θ]`.
+/// A rotation by e^{iθ} of a [`Lane`]: x · cos θ + swap(x) · `[−sin θ, sin θ, −sin θ, sin θ]`.
 #[derive(Debug, Clone, Copy)]
 struct Rotation {
     cos: f64,
@@ -27,7 +29,7 @@ impl Rotation {
         let s = theta.sin();
         Self {
             cos: theta.cos(),
-            sin: [-s, -s, s, s],
+            sin: [-s, s, -s, s],
         }
     }
 }
@@ -175,8 +177,8 @@ impl Dst4 {
             let l = unsafe {
                 [
                     *xa.get_unchecked(r),
-                    *xb.get_unchecked(r),
                     *xa.get_unchecked(i),
+                    *xb.get_unchecked(r),
                     *xb.get_unchecked(i),
                 ]
             };
@@ -194,8 +196,8 @@ impl Dst4 {
             // SAFETY: k < m/2 (z has m/2 slots), and both outputs are m long.
             unsafe {
                 *oa.get_unchecked_mut(2 * k) = y[0];
-                *ob.get_unchecked_mut(2 * k) = y[1];
-                *oa.get_unchecked_mut(m - 1 - 2 * k) = y[2];
+                *oa.get_unchecked_mut(m - 1 - 2 * k) = y[1];
+                *ob.get_unchecked_mut(2 * k) = y[2];
                 *ob.get_unchecked_mut(m - 1 - 2 * k) = y[3];
             }
         }
@@ -303,7 +305,7 @@ impl Pair for Lane {
     }
     #[inline(always)]
     fn swap(self) -> Self {
-        [self[2], self[3], self[0], self[1]]
+        [self[1], self[0], self[3], self[2]]
     }
     #[inline(always)]
     fn madd(self, s: Self, mut c: Self) -> Self {
@@ -363,7 +365,7 @@ mod avx2 {
         }
         #[inline(always)]
         fn swap(self) -> Self {
-            Reg(unsafe { _mm256_permute2f128_pd(self.0, self.0, 1) })
+            Reg(unsafe { _mm256_permute_pd(self.0, 0b0101) })
         }
         #[inline(always)]
         fn madd(self, s: Self, c: Self) -> Self {
@@ -379,8 +381,8 @@ mod avx2 {
 /// p − i q and p + i q.
 #[inline(always)]
 fn plus_minus_i<P: Pair>(p: P, q: P) -> [P; 2] {
-    const MINUS_I: Lane = [1.0, 1.0, -1.0, -1.0];
-    const PLUS_I: Lane = [-1.0, -1.0, 1.0, 1.0];
+    const MINUS_I: Lane = [1.0, -1.0, 1.0, -1.0];
+    const PLUS_I: Lane = [-1.0, 1.0, -1.0, 1.0];
     let sq = q.swap();
     [sq.madd(P::new(MINUS_I), p), sq.madd(P::new(PLUS_I), p)]
 }
