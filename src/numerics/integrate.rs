@@ -105,9 +105,12 @@ impl SecondOrder for crate::coupled::model::Model {
 ///
 /// equal to [`Rk4`] on y = [x, v] in exact arithmetic (its x-update h/6 Σ wᵢvᵢ, with vᵢ the stage
 /// velocities, expands to the same sum). It never forms ẋ = v: no copies, a third less stage arithmetic.
+/// Three acceleration buffers, not four: the third stage's loop folds a₁, a₂, a₃ into the two sums
+/// the update needs (a₁ + a₂ + a₃ and a₁ + 2(a₂ + a₃), the same additions in the same order), and a₄
+/// takes a₃'s place.
 #[derive(Debug, Clone)]
 pub struct Rk4Nystrom {
-    a: [Vec<f64>; 4],
+    a: [Vec<f64>; 3],
     tmp: Vec<f64>,
     simd: Simd,
 }
@@ -134,7 +137,7 @@ impl Rk4Nystrom {
     ) {
         let n = self.a[0].len();
         debug_assert_eq!(y.len(), 2 * n, "y = [x, v] with {n} positions");
-        let [a1, a2, a3, a4] = &mut self.a;
+        let [a1, a2, a3] = &mut self.a;
         let simd = self.simd;
         let (hh, h) = (0.5 * dt, dt);
         {
@@ -147,9 +150,10 @@ impl Rk4Nystrom {
         sys.accelerations(t + hh, tx, tv, a2, Stage::Next { h: hh });
         nystrom_stage(simd, tx, tv, y, a2, hh, true);
         sys.accelerations(t + hh, tx, tv, a3, Stage::Next { h: hh });
-        nystrom_stage(simd, tx, tv, y, a3, h, true);
-        sys.accelerations(t + h, tx, tv, a4, Stage::Next { h });
-        nystrom_update(simd, y, [a1, a2, a3, a4], h);
+        nystrom_last_stage(simd, tx, tv, y, [a1, a2, a3], h);
+        // a1, a2 now hold a₁ + a₂ + a₃ and a₁ + 2(a₂ + a₃); a₄ goes into a3.
+        sys.accelerations(t + h, tx, tv, a3, Stage::Next { h });
+        nystrom_update(simd, y, [a1, a2, a3], h);
     }
 }
 
@@ -206,17 +210,35 @@ simd_loop! {
 }
 
 simd_loop! {
-    /// The Nyström step's update of y = [x, v].
-    fn nystrom_update(y: &mut [f64], a: [&[f64]; 4], h: f64) {
-        let [a1, a2, a3, a4] = a;
-        let (x, v) = y.split_at_mut(a1.len());
-        let (h2_6, h6) = (h * h / 6.0, h / 6.0);
-        // One loop for both halves (each stage vector read once): x takes the old v.
-        for (((x, v), (a1, a2)), (a3, a4)) in
-            x.iter_mut().zip(v).zip(a1.iter().zip(a2)).zip(a3.iter().zip(a4))
+    /// The last stage's input, `tx = x + h·tv`, `tv = v + h·a₃`, with a₁ + a₂ + a₃ into `a[0]` and
+    /// a₁ + 2(a₂ + a₃) into `a[1]`.
+    fn nystrom_last_stage(tx: &mut [f64], tv: &mut [f64], y: &[f64], a: [&mut [f64]; 3], h: f64) {
+        let (x, v) = y.split_at(tx.len());
+        let [a1, a2, a3] = a;
+        for (((tx, tv), (x, v)), ((a1, a2), a3)) in tx
+            .iter_mut()
+            .zip(tv)
+            .zip(x.iter().zip(v))
+            .zip(a1.iter_mut().zip(a2.iter_mut()).zip(&*a3))
         {
-            *x += h * *v + h2_6 * (a1 + a2 + a3);
-            *v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
+            *tx = x + h * *tv;
+            *tv = v + h * a3;
+            (*a1, *a2) = (*a1 + *a2 + a3, *a1 + 2.0 * (*a2 + a3));
+        }
+    }
+}
+
+simd_loop! {
+    /// The Nyström step's update of y = [x, v] from the sums of the last stage and a₄:
+    /// x += h v + h²/6 (a₁ + a₂ + a₃), v += h/6 (a₁ + 2(a₂ + a₃) + a₄).
+    fn nystrom_update(y: &mut [f64], a: [&[f64]; 3], h: f64) {
+        let [sum_x, sum_v, a4] = a;
+        let (x, v) = y.split_at_mut(a4.len());
+        let (h2_6, h6) = (h * h / 6.0, h / 6.0);
+        // One loop for both halves: x takes the old v.
+        for ((x, v), ((sx, sv), a4)) in x.iter_mut().zip(v).zip(sum_x.iter().zip(sum_v).zip(a4)) {
+            *x += h * *v + h2_6 * sx;
+            *v += h6 * (sv + a4);
         }
     }
 }
