@@ -208,9 +208,34 @@ impl PadBasis {
 
     /// `out_c[i] = Σ_k sin(α_k x_i) x_c[k]` for V = 2 or 4 mode vectors (displacement and velocity of
     /// both rails, or the velocities only).
-    /// Inlined into the right-hand side, so the folds run in its AVX2 build too.
-    #[inline(always)]
+    /// Compiled per SIMD build like the kernels (the folds and mirror joins vectorise too), and kept
+    /// out of the right-hand side: inlined there, the right-hand side's code grew past what the
+    /// CPU's decoded-instruction cache holds, and a thesis step took 2 % longer.
     pub fn gather<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
+        // SAFETY: the features were detected at construction.
+        #[cfg(target_arch = "x86_64")]
+        match self.kernels {
+            Simd::Avx512 => return unsafe { self.gather_avx512(x, out) },
+            Simd::Fma => return unsafe { self.gather_fma(x, out) },
+            Simd::Portable => {}
+        }
+        self.gather_inline(x, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn gather_fma<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
+        self.gather_inline(x, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn gather_avx512<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
+        self.gather_inline(x, out)
+    }
+
+    #[inline(always)]
+    fn gather_inline<const V: usize>(&mut self, x: [&[f64]; V], out: [&mut [f64]; V]) {
         if !self.identity {
             for (f, xc) in self.folded.iter_mut().zip(x) {
                 f.fill(0.0);
@@ -269,8 +294,31 @@ impl PadBasis {
     }
 
     /// `out_c[k] = Σ_i sin(α_k x_i) f_c[i]` for two pad-force vectors (left and right rail).
-    #[inline(always)]
     pub fn scatter2(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
+        // SAFETY: the features were detected at construction.
+        #[cfg(target_arch = "x86_64")]
+        match self.kernels {
+            Simd::Avx512 => return unsafe { self.scatter2_avx512(f, out) },
+            Simd::Fma => return unsafe { self.scatter2_fma(f, out) },
+            Simd::Portable => {}
+        }
+        self.scatter2_inline(f, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn scatter2_fma(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
+        self.scatter2_inline(f, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn scatter2_avx512(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
+        self.scatter2_inline(f, out)
+    }
+
+    #[inline(always)]
+    fn scatter2_inline(&mut self, f: [&[f64]; 2], out: [&mut [f64]; 2]) {
         let n = self.pads;
         for ((f, sums), half_anti) in f.into_iter().zip(&mut self.sums).zip(&mut self.half_anti) {
             match (self.levels, &mut sums[..]) {
