@@ -326,9 +326,24 @@ impl Model {
                 k += S;
             }
         }
-        for (o, cs) in out.into_iter().zip(cs) {
-            for k in k..len {
-                o[k] = cs * o[k - S] - o[k - 2 * S];
+        if len >= 3 * S {
+            if k < len {
+                // The last S modes as one block overlapping the pass before (it recomputes the same
+                // values from the same inputs, all before the block): a scalar tail compiled to 190
+                // instructions.
+                let first = len - S;
+                for (o, cs) in out.into_iter().zip(cs) {
+                    let (b1, b2): ([f64; S], [f64; S]) =
+                        (lanes_at(o, first - S), lanes_at(o, first - 2 * S));
+                    let next: [f64; S] = std::array::from_fn(|j| cs * b1[j] - b2[j]);
+                    o[first..len].copy_from_slice(&next);
+                }
+            }
+        } else {
+            for (o, cs) in out.into_iter().zip(cs) {
+                for k in k..len {
+                    o[k] = cs * o[k - S] - o[k - 2 * S];
+                }
             }
         }
     }
