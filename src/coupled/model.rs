@@ -151,6 +151,10 @@ pub struct Model {
     shape: [Vec<f64>; 4],
     /// Wheelset positions `shape` was filled at.
     shape_x: Option<[f64; 4]>,
+    /// The flats' irregularity at each wheel at time `irregularity_t` (RK4's middle stages share
+    /// their time).
+    irregularity_m: [f64; NWHEELS],
+    irregularity_t: Option<f64>,
     /// Interface values of the last right-hand-side evaluation.
     pub iface: Interface,
     /// Contact drive (default: coupled).
@@ -217,6 +221,8 @@ impl Model {
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
             shape_x: None,
+            irregularity_m: [0.0; NWHEELS],
+            irregularity_t: None,
             iface: Interface::default(),
             drive: Drive::Coupled,
             modes_c,
@@ -594,6 +600,10 @@ impl Model {
         let rail_under = dots(self.basis.kernels(), [s0, s1, s2, s3], [q_l, q_r]);
         let lp = self.cfg.vehicle.half_primary_gauge_m;
         let mut overlap = [0.0; NWHEELS];
+        if matches!(self.drive, Drive::Coupled) && self.irregularity_t != Some(t_s) {
+            self.irregularity_m = std::array::from_fn(|i| self.irregularity(i, t_s));
+            self.irregularity_t = Some(t_s);
+        }
         for i in 0..NWHEELS {
             let (w, rail) = (i / 2, i % 2);
             let zr = rail_under[w][rail];
@@ -606,7 +616,7 @@ impl Model {
                 } => (z_m[i] + zdot_m_s[i] * (t_s - t0_s), 0.0),
                 _ => (
                     x[dof::zw(w)] + vehicle::side_sign(i) * lp * x[dof::phi_w(w)],
-                    self.irregularity(i, t_s),
+                    self.irregularity_m[i],
                 ),
             };
             overlap[i] = zw - zr - irr;
