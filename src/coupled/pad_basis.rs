@@ -285,9 +285,7 @@ impl PadBasis {
             match self.levels {
                 0 => o[..n].copy_from_slice(&field[0][..n]),
                 1 => mirror_join(&field[0], &field[1], &mut o[..n]),
-                _ if n.is_multiple_of(4) => {
-                    quarter_join(&field[0], &field[1], &field[2], &mut o[..n])
-                }
+                _ if quarters(n) => quarter_join(&field[0], &field[1], &field[2], &mut o[..n]),
                 _ => {
                     mirror_join(&field[1], &field[2], half);
                     mirror_join(&field[0], half, &mut o[..n]);
@@ -327,9 +325,7 @@ impl PadBasis {
             match (self.levels, &mut sums[..]) {
                 (0, [all]) => all.copy_from_slice(&f[..n]),
                 (1, [sym, anti]) => mirror_split(&f[..n], sym, anti),
-                (_, [sym, sym2, anti2]) if n.is_multiple_of(4) => {
-                    quarter_split(&f[..n], sym, sym2, anti2)
-                }
+                (_, [sym, sym2, anti2]) if quarters(n) => quarter_split(&f[..n], sym, sym2, anti2),
                 (_, [sym, sym2, anti2]) => {
                     mirror_split(&f[..n], sym, half_anti);
                     mirror_split(half_anti, sym2, anti2);
@@ -464,43 +460,45 @@ fn mirror_join(sym: &[f64], anti: &[f64], out: &mut [f64]) {
     }
 }
 
-/// Both mirror joins of the second level at once, for 4q pads: with a = two + four and b = two − four
-/// (the half-span field, a at pad i and b at 2q − 1 − i), the pads i, n − 1 − i, 2q − 1 − i and 2q + i
-/// for each i < q, in one pass (the same additions as the two joins; the half-span field stays in
-/// registers).
+/// Lanes per pass of [`quarter_join`] and [`quarter_split`].
+const QUARTER_LANES: usize = 4;
+
+/// Whether the second level's joins and splits run fused for `n` pads: 4q pads with q ≥ 4 (fewer
+/// take the two mirror passes, which add the same terms).
+fn quarters(n: usize) -> bool {
+    n.is_multiple_of(4) && n / 4 >= QUARTER_LANES
+}
+
+/// Both mirror joins of the second level at once, for 4q pads ([`quarters`]): with a = two + four
+/// and b = two − four (the half-span field, a at pad i and b at 2q − 1 − i), the pads i, n − 1 − i,
+/// 2q − 1 − i and 2q + i for each i < q, in one pass (the same additions as the two joins; the
+/// half-span field stays in registers).
 #[inline(always)]
 fn quarter_join(odd: &[f64], two: &[f64], four: &[f64], out: &mut [f64]) {
-    const L: usize = 4;
+    const L: usize = QUARTER_LANES;
     let n = out.len();
     let q = n / 4;
+    assert!(quarters(n));
     let (lo, hi) = out.split_at_mut(2 * q);
     let (odd, two, four) = (&odd[..2 * q], &two[..q], &four[..q]);
-    if q >= L {
-        for c in 0..q.div_ceil(L) {
-            let i = (c * L).min(q - L);
-            let (t, f, o) = (&two[i..i + L], &four[i..i + L], &odd[i..i + L]);
-            let mut o_back = [0.0; L];
-            o_back.copy_from_slice(&odd[2 * q - i - L..2 * q - i]);
-            o_back.reverse(); // odd[2q − 1 − i − j]
-            let a: [f64; L] = std::array::from_fn(|j| t[j] + f[j]);
-            let b: [f64; L] = std::array::from_fn(|j| t[j] - f[j]);
-            let front: [f64; L] = std::array::from_fn(|j| o[j] + a[j]);
-            let mut back: [f64; L] = std::array::from_fn(|j| o[j] - a[j]);
-            let mut mid_lo: [f64; L] = std::array::from_fn(|j| o_back[j] + b[j]);
-            let mid_hi: [f64; L] = std::array::from_fn(|j| o_back[j] - b[j]);
-            back.reverse();
-            mid_lo.reverse();
-            lo[i..i + L].copy_from_slice(&front);
-            lo[2 * q - i - L..2 * q - i].copy_from_slice(&mid_lo);
-            hi[i..i + L].copy_from_slice(&mid_hi);
-            hi[2 * q - i - L..2 * q - i].copy_from_slice(&back);
-        }
-    } else {
-        for i in 0..q {
-            let (a, b) = (two[i] + four[i], two[i] - four[i]);
-            (lo[i], hi[2 * q - 1 - i]) = (odd[i] + a, odd[i] - a);
-            (lo[2 * q - 1 - i], hi[i]) = (odd[2 * q - 1 - i] + b, odd[2 * q - 1 - i] - b);
-        }
+    for c in 0..q.div_ceil(L) {
+        let i = (c * L).min(q - L);
+        let (t, f, o) = (&two[i..i + L], &four[i..i + L], &odd[i..i + L]);
+        let mut o_back = [0.0; L];
+        o_back.copy_from_slice(&odd[2 * q - i - L..2 * q - i]);
+        o_back.reverse(); // odd[2q − 1 − i − j]
+        let a: [f64; L] = std::array::from_fn(|j| t[j] + f[j]);
+        let b: [f64; L] = std::array::from_fn(|j| t[j] - f[j]);
+        let front: [f64; L] = std::array::from_fn(|j| o[j] + a[j]);
+        let mut back: [f64; L] = std::array::from_fn(|j| o[j] - a[j]);
+        let mut mid_lo: [f64; L] = std::array::from_fn(|j| o_back[j] + b[j]);
+        let mid_hi: [f64; L] = std::array::from_fn(|j| o_back[j] - b[j]);
+        back.reverse();
+        mid_lo.reverse();
+        lo[i..i + L].copy_from_slice(&front);
+        lo[2 * q - i - L..2 * q - i].copy_from_slice(&mid_lo);
+        hi[i..i + L].copy_from_slice(&mid_hi);
+        hi[2 * q - i - L..2 * q - i].copy_from_slice(&back);
     }
 }
 
@@ -508,41 +506,33 @@ fn quarter_join(odd: &[f64], two: &[f64], four: &[f64], out: &mut [f64]) {
 /// (`sym` over 2q, `sym2` and `anti2` over q; the same additions as the two splits).
 #[inline(always)]
 fn quarter_split(f: &[f64], sym: &mut [f64], sym2: &mut [f64], anti2: &mut [f64]) {
-    const L: usize = 4;
+    const L: usize = QUARTER_LANES;
     let n = f.len();
     let q = n / 4;
+    assert!(quarters(n));
     let (lo, hi) = f.split_at(2 * q);
     let (sym, sym2, anti2) = (&mut sym[..2 * q], &mut sym2[..q], &mut anti2[..q]);
-    if q >= L {
-        for c in 0..q.div_ceil(L) {
-            let i = (c * L).min(q - L);
-            // Pads i + j, n − 1 − i − j, 2q − 1 − i − j and 2q + i + j.
-            let x0 = &lo[i..i + L];
-            let x3 = &hi[i..i + L];
-            let (mut x1, mut x2) = ([0.0; L], [0.0; L]);
-            x1.copy_from_slice(&hi[2 * q - i - L..2 * q - i]);
-            x2.copy_from_slice(&lo[2 * q - i - L..2 * q - i]);
-            x1.reverse();
-            x2.reverse();
-            let s_front: [f64; L] = std::array::from_fn(|j| x0[j] + x1[j]);
-            let a_front: [f64; L] = std::array::from_fn(|j| x0[j] - x1[j]);
-            let mut s_back: [f64; L] = std::array::from_fn(|j| x2[j] + x3[j]);
-            let a_back: [f64; L] = std::array::from_fn(|j| x2[j] - x3[j]);
-            let s2: [f64; L] = std::array::from_fn(|j| a_front[j] + a_back[j]);
-            let a2: [f64; L] = std::array::from_fn(|j| a_front[j] - a_back[j]);
-            s_back.reverse();
-            sym[i..i + L].copy_from_slice(&s_front);
-            sym[2 * q - i - L..2 * q - i].copy_from_slice(&s_back);
-            sym2[i..i + L].copy_from_slice(&s2);
-            anti2[i..i + L].copy_from_slice(&a2);
-        }
-    } else {
-        for i in 0..q {
-            let (x0, x1, x2, x3) = (lo[i], hi[2 * q - 1 - i], lo[2 * q - 1 - i], hi[i]);
-            let (a0, a1) = (x0 - x1, x2 - x3);
-            (sym[i], sym[2 * q - 1 - i]) = (x0 + x1, x2 + x3);
-            (sym2[i], anti2[i]) = (a0 + a1, a0 - a1);
-        }
+    for c in 0..q.div_ceil(L) {
+        let i = (c * L).min(q - L);
+        // Pads i + j, n − 1 − i − j, 2q − 1 − i − j and 2q + i + j.
+        let x0 = &lo[i..i + L];
+        let x3 = &hi[i..i + L];
+        let (mut x1, mut x2) = ([0.0; L], [0.0; L]);
+        x1.copy_from_slice(&hi[2 * q - i - L..2 * q - i]);
+        x2.copy_from_slice(&lo[2 * q - i - L..2 * q - i]);
+        x1.reverse();
+        x2.reverse();
+        let s_front: [f64; L] = std::array::from_fn(|j| x0[j] + x1[j]);
+        let a_front: [f64; L] = std::array::from_fn(|j| x0[j] - x1[j]);
+        let mut s_back: [f64; L] = std::array::from_fn(|j| x2[j] + x3[j]);
+        let a_back: [f64; L] = std::array::from_fn(|j| x2[j] - x3[j]);
+        let s2: [f64; L] = std::array::from_fn(|j| a_front[j] + a_back[j]);
+        let a2: [f64; L] = std::array::from_fn(|j| a_front[j] - a_back[j]);
+        s_back.reverse();
+        sym[i..i + L].copy_from_slice(&s_front);
+        sym[2 * q - i - L..2 * q - i].copy_from_slice(&s_back);
+        sym2[i..i + L].copy_from_slice(&s2);
+        anti2[i..i + L].copy_from_slice(&a2);
     }
 }
 
