@@ -17,7 +17,7 @@ use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
 use crate::coupled::pad_basis::{dots, PadBasis};
 use crate::coupled::rail_modes::RailModes;
 use crate::coupled::residual::hertz_forces_in_series;
-use crate::coupled::sleepers::{SleeperState, Sleepers};
+use crate::coupled::sleepers::{Carry, CarryBuffers, SleeperState, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
 use crate::numerics::simd::{lanes_at, Simd};
@@ -146,6 +146,8 @@ pub struct Model {
     /// valid while `z_first_valid`: every call since then was a later stage of that step.
     z_first: [Vec<f64>; 2],
     z_first_valid: bool,
+    /// What the pad law carries between a step's stages, valid with `z_first`.
+    pad_carry: CarryBuffers,
     f: [Vec<f64>; 2],
     g: [Vec<f64>; 2],
     shape: [Vec<f64>; 4],
@@ -217,6 +219,7 @@ impl Model {
             zd: [vec![0.0; n], vec![0.0; n]],
             z_first: [vec![0.0; n], vec![0.0; n]],
             z_first_valid: false,
+            pad_carry: CarryBuffers::new(n),
             f: [vec![0.0; n], vec![0.0; n]],
             g: [vec![0.0; k], vec![0.0; k]],
             shape: std::array::from_fn(|_| vec![0.0; k]),
@@ -558,12 +561,17 @@ impl Model {
             };
             let [f0, f1] = &mut self.f;
             let out = (&mut f0[..], &mut f1[..], dv_zs, dv_ph);
+            let carry = match stage {
+                Some(Stage::First) => self.pad_carry.first(),
+                Some(Stage::Next { h }) if self.z_first_valid => self.pad_carry.next(h),
+                _ => Carry::off(),
+            };
             match (self.pad, self.ballast) {
-                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
-                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
-                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, out),
-                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, out),
-                (p, b) => sl.forces(p, b, &state, out),
+                (Support::Linear(p), Support::Linear(b)) => sl.forces(p, b, &state, carry, out),
+                (Support::Linear(p), Support::Ballast(b)) => sl.forces(p, b, &state, carry, out),
+                (Support::Pad(p), Support::Linear(b)) => sl.forces(p, b, &state, carry, out),
+                (Support::Pad(p), Support::Ballast(b)) => sl.forces(p, b, &state, carry, out),
+                (p, b) => sl.forces(p, b, &state, carry, out),
             }
         }
         {

@@ -25,6 +25,91 @@ pub(super) struct SleeperState<'a> {
     pub(super) roll_rate: &'a [f64],
 }
 
+/// Which stage of an RK4 step a [`Carry`] serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum CarryStage {
+    /// Outside a step's stages, or nothing to carry.
+    Off,
+    /// The step's first stage: keep the law's values and the pad compression rates.
+    First,
+    /// A later stage, whose pad compressions are the first stage's plus `h` times the previous
+    /// stage's rates (the stage input y₀ + h·k of [`crate::numerics::integrate::Stage`]).
+    Next,
+}
+
+/// What the pad law carries between the stages of an RK4 step ([`SupportLaw::force_lanes_keep`]),
+/// per rail and sleeper: kept at the first stage and read at the later ones, the rates of the
+/// previous stage read and this stage's written.
+pub(super) struct Carry<'a> {
+    pub(super) stage: CarryStage,
+    pub(super) h: f64,
+    pub(super) kept: [&'a mut [f64]; 2],
+    pub(super) rate_prev: [&'a [f64]; 2],
+    pub(super) rate: [&'a mut [f64]; 2],
+}
+
+impl Carry<'_> {
+    /// No carry.
+    pub(super) fn off() -> Self {
+        Carry {
+            stage: CarryStage::Off,
+            h: 0.0,
+            kept: [&mut [], &mut []],
+            rate_prev: [&[], &[]],
+            rate: [&mut [], &mut []],
+        }
+    }
+}
+
+/// The buffers behind a [`Carry`]: the kept values per rail and sleeper, and the pad compression
+/// rates of the last two stages (stage s reads `rate[read]`, writes the other).
+#[derive(Debug, Clone)]
+pub(super) struct CarryBuffers {
+    kept: [Vec<f64>; 2],
+    rate: [[Vec<f64>; 2]; 2],
+    read: usize,
+}
+
+impl CarryBuffers {
+    pub(super) fn new(sleepers: usize) -> Self {
+        let v = || [vec![0.0; sleepers], vec![0.0; sleepers]];
+        Self {
+            kept: v(),
+            rate: [v(), v()],
+            read: 0,
+        }
+    }
+
+    /// The carry of a step's first stage.
+    pub(super) fn first(&mut self) -> Carry<'_> {
+        self.read = 0;
+        let [k0, k1] = &mut self.kept;
+        let [r0, r1] = &mut self.rate[0];
+        Carry {
+            stage: CarryStage::First,
+            h: 0.0,
+            kept: [k0, k1],
+            rate_prev: [&[], &[]],
+            rate: [r0, r1],
+        }
+    }
+
+    /// The carry of a later stage at y₀ + h·k (after [`CarryBuffers::first`] of the same step).
+    pub(super) fn next(&mut self, h: f64) -> Carry<'_> {
+        let [k0, k1] = &mut self.kept;
+        let [a, b] = &mut self.rate;
+        let ([p0, p1], [r0, r1]) = if self.read == 0 { (a, b) } else { (b, a) };
+        self.read = 1 - self.read;
+        Carry {
+            stage: CarryStage::Next,
+            h,
+            kept: [k0, k1],
+            rate_prev: [p0, p1],
+            rate: [r0, r1],
+        }
+    }
+}
+
 /// Sleepers per pass of the loop: the left and right pads' laws on 2 × 8 lanes, four AVX2 vectors,
 /// so four exponentials' chains run side by side (with 2 × 4 lanes the loop waited on them: 946 ns
 /// per thesis right-hand side instead of 591).
@@ -45,24 +130,51 @@ impl Sleepers {
         pad: P,
         ballast: B,
         s: &SleeperState,
+        carry: Carry,
         out: (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
-        match (s.bounce.len() >= CHUNK, self.residual_m_n > 0.0) {
-            (true, false) => self.chunks::<CHUNK, { 2 * CHUNK }, false, P, B>(pad, ballast, s, out),
-            (true, true) => self.chunks::<CHUNK, { 2 * CHUNK }, true, P, B>(pad, ballast, s, out),
-            (false, false) => self.chunks::<1, 2, false, P, B>(pad, ballast, s, out),
-            (false, true) => self.chunks::<1, 2, true, P, B>(pad, ballast, s, out),
+        const C: usize = CHUNK;
+        let (big, series) = (s.bounce.len() >= C, self.residual_m_n > 0.0);
+        // Only the pad law carries, not in series with the residual compliance, in whole chunks.
+        let stage = match P::KEEPS && big && !series {
+            true => carry.stage,
+            false => CarryStage::Off,
+        };
+        match (big, series, stage) {
+            (false, false, _) => self.chunks::<1, 2, false, 0, P, B>(pad, ballast, s, carry, out),
+            (false, true, _) => self.chunks::<1, 2, true, 0, P, B>(pad, ballast, s, carry, out),
+            (true, true, _) => {
+                self.chunks::<C, { 2 * C }, true, 0, P, B>(pad, ballast, s, carry, out)
+            }
+            (true, false, CarryStage::Off) => {
+                self.chunks::<C, { 2 * C }, false, 0, P, B>(pad, ballast, s, carry, out)
+            }
+            (true, false, CarryStage::First) => {
+                self.chunks::<C, { 2 * C }, false, 1, P, B>(pad, ballast, s, carry, out)
+            }
+            (true, false, CarryStage::Next) => {
+                self.chunks::<C, { 2 * C }, false, 2, P, B>(pad, ballast, s, carry, out)
+            }
         }
     }
 
     /// [`Sleepers::forces`] over chunks of C sleepers (n ≥ C), their L = 2C supports per layer on
-    /// lanes: the same operations per support whatever C, so the same results bitwise.
+    /// lanes: the same operations per support whatever C, so the same results bitwise. `CARRY`
+    /// is the [`CarryStage`] as a number (0 off, 1 first, 2 next), so each compiles on its own.
     #[inline(always)]
-    fn chunks<const C: usize, const L: usize, const SERIES: bool, P: SupportLaw, B: SupportLaw>(
+    fn chunks<
+        const C: usize,
+        const L: usize,
+        const SERIES: bool,
+        const CARRY: u8,
+        P: SupportLaw,
+        B: SupportLaw,
+    >(
         &self,
         pad: P,
         ballast: B,
         s: &SleeperState,
+        mut carry: Carry,
         (f_l, f_r, a_bounce, a_roll): (&mut [f64], &mut [f64], &mut [f64], &mut [f64]),
     ) {
         const { assert!(L == 2 * C) };
@@ -90,6 +202,17 @@ impl Sleepers {
             }
             let f = if SERIES {
                 pad_in_series_lanes(&pad, pz, pr, self.residual_m_n)
+            } else if CARRY == 1 {
+                let (f, k) = pad.force_lanes_keep(pz, pr);
+                store_sides(&mut carry.kept, i0, &k);
+                store_sides(&mut carry.rate, i0, &pr);
+                f
+            } else if CARRY == 2 {
+                let k: [f64; L] = load_sides(&carry.kept, i0);
+                let r: [f64; L] = load_sides(&carry.rate_prev, i0);
+                let f = pad.force_lanes_kept(pz, pr, r.map(|r| carry.h * r), k);
+                store_sides(&mut carry.rate, i0, &pr);
+                f
             } else {
                 pad.force_lanes(pz, pr)
             };
@@ -106,6 +229,24 @@ impl Sleepers {
             a_roll[i0..i0 + C].copy_from_slice(&ar);
         }
     }
+}
+
+/// Lanes 0..C from `v[0][i0..]`, C..2C from `v[1][i0..]` (left and right supports).
+#[inline(always)]
+fn load_sides<const L: usize, T: AsRef<[f64]>>(v: &[T; 2], i0: usize) -> [f64; L] {
+    let c = L / 2;
+    let mut out = [0.0; L];
+    out[..c].copy_from_slice(&v[0].as_ref()[i0..i0 + c]);
+    out[c..].copy_from_slice(&v[1].as_ref()[i0..i0 + c]);
+    out
+}
+
+/// The inverse of [`load_sides`].
+#[inline(always)]
+fn store_sides<const L: usize>(v: &mut [&mut [f64]; 2], i0: usize, lanes: &[f64; L]) {
+    let c = L / 2;
+    v[0][i0..i0 + c].copy_from_slice(&lanes[..c]);
+    v[1][i0..i0 + c].copy_from_slice(&lanes[c..]);
 }
 
 #[cfg(test)]
@@ -146,7 +287,7 @@ mod tests {
                 };
                 let mut out = [(); 4].map(|_| vec![f64::NAN; n]);
                 let [fl, fr, ab, ar] = &mut out;
-                sl.forces(pad, ballast, &s, (fl, fr, ab, ar));
+                sl.forces(pad, ballast, &s, Carry::off(), (fl, fr, ab, ar));
                 let ls = t.half_pad_gauge_m;
                 for i in 0..n {
                     let (seat_l, seat_r) = (zs[i] - ls * ph[i], zs[i] + ls * ph[i]);
@@ -174,6 +315,89 @@ mod tests {
                         out.each_ref().map(|o| o[i].to_bits()),
                         expect.map(f64::to_bits),
                         "sleeper {i} of {n}, residual {residual_m_n:e}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Over an RK4 step's stages (first, then later ones at y₀ + h·k), the carried pad law gives the
+    /// forces and sleeper accelerations of the direct one to rounding, and the rates it keeps are the
+    /// ones the next stage needs.
+    #[test]
+    fn carried_stages_match_the_direct_forces() {
+        let t = TrackParams::thesis_4_1();
+        let pad = Support::pad(&t, Law::Nonlinear, ForceLaw::Tangent);
+        let ballast = Support::ballast(&t, Law::Nonlinear, ForceLaw::Tangent);
+        let Support::Pad(pad) = pad else {
+            unreachable!()
+        };
+        let sl = Sleepers {
+            half_gauge_m: t.half_pad_gauge_m,
+            inv_mass: 1.0 / t.sleeper_mass_kg,
+            half_gauge_over_inertia: t.half_pad_gauge_m / t.sleeper_roll_inertia_kg_m2,
+            residual_m_n: 0.0,
+        };
+        let n = 21; // two whole chunks and an overlapping one
+        let v = |c: f64, w: f64| -> Vec<f64> {
+            (0..n).map(|i| c * (1.0 + (i as f64 * w).sin())).collect()
+        };
+        // Positions y₀ and the velocities of each stage's input.
+        let x0 = [v(4e-4, 0.7), v(3e-4, 0.5), v(1e-4, 0.3), v(2e-6, 0.9)];
+        let rates: Vec<[Vec<f64>; 4]> = (0..4)
+            .map(|s| {
+                let c = 1.0 + 0.3 * s as f64;
+                [
+                    v(0.02 * c, 0.4),
+                    v(-0.01 * c, 0.6),
+                    v(0.01 * c, 0.8),
+                    v(0.003 * c, 1.1),
+                ]
+            })
+            .collect();
+        let mut buffers = CarryBuffers::new(n);
+        let h = 2.3e-5;
+        for stage in 0..4 {
+            // Stage s at y₀ + h·(the velocities of stage s − 1's input).
+            let x: Vec<Vec<f64>> = (0..4)
+                .map(|q| match stage {
+                    0 => x0[q].clone(),
+                    s => x0[q]
+                        .iter()
+                        .zip(&rates[s - 1][q])
+                        .map(|(x, r)| x + h * r)
+                        .collect(),
+                })
+                .collect();
+            let r = &rates[stage];
+            let state = SleeperState {
+                rail: [&x[0], &x[1]],
+                rail_rate: [&r[0], &r[1]],
+                bounce: &x[2],
+                roll: &x[3],
+                bounce_rate: &r[2],
+                roll_rate: &r[3],
+            };
+            let run = |carry: Carry| {
+                let mut out = [(); 4].map(|_| vec![f64::NAN; n]);
+                let [fl, fr, ab, ar] = &mut out;
+                sl.forces(pad, ballast, &state, carry, (fl, fr, ab, ar));
+                out
+            };
+            let direct = run(Carry::off());
+            let carried = run(if stage == 0 {
+                buffers.first()
+            } else {
+                buffers.next(h)
+            });
+            for (q, (c, d)) in carried.iter().zip(&direct).enumerate() {
+                for i in 0..n {
+                    let tol = 1e-13 * d[i].abs() + 1e-9 * if q < 2 { 1.0 } else { 1e-2 };
+                    assert!(
+                        (c[i] - d[i]).abs() <= tol,
+                        "stage {stage}, output {q}, sleeper {i}: {} vs {}",
+                        c[i],
+                        d[i]
                     );
                 }
             }

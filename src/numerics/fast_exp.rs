@@ -75,6 +75,29 @@ pub(crate) fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     p
 }
 
+/// Largest |u| [`exp_small_lanes`] takes: its degree-6 Taylor polynomial truncates below 4.6e-17
+/// relative there ((1/64)⁷/7!).
+pub(crate) const SMALL_ARG: f64 = 1.0 / 64.0;
+
+/// e^u for |u| ≤ [`SMALL_ARG`] on N lanes, by its Taylor polynomial of degree 6 in Estrin's form: no
+/// reduction, no clamp, no exponent assembly (a critical path of 3 operations after u², where
+/// [`exp_lanes`] has 9). Within 2 ulp of libm on the test's grid; outside |u| ≤ [`SMALL_ARG`] it
+/// is not e^u.
+#[inline(always)]
+pub(crate) fn exp_small_lanes<const N: usize>(u: [f64; N]) -> [f64; N] {
+    let c = &COEF;
+    let mut p = [0.0; N];
+    for j in 0..N {
+        let u = u[j];
+        let (u2, q0, q1) = (u * u, c[1].mul_add(u, c[0]), c[3].mul_add(u, c[2]));
+        let q2 = c[5].mul_add(u, c[4]);
+        let u4 = u2 * u2;
+        let lo = q1.mul_add(u2, q0);
+        p[j] = (c[6] * u2 + q2).mul_add(u4, lo);
+    }
+    p
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -119,6 +142,19 @@ mod tests {
         check::<4>();
         check::<16>();
         check::<17>();
+    }
+
+    #[test]
+    fn small_argument_form_matches_libm() {
+        let mut worst = 0;
+        for i in 0..=200_000 {
+            let u = SMALL_ARG * (i as f64 / 100_000.0 - 1.0);
+            let got = exp_small_lanes([u, -u, 0.37 * u, 1e-3 * u]);
+            for (g, u) in got.iter().zip([u, -u, 0.37 * u, 1e-3 * u]) {
+                worst = worst.max(ulps(*g, u.exp()));
+            }
+        }
+        assert!(worst <= 2, "worst {worst} ulp");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! Each law is its own type so the sleeper loop of the right-hand side is compiled once per law
 //! combination, with no branch on the law inside it; the forces are branch-free (selects, the
 //! vectorisable [`crate::numerics::fast_exp::exp`]), so that loop runs on SIMD lanes.
-use crate::numerics::fast_exp::{exp, exp_lanes};
+use crate::numerics::fast_exp::{exp, exp_lanes, exp_small_lanes, SMALL_ARG};
 use crate::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
@@ -49,6 +49,30 @@ pub trait SupportLaw: Copy {
             f[j] = self.force(z_m[j], zdot_m_s[j]);
         }
         f
+    }
+    /// Whether the law carries a value per support from an RK4 step's first stage to its later ones
+    /// ([`SupportLaw::force_lanes_keep`], [`SupportLaw::force_lanes_kept`]).
+    const KEEPS: bool = false;
+    /// [`SupportLaw::force_lanes`] at a step's first stage, with the values its later stages reuse.
+    #[inline(always)]
+    fn force_lanes_keep<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        (self.force_lanes(z_m, zdot_m_s), [0.0; N])
+    }
+    /// [`SupportLaw::force_lanes`] at a later stage, whose compressions `z_m` are the first stage's
+    /// plus `dz_m`, from the values `kept` there (to rounding the same forces).
+    #[inline(always)]
+    fn force_lanes_kept<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+        _dz_m: [f64; N],
+        _kept: [f64; N],
+    ) -> [f64; N] {
+        self.force_lanes(z_m, zdot_m_s)
     }
     /// [`SupportLaw::force_and_stiffness`] on N lanes (the sleeper loop's form: a SIMD register's
     /// worth or two), each lane bitwise the scalar result; the pad law's own form runs its N
@@ -100,6 +124,9 @@ pub struct BallastLaw {
     /// Cubic coefficient of the elastic force: k₂/3 (tangent) or k₂ (secant), so the force has no
     /// branch on the law.
     k2_force_n_m3: f64,
+    /// C² = η² m K = c2_0 + c2_2 z² (precomputed: one FMA and the square root per support).
+    c2_0: f64,
+    c2_2: f64,
     pub law: ForceLaw,
 }
 
@@ -141,6 +168,8 @@ impl Support {
 
     /// Ballast law of the track (one spring–damper under each rail seat).
     pub fn ballast(t: &TrackParams, law: Law, force: ForceLaw) -> Self {
+        let mass_kg = t.sleeper_mass_kg + t.bay_rail_mass_kg(); // eq. 3.45
+        let eta2_m = t.ballast_loss_factor * t.ballast_loss_factor * mass_kg;
         match law {
             Law::Linear => Support::Linear(LinearLaw {
                 k_n_m: t.ballast_stiffness_n_m,
@@ -150,11 +179,13 @@ impl Support {
                 k0_n_m: t.ballast_k0_n_m,
                 k2_n_m3: t.ballast_k2_n_m3,
                 eta: t.ballast_loss_factor,
-                mass_kg: t.sleeper_mass_kg + t.bay_rail_mass_kg(), // eq. 3.45
+                mass_kg,
                 k2_force_n_m3: match force {
                     ForceLaw::Tangent => t.ballast_k2_n_m3 / 3.0,
                     ForceLaw::Secant => t.ballast_k2_n_m3,
                 },
+                c2_0: eta2_m * t.ballast_k0_n_m,
+                c2_2: eta2_m * t.ballast_k2_n_m3,
                 law: force,
             }),
         }
@@ -201,23 +232,48 @@ impl SupportLaw for PadLaw {
     /// One exponential: e = e^{bz/2}, K = k₀ e², C = η √(m k₀) e.
     #[inline(always)]
     fn force_and_stiffness(&self, z_m: f64, zdot_m_s: f64) -> (f64, f64) {
-        self.with_exponential::<true>(z_m, zdot_m_s, exp(0.5 * (self.b_1_m * z_m)))
+        self.with_law::<true>(z_m, zdot_m_s, exp(0.5 * (self.b_1_m * z_m)))
     }
     /// The N exponentials side by side ([`exp_lanes`]), then the forces.
     #[inline(always)]
     fn force_lanes<const N: usize>(&self, z_m: [f64; N], zdot_m_s: [f64; N]) -> [f64; N] {
-        let (e, loaded) = self.half_exponentials(z_m);
-        let mut f = [0.0; N];
-        if loaded {
-            for j in 0..N {
-                f[j] = self.with_exponential::<false>(z_m[j], zdot_m_s[j], e[j]).0;
-            }
-        } else {
-            for j in 0..N {
-                f[j] = self.with_exponential::<true>(z_m[j], zdot_m_s[j], e[j]).0;
-            }
+        self.forces_from(z_m, zdot_m_s, self.half_exponentials(z_m))
+    }
+    /// Keeps e^{bz/2}.
+    const KEEPS: bool = true;
+    #[inline(always)]
+    fn force_lanes_keep<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        let e = self.half_exponentials(z_m);
+        (self.forces_from(z_m, zdot_m_s, e), e)
+    }
+    /// e^{bz/2} = e^{bz₁/2} · e^{b dz/2}, the second factor by its short series
+    /// ([`exp_small_lanes`]) where every lane's |b dz/2| ≤ 1/64 (the pads move by at most 4 µm
+    /// since the first stage: 0.09 m/s over the thesis step; about 1 % of the chunks of the thesis
+    /// cases move more), else [`exp_lanes`] directly.
+    #[inline(always)]
+    fn force_lanes_kept<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+        dz_m: [f64; N],
+        kept: [f64; N],
+    ) -> [f64; N] {
+        let mut u = [0.0; N];
+        let mut small = true;
+        for j in 0..N {
+            u[j] = 0.5 * (self.b_1_m * dz_m[j]);
+            small &= u[j].abs() <= SMALL_ARG; // NaN: not small
         }
-        f
+        if !small {
+            return self.force_lanes(z_m, zdot_m_s);
+        }
+        let step = exp_small_lanes(u);
+        let e: [f64; N] = std::array::from_fn(|j| kept[j] * step[j]);
+        self.forces_from(z_m, zdot_m_s, e)
     }
     /// As [`PadLaw::force_lanes`], with the stiffness (a separate method: returned and dropped, the
     /// stiffness lanes still cost 13 % of the sleeper loop).
@@ -227,15 +283,16 @@ impl SupportLaw for PadLaw {
         z_m: [f64; N],
         zdot_m_s: [f64; N],
     ) -> ([f64; N], [f64; N]) {
-        let (e, loaded) = self.half_exponentials(z_m);
+        let e = self.half_exponentials(z_m);
+        let loaded = self.loaded(z_m);
         let (mut f, mut k) = ([0.0; N], [0.0; N]);
         if loaded {
             for j in 0..N {
-                (f[j], k[j]) = self.with_exponential::<false>(z_m[j], zdot_m_s[j], e[j]);
+                (f[j], k[j]) = self.with_law::<false>(z_m[j], zdot_m_s[j], e[j]);
             }
         } else {
             for j in 0..N {
-                (f[j], k[j]) = self.with_exponential::<true>(z_m[j], zdot_m_s[j], e[j]);
+                (f[j], k[j]) = self.with_law::<true>(z_m[j], zdot_m_s[j], e[j]);
             }
         }
         (f, k)
@@ -243,22 +300,69 @@ impl SupportLaw for PadLaw {
 }
 
 impl PadLaw {
-    /// e^{bz/2} on N lanes, and whether every lane is loaded (|bz| > 1e-3, z > 0.13 µm): loaded pads
-    /// never need the tangent law's series, so their lanes run without its division and half the
-    /// multiplications (the results are the same).
+    /// e^{bz/2} on N lanes.
     #[inline(always)]
-    fn half_exponentials<const N: usize>(&self, z_m: [f64; N]) -> ([f64; N], bool) {
-        let mut h = [0.0; N];
-        let mut loaded = true;
-        for j in 0..N {
-            h[j] = 0.5 * (self.b_1_m * z_m[j]);
-            loaded &= (self.b_1_m * z_m[j]).abs() > 1e-3; // NaN: not loaded
-        }
-        (exp_lanes(h), loaded)
+    fn half_exponentials<const N: usize>(&self, z_m: [f64; N]) -> [f64; N] {
+        exp_lanes(z_m.map(|z| 0.5 * (self.b_1_m * z)))
     }
-    /// Force and stiffness from e = e^{bz/2}; NEAR_ZERO false: |bz| > 1e-3 is known.
+    /// Whether every lane is loaded (|bz| > 1e-3, z > 0.13 µm): loaded pads never need the tangent
+    /// law's series, so their lanes run without its division and half the multiplications (the
+    /// results are the same).
     #[inline(always)]
-    fn with_exponential<const NEAR_ZERO: bool>(
+    fn loaded<const N: usize>(&self, z_m: [f64; N]) -> bool {
+        let mut loaded = true;
+        for z in z_m {
+            loaded &= (self.b_1_m * z).abs() > 1e-3; // NaN: not loaded; no early exit (SIMD lanes)
+        }
+        loaded
+    }
+    /// The forces from e = e^{bz/2} on N lanes.
+    #[inline(always)]
+    fn forces_from<const N: usize>(
+        &self,
+        z_m: [f64; N],
+        zdot_m_s: [f64; N],
+        e: [f64; N],
+    ) -> [f64; N] {
+        let mut f = [0.0; N];
+        // The law and the load decided once for all N lanes: each loop holds only its arithmetic.
+        match (self.law, self.loaded(z_m)) {
+            (ForceLaw::Tangent, true) => {
+                for j in 0..N {
+                    f[j] = self
+                        .with_exponential::<false, true>(z_m[j], zdot_m_s[j], e[j])
+                        .0;
+                }
+            }
+            (ForceLaw::Tangent, false) => {
+                for j in 0..N {
+                    f[j] = self
+                        .with_exponential::<true, true>(z_m[j], zdot_m_s[j], e[j])
+                        .0;
+                }
+            }
+            (ForceLaw::Secant, _) => {
+                for j in 0..N {
+                    f[j] = self
+                        .with_exponential::<false, false>(z_m[j], zdot_m_s[j], e[j])
+                        .0;
+                }
+            }
+        }
+        f
+    }
+    /// [`PadLaw::with_exponential`] for the pad's force law.
+    #[inline(always)]
+    fn with_law<const NEAR_ZERO: bool>(&self, z_m: f64, zdot_m_s: f64, e: f64) -> (f64, f64) {
+        match self.law {
+            ForceLaw::Tangent => self.with_exponential::<NEAR_ZERO, true>(z_m, zdot_m_s, e),
+            ForceLaw::Secant => self.with_exponential::<false, false>(z_m, zdot_m_s, e),
+        }
+    }
+    /// Force and stiffness from e = e^{bz/2}, for the tangent law or (TANGENT false) the secant
+    /// one; NEAR_ZERO false: |bz| > 1e-3 is known.
+    #[inline(always)]
+    fn with_exponential<const NEAR_ZERO: bool, const TANGENT: bool>(
         &self,
         z_m: f64,
         zdot_m_s: f64,
@@ -266,21 +370,22 @@ impl PadLaw {
     ) -> (f64, f64) {
         let bz = self.b_1_m * z_m;
         let e2 = e * e;
-        // Tangent: (k₀/b)(e^{bz} − 1), by its series where the difference cancels (|bz| ≤ 1e-3:
-        // truncation < 2e-18, cancellation above < 1e-12 relative).
-        let tangent = if !NEAR_ZERO || bz.abs() > 1e-3 {
-            self.k0_over_b_n * (e2 - 1.0)
+        let elastic = if !TANGENT {
+            self.k0_n_m * e2 * z_m
+        } else if !NEAR_ZERO || bz.abs() > 1e-3 {
+            // (k₀/b)(e^{bz} − 1) in one rounding.
+            self.k0_over_b_n.mul_add(e2, -self.k0_over_b_n)
         } else {
+            // By its series where the difference cancels (|bz| ≤ 1e-3: truncation < 2e-18,
+            // cancellation above < 1e-12 relative).
             self.k0_n_m
                 * z_m
                 * (1.0 + bz * (0.5 + bz * (1.0 / 6.0 + bz * (1.0 / 24.0 + bz / 120.0))))
         };
-        let elastic = if self.law == ForceLaw::Tangent {
-            tangent
-        } else {
-            self.k0_n_m * e2 * z_m
-        };
-        (elastic + self.c0_n_s_m * e * zdot_m_s, self.k0_n_m * e2)
+        (
+            (self.c0_n_s_m * e).mul_add(zdot_m_s, elastic),
+            self.k0_n_m * e2,
+        )
     }
 }
 
@@ -300,9 +405,9 @@ impl SupportLaw for BallastLaw {
     #[inline(always)]
     fn force(&self, z_m: f64, zdot_m_s: f64) -> f64 {
         let z2 = z_m * z_m;
-        let k = self.k0_n_m + self.k2_n_m3 * z2;
-        (self.k0_n_m + self.k2_force_n_m3 * z2) * z_m
-            + self.eta * (self.mass_kg * k).sqrt() * zdot_m_s
+        let damping = self.c2_2.mul_add(z2, self.c2_0).sqrt();
+        let elastic = self.k2_force_n_m3.mul_add(z2, self.k0_n_m) * z_m;
+        damping.mul_add(zdot_m_s, elastic)
     }
 }
 
@@ -438,6 +543,45 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// The pad forces from the first stage's kept exponentials equal the direct ones to rounding, by
+    /// the short series for small moves and by the fallback for large ones (and NaN stays NaN).
+    #[test]
+    fn kept_exponentials_give_the_direct_forces() {
+        let t = TrackParams::thesis_4_1();
+        for force in [ForceLaw::Tangent, ForceLaw::Secant] {
+            let Support::Pad(pad) = Support::pad(&t, Law::Nonlinear, force) else {
+                unreachable!()
+            };
+            // |b dz / 2| up to 0.0075 (series) and 0.75 (fallback), unloaded pads among them.
+            for dz_scale in [2e-6, 2e-4] {
+                let z1: [f64; 16] = std::array::from_fn(|i| 3e-4 * (i as f64 * 0.9).sin());
+                let dz: [f64; 16] = std::array::from_fn(|i| dz_scale * (i as f64 * 1.7).cos());
+                let z: [f64; 16] = std::array::from_fn(|i| z1[i] + dz[i]);
+                let rate: [f64; 16] = std::array::from_fn(|i| 0.05 * (i as f64 * 0.3).cos());
+                let (f1, kept) = pad.force_lanes_keep(z1, rate);
+                assert_eq!(f1, pad.force_lanes(z1, rate));
+                let (got, direct) = (
+                    pad.force_lanes_kept(z, rate, dz, kept),
+                    pad.force_lanes(z, rate),
+                );
+                for j in 0..16 {
+                    // The tangent law's e^{bz} − 1 cancels near z = 0: an absolute floor there.
+                    let tol = 1e-14 * direct[j].abs() + 1e-9;
+                    assert!(
+                        (got[j] - direct[j]).abs() <= tol,
+                        "{force:?} z {} dz {}: {} vs {}",
+                        z[j],
+                        dz[j],
+                        got[j],
+                        direct[j]
+                    );
+                }
+            }
+            let nan = pad.force_lanes_kept([f64::NAN; 4], [0.0; 4], [f64::NAN; 4], [1.0; 4]);
+            assert!(nan.iter().all(|f| f.is_nan()));
         }
     }
 
