@@ -17,7 +17,7 @@ use crate::coupled::flat::{ContactInput, Flat, WheelProfile};
 use crate::coupled::pad_basis::{dots, PadBasis};
 use crate::coupled::rail_modes::RailModes;
 use crate::coupled::residual::hertz_forces_in_series;
-use crate::coupled::sleepers::{Carry, CarryBuffers, SleeperState, Sleepers};
+use crate::coupled::sleepers::{Carry, CarryBuffers, CarryStage, SleeperState, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
 use crate::numerics::integrate::Stage;
 use crate::numerics::simd::{lanes_at, Simd};
@@ -562,8 +562,10 @@ impl Model {
             let [f0, f1] = &mut self.f;
             let out = (&mut f0[..], &mut f1[..], dv_zs, dv_ph);
             let carry = match stage {
-                Some(Stage::First) => self.pad_carry.first(),
-                Some(Stage::Next { h }) if self.z_first_valid => self.pad_carry.next(h),
+                Some(Stage::First) => self.pad_carry.at(CarryStage::First),
+                Some(Stage::Next { .. }) if self.z_first_valid => {
+                    self.pad_carry.at(CarryStage::Next)
+                }
                 _ => Carry::off(),
             };
             match (self.pad, self.ballast) {

@@ -30,22 +30,20 @@ pub(super) struct SleeperState<'a> {
 pub(super) enum CarryStage {
     /// Outside a step's stages, or nothing to carry.
     Off,
-    /// The step's first stage: keep the law's values and the pad compression rates.
+    /// The step's first stage: keep the law's values and the pad compressions.
     First,
-    /// A later stage, whose pad compressions are the first stage's plus `h` times the previous
-    /// stage's rates (the stage input y₀ + h·k of [`crate::numerics::integrate::Stage`]).
+    /// A later stage of the same step: its compressions differ from the first stage's by the
+    /// little the pads move within a step.
     Next,
 }
 
-/// What the pad law carries between the stages of an RK4 step ([`SupportLaw::force_lanes_keep`]),
-/// per rail and sleeper: kept at the first stage and read at the later ones, the rates of the
-/// previous stage read and this stage's written.
+/// What the pad law carries from the first stage of an RK4 step to its later ones
+/// ([`SupportLaw::force_lanes_keep`]), per rail and sleeper: the kept values and the compressions
+/// they were kept at.
 pub(super) struct Carry<'a> {
     pub(super) stage: CarryStage,
-    pub(super) h: f64,
     pub(super) kept: [&'a mut [f64]; 2],
-    pub(super) rate_prev: [&'a [f64]; 2],
-    pub(super) rate: [&'a mut [f64]; 2],
+    pub(super) z_first: [&'a mut [f64]; 2],
 }
 
 impl Carry<'_> {
@@ -53,21 +51,17 @@ impl Carry<'_> {
     pub(super) fn off() -> Self {
         Carry {
             stage: CarryStage::Off,
-            h: 0.0,
             kept: [&mut [], &mut []],
-            rate_prev: [&[], &[]],
-            rate: [&mut [], &mut []],
+            z_first: [&mut [], &mut []],
         }
     }
 }
 
-/// The buffers behind a [`Carry`]: the kept values per rail and sleeper, and the pad compression
-/// rates of the last two stages (stage s reads `rate[read]`, writes the other).
+/// The buffers behind a [`Carry`].
 #[derive(Debug, Clone)]
 pub(super) struct CarryBuffers {
     kept: [Vec<f64>; 2],
-    rate: [[Vec<f64>; 2]; 2],
-    read: usize,
+    z_first: [Vec<f64>; 2],
 }
 
 impl CarryBuffers {
@@ -75,37 +69,17 @@ impl CarryBuffers {
         let v = || [vec![0.0; sleepers], vec![0.0; sleepers]];
         Self {
             kept: v(),
-            rate: [v(), v()],
-            read: 0,
+            z_first: v(),
         }
     }
 
-    /// The carry of a step's first stage.
-    pub(super) fn first(&mut self) -> Carry<'_> {
-        self.read = 0;
-        let [k0, k1] = &mut self.kept;
-        let [r0, r1] = &mut self.rate[0];
+    /// The carry of a step's first stage (`First`, keeping) or of a later one (`Next`, reading).
+    pub(super) fn at(&mut self, stage: CarryStage) -> Carry<'_> {
+        let ([k0, k1], [z0, z1]) = (&mut self.kept, &mut self.z_first);
         Carry {
-            stage: CarryStage::First,
-            h: 0.0,
+            stage,
             kept: [k0, k1],
-            rate_prev: [&[], &[]],
-            rate: [r0, r1],
-        }
-    }
-
-    /// The carry of a later stage at y₀ + h·k (after [`CarryBuffers::first`] of the same step).
-    pub(super) fn next(&mut self, h: f64) -> Carry<'_> {
-        let [k0, k1] = &mut self.kept;
-        let [a, b] = &mut self.rate;
-        let ([p0, p1], [r0, r1]) = if self.read == 0 { (a, b) } else { (b, a) };
-        self.read = 1 - self.read;
-        Carry {
-            stage: CarryStage::Next,
-            h,
-            kept: [k0, k1],
-            rate_prev: [p0, p1],
-            rate: [r0, r1],
+            z_first: [z0, z1],
         }
     }
 }
@@ -205,14 +179,12 @@ impl Sleepers {
             } else if CARRY == 1 {
                 let (f, k) = pad.force_lanes_keep(pz, pr);
                 store_sides(&mut carry.kept, i0, &k);
-                store_sides(&mut carry.rate, i0, &pr);
+                store_sides(&mut carry.z_first, i0, &pz);
                 f
             } else if CARRY == 2 {
                 let k: [f64; L] = load_sides(&carry.kept, i0);
-                let r: [f64; L] = load_sides(&carry.rate_prev, i0);
-                let f = pad.force_lanes_kept(pz, pr, r.map(|r| carry.h * r), k);
-                store_sides(&mut carry.rate, i0, &pr);
-                f
+                let z1: [f64; L] = load_sides(&carry.z_first, i0);
+                pad.force_lanes_kept(pz, pr, std::array::from_fn(|j| pz[j] - z1[j]), k)
             } else {
                 pad.force_lanes(pz, pr)
             };
@@ -233,11 +205,11 @@ impl Sleepers {
 
 /// Lanes 0..C from `v[0][i0..]`, C..2C from `v[1][i0..]` (left and right supports).
 #[inline(always)]
-fn load_sides<const L: usize, T: AsRef<[f64]>>(v: &[T; 2], i0: usize) -> [f64; L] {
+fn load_sides<const L: usize>(v: &[&mut [f64]; 2], i0: usize) -> [f64; L] {
     let c = L / 2;
     let mut out = [0.0; L];
-    out[..c].copy_from_slice(&v[0].as_ref()[i0..i0 + c]);
-    out[c..].copy_from_slice(&v[1].as_ref()[i0..i0 + c]);
+    out[..c].copy_from_slice(&v[0][i0..i0 + c]);
+    out[c..].copy_from_slice(&v[1][i0..i0 + c]);
     out
 }
 
@@ -322,8 +294,7 @@ mod tests {
     }
 
     /// Over an RK4 step's stages (first, then later ones at y₀ + h·k), the carried pad law gives the
-    /// forces and sleeper accelerations of the direct one to rounding, and the rates it keeps are the
-    /// ones the next stage needs.
+    /// forces and sleeper accelerations of the direct one to rounding.
     #[test]
     fn carried_stages_match_the_direct_forces() {
         let t = TrackParams::thesis_4_1();
@@ -385,11 +356,19 @@ mod tests {
                 out
             };
             let direct = run(Carry::off());
-            let carried = run(if stage == 0 {
-                buffers.first()
-            } else {
-                buffers.next(h)
-            });
+            let carried = run(buffers.at(match stage {
+                0 => CarryStage::First,
+                _ => CarryStage::Next,
+            }));
+            if stage == 3 {
+                // The later stages do read the kept exponentials (no silent fallback): spoilt,
+                // they spoil the forces.
+                for k in buffers.kept.iter_mut().flatten() {
+                    *k *= 1.0 + 1e-6;
+                }
+                let spoilt = run(buffers.at(CarryStage::Next));
+                assert!((0..n).all(|i| spoilt[0][i] != direct[0][i]));
+            }
             for (q, (c, d)) in carried.iter().zip(&direct).enumerate() {
                 for i in 0..n {
                     let tol = 1e-13 * d[i].abs() + 1e-9 * if q < 2 { 1.0 } else { 1e-2 };
