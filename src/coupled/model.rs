@@ -19,6 +19,7 @@ use crate::coupled::rail_modes::RailModes;
 use crate::coupled::residual::hertz_forces_in_series;
 use crate::coupled::sleepers::{Carry, CarryBuffers, CarryStage, SleeperState, Sleepers};
 use crate::coupled::vehicle_accel::VehicleAccel;
+use crate::numerics::aligned::Buffer;
 use crate::numerics::integrate::Stage;
 use crate::numerics::simd::{lanes_at, Simd};
 use crate::track::laws::{Support, SupportLaw};
@@ -140,17 +141,17 @@ pub struct Model {
     /// Sleeper mode shapes sin(α_k x_i), folded.
     basis: PadBasis,
     // Work buffers.
-    z: [Vec<f64>; 2],
-    zd: [Vec<f64>; 2],
+    z: [Buffer; 2],
+    zd: [Buffer; 2],
     /// Rail displacement at the pads at the current RK4 step's first stage (see [`Model::rhs_stage`]),
     /// valid while `z_first_valid`: every call since then was a later stage of that step.
-    z_first: [Vec<f64>; 2],
+    z_first: [Buffer; 2],
     z_first_valid: bool,
     /// What the pad law carries between a step's stages, valid with `z_first`.
     pad_carry: CarryBuffers,
-    f: [Vec<f64>; 2],
-    g: [Vec<f64>; 2],
-    shape: [Vec<f64>; 4],
+    f: [Buffer; 2],
+    g: [Buffer; 2],
+    shape: [Buffer; 4],
     /// Wheelset positions `shape` was filled at.
     shape_x: Option<[f64; 4]>,
     /// The flats' irregularity at each wheel at time `irregularity_t` (RK4's middle stages share
@@ -215,14 +216,14 @@ impl Model {
             pad: Support::pad(t, cfg.pad, cfg.force_law),
             ballast: Support::ballast(t, cfg.ballast, cfg.force_law),
             basis,
-            z: [vec![0.0; n], vec![0.0; n]],
-            zd: [vec![0.0; n], vec![0.0; n]],
-            z_first: [vec![0.0; n], vec![0.0; n]],
+            z: [Buffer::zeros(n), Buffer::zeros(n)],
+            zd: [Buffer::zeros(n), Buffer::zeros(n)],
+            z_first: [Buffer::zeros(n), Buffer::zeros(n)],
             z_first_valid: false,
             pad_carry: CarryBuffers::new(n),
-            f: [vec![0.0; n], vec![0.0; n]],
-            g: [vec![0.0; k], vec![0.0; k]],
-            shape: std::array::from_fn(|_| vec![0.0; k]),
+            f: [Buffer::zeros(n), Buffer::zeros(n)],
+            g: [Buffer::zeros(k), Buffer::zeros(k)],
+            shape: std::array::from_fn(|_| Buffer::zeros(k)),
             shape_x: None,
             irregularity_m: [0.0; NWHEELS],
             irregularity_t: None,

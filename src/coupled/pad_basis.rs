@@ -28,6 +28,7 @@
 //! compiled three times, portable, AVX2 + FMA and AVX-512, the transform twice (portable, AVX2 + FMA),
 //! chosen at run time.
 
+use crate::numerics::aligned::Buffer;
 use crate::numerics::simd::{lanes_at, Simd};
 use crate::numerics::sine_transform::Dst4;
 
@@ -48,14 +49,14 @@ pub struct PadBasis {
     // Work buffers: folded mode vectors (4 × rows); block fields (4 × blocks × padded cols); the even
     // modes' half-span field at level 2 (4 × N/2); split pad forces (2 × blocks × cols) and the
     // half-span antisymmetric forces at level 2 (2 × N/2); block loads (2 × slots).
-    folded: [Vec<f64>; 4],
-    field: [Vec<Vec<f64>>; 4],
-    half: [Vec<f64>; 4],
-    sums: [Vec<Vec<f64>>; 2],
-    half_anti: [Vec<f64>; 2],
-    block_load: [Vec<f64>; 2],
+    folded: [Buffer; 4],
+    field: [Vec<Buffer>; 4],
+    half: [Buffer; 4],
+    sums: [Vec<Buffer>; 2],
+    half_anti: [Buffer; 2],
+    block_load: [Buffer; 2],
     /// Row-ordered loads (2 × rows).
-    row_load: [Vec<f64>; 2],
+    row_load: [Buffer; 2],
 }
 
 /// The basis rows of one mode class: rows `first_row + j · row_step`, over the block's pads; stored
@@ -70,10 +71,10 @@ struct Block {
     rows: usize,
     cols: usize,
     /// rows × `padded(cols)`, in [`Panels`] (empty with a transform).
-    mat: Aligned,
+    mat: Buffer,
     /// cols × `padded(rows)` (the transpose), in [`Panels`]; `None` when it equals `mat` or with a
     /// transform.
-    tmat: Option<Aligned>,
+    tmat: Option<Buffer>,
     /// The block as a fast sine transform instead of `mat` (symmetric, so for both products).
     transform: Option<Dst4>,
 }
@@ -147,7 +148,7 @@ impl PadBasis {
             let (cols_pad, rows_pad) = (padded(cols), padded(rows));
             // The first class is the odd modes.
             let transform = odd_transform.take();
-            let (mut mat, mut tmat) = (Aligned(Vec::new()), None);
+            let (mut mat, mut tmat) = (Buffer::default(), None);
             if transform.is_none() {
                 let (mut m, mut t) = (vec![0.0; rows * cols_pad], vec![0.0; cols * rows_pad]);
                 for j in 0..rows {
@@ -177,7 +178,7 @@ impl PadBasis {
             .iter()
             .enumerate()
             .all(|(m, &(r, sgn))| r == m && sgn == 1.0);
-        let v = |len| vec![0.0; len];
+        let v = Buffer::zeros;
         let per_block = |len: fn(&Block) -> usize| blocks.iter().map(|b| v(len(b))).collect();
         Self {
             pads: n,
@@ -268,17 +269,10 @@ impl PadBasis {
             let out: [&mut [f64]; V] =
                 std::array::from_fn(|_| &mut fields.next().expect("V ≤ 4")[b][..]);
             if let Some(t) = &mut blk.transform {
-                t.apply(self.kernels, coef, blk.row_step, out);
+                t.apply(self.kernels, coef, blk.row_step, out, 1);
                 continue;
             }
-            axpy_multi::<V>(
-                self.kernels,
-                blk.mat.as_slice(),
-                blk.rows,
-                coef,
-                blk.row_step,
-                out,
-            );
+            axpy_multi::<V>(self.kernels, &blk.mat, blk.rows, coef, blk.row_step, out);
         }
         let n = self.pads;
         for ((o, field), half) in out.into_iter().zip(&self.field).zip(&mut self.half) {
@@ -333,35 +327,39 @@ impl PadBasis {
                 _ => unreachable!("one sum per block"),
             }
         }
+        // The loads in row order: the modes themselves when `identity`, else the rows to unfold.
+        let [r0, r1] = &mut self.row_load;
+        let (mut rows, unfold): ([&mut [f64]; 2], _) = match self.identity {
+            true => (out, None),
+            false => ([r0, r1], Some(out)),
+        };
         for (b, blk) in self.blocks.iter_mut().enumerate() {
             let [s0, s1] = &self.sums;
             let [l0, l1] = &mut self.block_load;
             let range = blk.offset..blk.offset + padded(blk.rows);
             if let Some(t) = &mut blk.transform {
-                let out = [&mut l0[range.clone()], &mut l1[range]];
-                t.apply(self.kernels, [&s0[b], &s1[b]], 1, out);
+                // Straight into its rows, `row_step` apart.
+                let [o0, o1] = &mut rows;
+                let out = [&mut o0[blk.first_row..], &mut o1[blk.first_row..]];
+                t.apply(self.kernels, [&s0[b], &s1[b]], 1, out, blk.row_step);
                 continue;
             }
             axpy_multi::<2>(
                 self.kernels,
-                blk.tmat.as_ref().unwrap_or(&blk.mat).as_slice(),
+                blk.tmat.as_ref().unwrap_or(&blk.mat),
                 blk.cols,
                 [&s0[b], &s1[b]],
                 1,
                 [&mut l0[range.clone()], &mut l1[range]],
             );
         }
-        for ((o, load), rows) in out
-            .into_iter()
-            .zip(&self.block_load)
-            .zip(&mut self.row_load)
-        {
-            // The rows are the modes when `identity`.
-            if self.identity {
-                interleave(&self.blocks, load, o);
-                continue;
-            }
+        for (rows, load) in rows.iter_mut().zip(&self.block_load) {
             interleave(&self.blocks, load, rows);
+        }
+        let Some(out) = unfold else {
+            return;
+        };
+        for (o, rows) in out.into_iter().zip(&self.row_load) {
             o.fill(0.0); // modes that vanish at every pad
             for run in &self.runs {
                 let dst = &mut o[run.first_mode..run.first_mode + run.len];
@@ -382,9 +380,10 @@ impl PadBasis {
     }
 }
 
-/// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block. The
-/// level-2 classes (rows 4j and 4j + 2 from the odd modes, 4j + 1 and 4j + 3 from the others) are
-/// written four rows at a time, the rows past the last whole four by class.
+/// Block loads into basis-row order: basis row `first_row + j · row_step` is row j of its block
+/// (the blocks of a transform wrote their rows themselves). The level-2 classes (rows 4j and 4j + 2
+/// from the odd modes, 4j + 1 and 4j + 3 from the others) are written four rows at a time, the
+/// rows past the last whole four by class.
 #[inline(always)]
 fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
     let mut done = 0;
@@ -404,13 +403,23 @@ fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
                 &load[two.offset..][..whole],
                 &load[four.offset..][..whole],
             );
-            for (j, r) in rows[..4 * whole].chunks_exact_mut(4).enumerate() {
-                r.copy_from_slice(&[o[2 * j], t[j], o[2 * j + 1], f[j]]);
+            let quads = rows[..4 * whole].chunks_exact_mut(4).enumerate();
+            if odd.transform.is_some() {
+                for (j, r) in quads {
+                    (r[1], r[3]) = (t[j], f[j]);
+                }
+            } else {
+                for (j, r) in quads {
+                    r.copy_from_slice(&[o[2 * j], t[j], o[2 * j + 1], f[j]]);
+                }
             }
             done = 4 * whole;
         }
     }
-    for blk in blocks.iter().filter(|b| b.rows > 0) {
+    for blk in blocks
+        .iter()
+        .filter(|b| b.rows > 0 && b.transform.is_none())
+    {
         // First row of the block at or past `done`.
         let j0 = done.saturating_sub(blk.first_row).div_ceil(blk.row_step);
         let src = &load[blk.offset..][..blk.rows];
@@ -842,40 +851,17 @@ impl Panels {
     }
 
     /// A rows × stride row-major matrix rearranged into panels.
-    fn layout(dense: &[f64], rows: usize, stride: usize) -> Aligned {
+    /// A rows × stride row-major matrix rearranged into panels, starting on a cache line (so the
+    /// panel rows, 64 bytes, never straddle two lines).
+    fn layout(dense: &[f64], rows: usize, stride: usize) -> Buffer {
         let p = Panels { rows, stride };
-        let mut out = Aligned(vec![Line([0.0; PANEL]); (rows * stride).div_ceil(PANEL)]);
-        let flat = out.as_mut_slice();
+        let mut out = Buffer::zeros(rows * stride);
         for r in 0..rows {
             for c in 0..stride {
-                flat[p.column(c) + r * PANEL] = dense[r * stride + c];
+                out[p.column(c) + r * PANEL] = dense[r * stride + c];
             }
         }
         out
-    }
-}
-
-/// One cache line of f64s.
-#[derive(Debug, Clone, Copy)]
-#[repr(C, align(64))]
-struct Line([f64; PANEL]);
-
-/// f64 storage starting on a cache line, so the panel rows (64 bytes) never straddle two lines.
-#[derive(Debug, Clone)]
-struct Aligned(Vec<Line>);
-
-impl Aligned {
-    fn as_slice(&self) -> &[f64] {
-        // SAFETY: `Line` is repr(C) around [f64; PANEL] with no padding (size 64 = 8 f64), so the
-        // vector's lines are `len · PANEL` contiguous, initialised f64s.
-        unsafe { std::slice::from_raw_parts(self.0.as_ptr().cast::<f64>(), self.0.len() * PANEL) }
-    }
-
-    fn as_mut_slice(&mut self) -> &mut [f64] {
-        // SAFETY: as in `as_slice`, borrowed mutably.
-        unsafe {
-            std::slice::from_raw_parts_mut(self.0.as_mut_ptr().cast::<f64>(), self.0.len() * PANEL)
-        }
     }
 }
 

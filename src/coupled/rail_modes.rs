@@ -1,19 +1,20 @@
 //! Per-mode constants of the two Timoshenko rails (thesis sec. 3.5, corrected; see
 //! [`crate::coupled::model`]): deflection and rotation stiffnesses per unit modal mass, the condensed
 //! deflection stiffness, the modal load scale and the residual compliance of the truncated modes.
+use crate::numerics::aligned::Buffer;
 use crate::track::TrackParams;
 use std::f64::consts::PI;
 
 /// Per-mode constants of the rail (divided by ρA or ρI).
 #[derive(Debug, Clone)]
 pub(super) struct RailModes {
-    pub(super) alpha: Vec<f64>,
-    pub(super) a_qq: Vec<f64>,
-    pub(super) a_qp: Vec<f64>,
-    pub(super) b_pp: Vec<f64>,
-    pub(super) b_pq: Vec<f64>,
+    pub(super) alpha: Buffer,
+    pub(super) a_qq: Buffer,
+    pub(super) a_qp: Buffer,
+    pub(super) b_pp: Buffer,
+    pub(super) b_pq: Buffer,
     /// Deflection stiffness with the rotation condensed statically.
-    pub(super) a_eff: Vec<f64>,
+    pub(super) a_eff: Buffer,
     /// 2 / (ρ A L).
     pub(super) load_scale: f64,
     /// Residual compliance of the modes above K under a wheel (m/N); 0 without the static correction.
@@ -44,14 +45,14 @@ impl RailModes {
         } else {
             0.0
         };
-        let alpha: Vec<f64> = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
-        let a_qq: Vec<f64> = alpha
+        let alpha: Buffer = (1..=modes).map(|k| k as f64 * PI / t.length_m).collect();
+        let a_qq: Buffer = alpha
             .iter()
             .map(|a| (ka + t.foundation_shear_n) * a * a / m)
             .collect();
-        let a_qp: Vec<f64> = alpha.iter().map(|a| ka * a / m).collect();
-        let b_pp: Vec<f64> = alpha.iter().map(|a| (ka + ei * a * a) / rho_i).collect();
-        let b_pq: Vec<f64> = alpha.iter().map(|a| ka * a / rho_i).collect();
+        let a_qp: Buffer = alpha.iter().map(|a| ka * a / m).collect();
+        let b_pp: Buffer = alpha.iter().map(|a| (ka + ei * a * a) / rho_i).collect();
+        let b_pq: Buffer = alpha.iter().map(|a| ka * a / rho_i).collect();
         let a_eff = (0..modes)
             .map(|k| a_qq[k] - a_qp[k] * b_pq[k] / b_pp[k])
             .collect();

@@ -1,6 +1,7 @@
 //! Railpads, sleepers and ballast: the pad forces and the sleepers' bounce and roll accelerations
 //! (eq. 3.39–3.46), compiled per law pair, a few sleepers at a time on SIMD lanes.
 use crate::coupled::residual::pad_in_series_lanes;
+use crate::numerics::aligned::Buffer;
 use crate::numerics::simd::lanes_at;
 use crate::track::laws::SupportLaw;
 
@@ -60,13 +61,13 @@ impl Carry<'_> {
 /// The buffers behind a [`Carry`].
 #[derive(Debug, Clone)]
 pub(super) struct CarryBuffers {
-    kept: [Vec<f64>; 2],
-    z_first: [Vec<f64>; 2],
+    kept: [Buffer; 2],
+    z_first: [Buffer; 2],
 }
 
 impl CarryBuffers {
     pub(super) fn new(sleepers: usize) -> Self {
-        let v = || [vec![0.0; sleepers], vec![0.0; sleepers]];
+        let v = || [Buffer::zeros(sleepers), Buffer::zeros(sleepers)];
         Self {
             kept: v(),
             z_first: v(),

@@ -5,6 +5,7 @@
 //! fourth order keeps the 1–3 kHz impact content accurate at the thesis step, and a fixed step gives
 //! exact, reproducible step counts for the FMUs and the regression tests. The monolithic model runs it in
 //! Nyström form ([`Rk4Nystrom`]: the same method, without forming ẋ = v).
+use crate::numerics::aligned::Buffer;
 use crate::numerics::simd::Simd;
 
 /// Limit of ω·dt for RK4 on the imaginary axis.
@@ -42,8 +43,8 @@ impl System for crate::coupled::model::Model {
 /// RK4 stage buffers.
 #[derive(Debug, Clone)]
 pub struct Rk4 {
-    k: [Vec<f64>; 4],
-    tmp: Vec<f64>,
+    k: [Buffer; 4],
+    tmp: Buffer,
     /// The stage loops' SIMD build (the same results in every build).
     simd: Simd,
 }
@@ -51,8 +52,8 @@ pub struct Rk4 {
 impl Rk4 {
     pub fn new(n: usize) -> Self {
         Self {
-            k: std::array::from_fn(|_| vec![0.0; n]),
-            tmp: vec![0.0; n],
+            k: std::array::from_fn(|_| Buffer::zeros(n)),
+            tmp: Buffer::zeros(n),
             simd: Simd::detect(),
         }
     }
@@ -110,8 +111,8 @@ impl SecondOrder for crate::coupled::model::Model {
 /// takes a₃'s place.
 #[derive(Debug, Clone)]
 pub struct Rk4Nystrom {
-    a: [Vec<f64>; 3],
-    tmp: Vec<f64>,
+    a: [Buffer; 3],
+    tmp: Buffer,
     simd: Simd,
 }
 
@@ -119,8 +120,8 @@ impl Rk4Nystrom {
     /// Buffers for `n` positions (a state of 2n).
     pub fn new(n: usize) -> Self {
         Self {
-            a: std::array::from_fn(|_| vec![0.0; n]),
-            tmp: vec![0.0; 2 * n],
+            a: std::array::from_fn(|_| Buffer::zeros(n)),
+            tmp: Buffer::zeros(2 * n),
             simd: Simd::detect(),
         }
     }

@@ -1,5 +1,6 @@
 //! Numerical building blocks: the fixed-step integrator, banded symmetric solves, a vectorisable
-//! exponential, a fast sine transform, the choice of SIMD build.
+//! exponential, a fast sine transform, the choice of SIMD build, cache-line-aligned buffers.
+pub(crate) mod aligned;
 pub mod banded;
 pub mod fast_exp;
 pub mod integrate;

@@ -11,6 +11,7 @@
 //! real and imaginary parts stays within each 128-bit half of the register (one cycle, where the
 //! layout `[re_a, re_b, im_a, im_b]` crossed the halves: three).
 
+use crate::numerics::aligned::Buffer;
 use crate::numerics::simd::Simd;
 use std::f64::consts::PI;
 
@@ -18,10 +19,12 @@ use std::f64::consts::PI;
 type Lane = [f64; 4];
 
 /// A rotation by e^{iθ} of a [`Lane`]: x · cos θ + swap(x) · `[−sin θ, sin θ, −sin θ, sin θ]`.
+/// Aligned so `sin` loads as one register from one cache line.
 #[derive(Debug, Clone, Copy)]
+#[repr(C, align(32))]
 struct Rotation {
-    cos: f64,
     sin: Lane,
+    cos: f64,
 }
 
 impl Rotation {
@@ -45,7 +48,8 @@ pub struct Dst4 {
     stages: Vec<Stage>,
     /// e^{−iπ(4k+1)/4M}.
     post: Vec<Rotation>,
-    z: Vec<Lane>,
+    /// The FFT's slots, m/2 lanes on cache lines.
+    z: Buffer,
 }
 
 /// One butterfly pass: radix r on sub-transforms of length `span` (L), so length L·r after it.
@@ -104,7 +108,7 @@ impl Dst4 {
             post: (0..p)
                 .map(|k| Rotation::new(-PI * (4 * k + 1) as f64 / (4.0 * mf)))
                 .collect(),
-            z: vec![[0.0; 4]; p],
+            z: Buffer::zeros(4 * p),
         })
     }
 
@@ -114,20 +118,22 @@ impl Dst4 {
         self.m
     }
 
-    /// `out_v[c] = Σ_j x_v[j · step] sin(π (2j + 1)(2c + 1) / 4M)` for c < M, V vectors (V even:
-    /// they run in pairs).
+    /// `out_v[c · out_step] = Σ_j x_v[j · step] sin(π (2j + 1)(2c + 1) / 4M)` for c < M, V vectors
+    /// (V even: they run in pairs); the outputs are written one by one, so a stride costs nothing
+    /// (the pad products write the odd modes' loads straight into their rows).
     pub(crate) fn apply<const V: usize>(
         &mut self,
         kernels: Simd,
         x: [&[f64]; V],
         step: usize,
         out: [&mut [f64]; V],
+        out_step: usize,
     ) {
         const { assert!(V.is_multiple_of(2)) };
         let m = self.m;
-        let last = (m - 1).checked_mul(step).filter(|_| step > 0);
-        assert!(last.is_some_and(|last| x.iter().all(|x| x.len() > last)));
-        assert!(out.iter().all(|o| o.len() >= m));
+        let reach = |step: usize| (m - 1).checked_mul(step).filter(|_| step > 0);
+        assert!(reach(step).is_some_and(|last| x.iter().all(|x| x.len() > last)));
+        assert!(reach(out_step).is_some_and(|last| out.iter().all(|o| o.len() > last)));
         let mut out = out.into_iter();
         for pair in x.chunks_exact(2) {
             let (oa, ob) = (out.next().expect("V even"), out.next().expect("V even"));
@@ -135,10 +141,10 @@ impl Dst4 {
             // SAFETY: the features were detected when `kernels` was chosen.
             #[cfg(target_arch = "x86_64")]
             if kernels != Simd::Portable {
-                unsafe { self.pair_avx2(xa, xb, step, oa, ob) };
+                unsafe { self.pair_avx2(xa, xb, step, oa, ob, out_step) };
                 continue;
             }
-            self.pair::<Lane>(xa, xb, step, oa, ob);
+            self.pair::<Lane>(xa, xb, step, oa, ob, out_step);
         }
         let _ = kernels;
     }
@@ -152,8 +158,9 @@ impl Dst4 {
         step: usize,
         oa: &mut [f64],
         ob: &mut [f64],
+        out_step: usize,
     ) {
-        self.pair::<avx2::Reg>(xa, xb, step, oa, ob)
+        self.pair::<avx2::Reg>(xa, xb, step, oa, ob, out_step)
     }
 
     /// The transform of two vectors in the arithmetic `P`.
@@ -165,12 +172,15 @@ impl Dst4 {
         step: usize,
         oa: &mut [f64],
         ob: &mut [f64],
+        out_step: usize,
     ) {
         let m = self.m;
-        let (oa, ob) = (&mut oa[..m], &mut ob[..m]);
+        let len = (m - 1) * out_step + 1;
+        let (oa, ob) = (&mut oa[..len], &mut ob[..len]);
         // `slot_input` is a permutation of 0..m/2 (built so).
-        assert!(self.z.len() == m / 2 && self.slot_input.len() == m / 2);
-        for ((&n, w), z) in self.slot_input.iter().zip(&self.pre).zip(&mut self.z) {
+        let zs: &mut [Lane] = self.z.as_chunks_mut::<4>().0;
+        assert!(zs.len() == m / 2 && self.slot_input.len() == m / 2);
+        for ((&n, w), z) in self.slot_input.iter().zip(&self.pre).zip(&mut *zs) {
             let (r, i) = ((m - 1 - 2 * n) * step, 2 * n * step);
             // SAFETY: n < m/2, so r and i are at most (m − 1) · step, which `apply` checked (without
             // overflow) against the inputs' lengths.
@@ -186,19 +196,21 @@ impl Dst4 {
         }
         for st in &self.stages {
             match st.radix {
-                5 => pass::<5, P>(&mut self.z, st, radix5::<P>),
-                3 => pass::<3, P>(&mut self.z, st, radix3::<P>),
-                _ => pass::<2, P>(&mut self.z, st, radix2::<P>),
+                5 => pass::<5, P>(zs, st, radix5::<P>),
+                3 => pass::<3, P>(zs, st, radix3::<P>),
+                _ => pass::<2, P>(zs, st, radix2::<P>),
             }
         }
-        for (k, (z, w)) in self.z.iter().zip(&self.post).enumerate() {
+        for (k, (z, w)) in zs.iter().zip(&self.post).enumerate() {
             let y = P::load(z).rotate(w).lanes();
-            // SAFETY: k < m/2 (z has m/2 slots), and both outputs are m long.
+            let (lo, hi) = (2 * k * out_step, (m - 1 - 2 * k) * out_step);
+            // SAFETY: k < m/2 (z has m/2 slots), so lo and hi are at most (m − 1) · out_step, and
+            // both outputs are (m − 1) · out_step + 1 long.
             unsafe {
-                *oa.get_unchecked_mut(2 * k) = y[0];
-                *oa.get_unchecked_mut(m - 1 - 2 * k) = y[1];
-                *ob.get_unchecked_mut(2 * k) = y[2];
-                *ob.get_unchecked_mut(m - 1 - 2 * k) = y[3];
+                *oa.get_unchecked_mut(lo) = y[0];
+                *oa.get_unchecked_mut(hi) = y[1];
+                *ob.get_unchecked_mut(lo) = y[2];
+                *ob.get_unchecked_mut(hi) = y[3];
             }
         }
     }
@@ -455,7 +467,7 @@ mod tests {
     }
 
     /// Every size up to 120 (radices 2, 3 and 5 and their mixtures) against the dense product: four
-    /// vectors and two (the same, bitwise), strides 1 and 2, both builds (the AVX2 one where the CPU
+    /// vectors and two (the same, bitwise), input strides 1 and 2, output strides 1 and 3, both builds (the AVX2 one where the CPU
     /// has it); the other sizes have no plan.
     #[test]
     fn matches_the_dense_transform() {
@@ -482,7 +494,7 @@ mod tests {
                     unreachable!()
                 };
                 let xs = [&x[0][..], &x[1], &x[2], &x[3]];
-                plan.apply(kernels, xs, step, [o0, o1, o2, o3]);
+                plan.apply(kernels, xs, step, [o0, o1, o2, o3], 1);
                 for v in 0..4 {
                     let xv: Vec<f64> = x[v].iter().step_by(step).take(m).copied().collect();
                     let want = dense(&xv);
@@ -500,8 +512,19 @@ mod tests {
                 let [t0, t1] = &mut two[..] else {
                     unreachable!()
                 };
-                plan.apply(kernels, [&x[2], &x[3]], step, [t0, t1]);
+                plan.apply(kernels, [&x[2], &x[3]], step, [t0, t1], 1);
                 assert_eq!(two[..], out[2..], "m {m}: two vectors as with four");
+                // Strided outputs: the same values, every third slot, the others untouched.
+                let mut wide = vec![vec![f64::NAN; 3 * m]; 2];
+                let [w0, w1] = &mut wide[..] else {
+                    unreachable!()
+                };
+                plan.apply(kernels, [&x[2], &x[3]], step, [w0, w1], 3);
+                for (w, o) in wide.iter().zip(&out[2..]) {
+                    let every_third: Vec<f64> = w.iter().step_by(3).copied().collect();
+                    assert_eq!(&every_third, o, "m {m}: out_step 3");
+                    assert!(w.iter().enumerate().all(|(i, v)| i % 3 == 0 || v.is_nan()));
+                }
             }
         }
     }
