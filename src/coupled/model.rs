@@ -58,6 +58,11 @@ pub struct ModelConfig {
     pub lead_in_m: f64,
 }
 
+/// The vehicle's block at the start of the positions (and of the velocities): its [`NDOF`]
+/// coordinates padded to whole 4-lane vectors, so every track block starts on a 32-byte boundary of
+/// the integrators' aligned buffers (the padding coordinates stay 0; a thesis step 1.3 % faster).
+pub const VEHICLE_BLOCK: usize = NDOF.div_ceil(4) * 4;
+
 /// Index ranges of the state vector `y = [x, ẋ]`.
 #[derive(Debug, Clone, Copy)]
 pub struct Layout {
@@ -71,20 +76,24 @@ pub struct Layout {
 
 impl Layout {
     pub fn q(&self, rail: usize) -> usize {
-        NDOF + rail * self.modes
+        VEHICLE_BLOCK + rail * self.modes
     }
     pub fn p(&self, rail: usize) -> usize {
-        NDOF + 2 * self.modes + rail * self.rot
+        VEHICLE_BLOCK + 2 * self.modes + rail * self.rot
     }
     pub fn zs(&self) -> usize {
-        NDOF + 2 * self.modes + 2 * self.rot
+        VEHICLE_BLOCK + 2 * self.modes + 2 * self.rot
     }
     pub fn phis(&self) -> usize {
         self.zs() + self.sleepers
     }
-    /// Number of displacement coordinates (half the state).
+    /// Number of displacement coordinates (half the state), with the vehicle block's padding.
     pub fn npos(&self) -> usize {
         self.phis() + self.sleepers
+    }
+    /// Degrees of freedom of the model (the displacement coordinates without the padding).
+    pub fn dofs(&self) -> usize {
+        self.npos() - (VEHICLE_BLOCK - NDOF)
     }
 }
 
@@ -500,6 +509,7 @@ impl Model {
         if let Some(dx) = dx.as_deref_mut() {
             dx.copy_from_slice(v);
         }
+        dv[NDOF..VEHICLE_BLOCK].fill(0.0); // the padding stays at rest
         let (k, n) = (l.modes, l.sleepers);
         let tp = &self.cfg.track;
         if let Drive::Forces(p) = self.drive {

@@ -82,9 +82,9 @@ pub fn run(path: &Path, out: &Path) -> Result<()> {
     let title = validation::plot::scenario_title(&scenario);
     let mut model = Model::new(cfg);
     eprintln!(
-        "simulating {} ({} states, {} steps)…",
+        "simulating {} ({} degrees of freedom, {} steps)…",
         path.display(),
-        model.nstate(),
+        model.layout.dofs(),
         step_count(&opts)
     );
     let mut rec = CsvRecorder {
