@@ -134,8 +134,9 @@ impl Sleepers {
     }
 
     /// [`Sleepers::forces`] over chunks of C sleepers (n ≥ C), their L = 2C supports per layer on
-    /// lanes: the same operations per support whatever C, so the same results bitwise. `CARRY`
-    /// is the [`CarryStage`] as a number (0 off, 1 first, 2 next), so each compiles on its own.
+    /// lanes: without a carry the same operations per support whatever C, so the same results
+    /// bitwise. `CARRY` is the [`CarryStage`] as a number (0 off, 1 first, 2 next), so each compiles
+    /// on its own.
     #[inline(always)]
     fn chunks<
         const C: usize,
