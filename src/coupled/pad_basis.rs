@@ -398,17 +398,14 @@ fn interleave(blocks: &[Block], load: &[f64], rows: &mut [f64]) {
                 .min(two.rows)
                 .min(four.rows)
                 .min(rows.len() / 4);
-            let (o, t, f) = (
-                &load[odd.offset..][..2 * whole],
-                &load[two.offset..][..whole],
-                &load[four.offset..][..whole],
-            );
+            let (t, f) = (&load[two.offset..][..whole], &load[four.offset..][..whole]);
             let quads = rows[..4 * whole].chunks_exact_mut(4).enumerate();
             if odd.transform.is_some() {
                 for (j, r) in quads {
                     (r[1], r[3]) = (t[j], f[j]);
                 }
             } else {
+                let o = &load[odd.offset..][..2 * whole];
                 for (j, r) in quads {
                     r.copy_from_slice(&[o[2 * j], t[j], o[2 * j + 1], f[j]]);
                 }

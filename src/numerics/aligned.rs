@@ -1,11 +1,12 @@
 //! f64 buffers that start on a cache line, for the buffers the SIMD loops stream through. The
 //! allocator aligns to 16 bytes, so from an arbitrary start every other 32-byte AVX load of a
-//! buffer straddles two cache lines; aligning the right-hand side's work buffers and per-mode
-//! constants took a thesis step from 9.26 to 9.14 µs (minimum of 25 alternated rounds).
+//! buffer straddles two cache lines; aligning the right-hand side's work buffers, the per-mode
+//! constants and the integrators' stage buffers (with the sine transform writing its rows in place)
+//! took a thesis step from 9.33 to 9.19 µs (minimum of 40 alternated rounds).
 use std::ops::{Deref, DerefMut};
 
 /// Lanes per cache line.
-pub(crate) const LINE: usize = 8;
+const LINE: usize = 8;
 
 /// One cache line of f64s.
 #[derive(Debug, Clone, Copy)]

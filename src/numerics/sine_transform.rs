@@ -19,12 +19,10 @@ use std::f64::consts::PI;
 type Lane = [f64; 4];
 
 /// A rotation by e^{iθ} of a [`Lane`]: x · cos θ + swap(x) · `[−sin θ, sin θ, −sin θ, sin θ]`.
-/// Aligned so `sin` loads as one register from one cache line.
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(32))]
 struct Rotation {
-    sin: Lane,
     cos: f64,
+    sin: Lane,
 }
 
 impl Rotation {
